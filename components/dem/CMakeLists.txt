@@ -1,0 +1,1 @@
+# components/dem: its library, validation cases and the thin executable (see docs/).

@@ -1,0 +1,1 @@
+# components/lbm: its library, validation cases and the thin executable (see docs/).

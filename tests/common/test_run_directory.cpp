@@ -1,0 +1,96 @@
+#include "common/error.hpp"
+#include "common/h5io.hpp"
+#include "common/run_directory.hpp"
+#include "common/xdmf.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path fresh_dir(const std::string& tag) {
+    fs::path d = fs::temp_directory_path() / ("mush-rd-" + tag + "-" + std::to_string(getpid()));
+    fs::remove_all(d);
+    return d;
+}
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+} // namespace
+
+TEST_CASE("atomic writes leave no temporary and replace the old file whole") {
+    mush::RunDirectory rd(fresh_dir("atomic"));
+    rd.write_text("a.txt", "first");
+    rd.write_text("a.txt", "second");
+    CHECK(slurp(rd.file("a.txt")) == "second");
+    for (auto& e : fs::directory_iterator(rd.path()))
+        CHECK(e.path().filename().string().find(".partial") == std::string::npos);
+    mush::Summary s;
+    s.program("test");
+    s.set("answer", 42);
+    s.write(rd);
+    CHECK(slurp(rd.file("summary.json")).find("\"answer\": 42") != std::string::npos);
+    fs::remove_all(rd.path());
+}
+
+TEST_CASE("an unwritable directory is a clear error and the old file survives") {
+    if (geteuid() == 0) {
+        // root ignores permission bits; use a path under a regular file instead
+        fs::path d = fresh_dir("ro");
+        fs::create_directories(d);
+        std::ofstream(d / "plain") << "x";
+        CHECK_THROWS_AS(mush::write_file_atomic(d / "plain" / "f.txt", "y"), mush::RuntimeFailure);
+        CHECK(slurp(d / "plain") == "x");
+        fs::remove_all(d);
+    } else {
+        fs::path d = fresh_dir("ro");
+        fs::create_directories(d);
+        mush::write_file_atomic(d / "f.txt", "old");
+        fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
+        CHECK_THROWS_AS(mush::write_file_atomic(d / "f.txt", "new"), mush::RuntimeFailure);
+        CHECK(slurp(d / "f.txt") == "old");
+        fs::permissions(d, fs::perms::owner_all);
+        fs::remove_all(d);
+    }
+}
+
+TEST_CASE("HDF5 datasets carry units and read back with shape checks") {
+    fs::path d = fresh_dir("h5");
+    fs::create_directories(d);
+    {
+        mush::AtomicFile af(d / "x.h5");
+        auto f = mush::h5::create_file(af.temp_path());
+        auto g = mush::h5::open_or_create_group(f, "fields/t0");
+        std::vector<double> v = {1, 2, 3, 4, 5, 6};
+        mush::h5::write(g, "velocity", v, {3, 2}, "m/s");
+        f.reset();
+        af.commit();
+    }
+    auto f = mush::h5::open_file(d / "x.h5");
+    std::vector<hsize_t> shape;
+    auto v = mush::h5::read<double>(f, "fields/t0/velocity", &shape, 2);
+    CHECK(v.size() == 6);
+    CHECK(shape == std::vector<hsize_t>{3, 2});
+    mush::h5::Handle ds(H5Dopen2(f, "fields/t0/velocity", H5P_DEFAULT));
+    CHECK(mush::h5::read_attr_string(ds, "units") == "m/s");
+    CHECK_THROWS_AS(mush::h5::read<double>(f, "fields/t0/velocity", nullptr, 3), mush::InputError);
+    CHECK_THROWS_AS(mush::h5::read<double>(f, "fields/none", nullptr), mush::InputError);
+    CHECK_THROWS_AS(mush::h5::read<int64_t>(f, "fields/t0/velocity", nullptr), mush::InputError);
+
+    mush::xdmf::Collection c("fluid");
+    mush::xdmf::UniformGrid2D grid;
+    grid.nx = 2;
+    grid.ny = 3;
+    grid.attributes.push_back({"velocity", "x.h5:/fields/t0/velocity", {3, 2}, false});
+    c.add(grid);
+    c.write(d / "x.xmf");
+    CHECK(slurp(d / "x.xmf").find("2DCoRectMesh") != std::string::npos);
+    fs::remove_all(d);
+}

@@ -1,0 +1,1 @@
+# The `mush` driver: runs workflow INI files, validation cases and exchange utilities.
