@@ -1,0 +1,3 @@
+# Unit tests of components/analysis (imaging). Validation cases are registered by the component.
+mush_add_catch_test(test_analysis_image_io test_image_io.cpp LIBS mush_analysis TIFF::TIFF
+                    LABELS analysis TIMEOUT 60)
