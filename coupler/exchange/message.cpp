@@ -1,0 +1,388 @@
+#include "message.hpp"
+
+#include "common/error.hpp"
+#include "common/h5io.hpp"
+
+#include <H5LTpublic.h>
+#include <cstring>
+#include <hdf5.h>
+
+namespace mush::exchange {
+
+namespace {
+DType dtype_of(const Message::Array& a) {
+    if (std::holds_alternative<std::vector<double>>(a))
+        return DType::F64;
+    if (std::holds_alternative<std::vector<int64_t>>(a))
+        return DType::I64;
+    return DType::U8;
+}
+
+hid_t native(DType t) {
+    switch (t) {
+    case DType::F64: return H5T_NATIVE_DOUBLE;
+    case DType::I64: return H5T_NATIVE_INT64;
+    case DType::U8: return H5T_NATIVE_UINT8;
+    }
+    return H5T_NATIVE_DOUBLE;
+}
+
+size_t element_size(DType t) { return t == DType::U8 ? 1 : 8; }
+
+const void* raw(const Message::Array& a) {
+    return std::visit([](const auto& v) { return static_cast<const void*>(v.data()); }, a);
+}
+
+size_t count(const std::vector<size_t>& shape) {
+    size_t n = 1;
+    for (auto s : shape)
+        n *= s;
+    return n;
+}
+
+bool is_literal(const std::string& d) { return !d.empty() && d[0] >= '0' && d[0] <= '9'; }
+
+// Binds symbolic dimensions across datasets; throws naming the dataset and dimension.
+class ShapeBinder {
+  public:
+    explicit ShapeBinder(const MessageSpec& m) : m_(m) {}
+    void bind(const DatasetSpec& d, const std::vector<size_t>& shape) {
+        if (shape.size() != d.dims.size())
+            throw SchemaError(m_.name + ": dataset '" + d.name + "' has rank " +
+                              std::to_string(shape.size()) + ", schema says " +
+                              std::to_string(d.dims.size()));
+        for (size_t i = 0; i < shape.size(); ++i) {
+            const std::string& sym = d.dims[i];
+            if (is_literal(sym)) {
+                if (shape[i] != std::stoul(sym))
+                    throw SchemaError(m_.name + ": dataset '" + d.name + "' dimension " +
+                                      std::to_string(i) + " is " + std::to_string(shape[i]) +
+                                      ", schema says " + sym);
+                continue;
+            }
+            auto [it, fresh] = bound_.emplace(sym, std::make_pair(shape[i], d.name));
+            if (!fresh && it->second.first != shape[i])
+                throw SchemaError(m_.name + ": dataset '" + d.name + "' has " + sym + " = " +
+                                  std::to_string(shape[i]) + " but '" + it->second.second +
+                                  "' has " + std::to_string(it->second.first));
+        }
+    }
+
+  private:
+    const MessageSpec& m_;
+    std::map<std::string, std::pair<size_t, std::string>> bound_;
+};
+
+struct PropList {
+    hid_t id;
+    ~PropList() { H5Pclose(id); }
+};
+} // namespace
+
+void Message::store(const std::string& name, Array a, std::vector<size_t> shape, DType t) {
+    const DatasetSpec* d = spec_->find(name);
+    if (!d)
+        throw SchemaError(spec_->name + ": no dataset '" + name + "' in schema version " +
+                          std::to_string(schema_version));
+    if (d->dtype != t)
+        throw SchemaError(spec_->name + ": dataset '" + name + "' must be " +
+                          dtype_name(d->dtype) + ", got " + dtype_name(t));
+    if (d->dims.size() != shape.size())
+        throw SchemaError(spec_->name + ": dataset '" + name + "' must have rank " +
+                          std::to_string(d->dims.size()));
+    size_t n = std::visit([](const auto& v) { return v.size(); }, a);
+    if (n != count(shape))
+        throw SchemaError(spec_->name + ": dataset '" + name + "' holds " + std::to_string(n) +
+                          " values, its shape needs " + std::to_string(count(shape)));
+    data_[name] = std::move(a);
+    shapes_[name] = std::move(shape);
+}
+
+void Message::put(const std::string& n, std::vector<double> v, std::vector<size_t> s) {
+    store(n, std::move(v), std::move(s), DType::F64);
+}
+void Message::put(const std::string& n, std::vector<int64_t> v, std::vector<size_t> s) {
+    store(n, std::move(v), std::move(s), DType::I64);
+}
+void Message::put(const std::string& n, std::vector<uint8_t> v, std::vector<size_t> s) {
+    store(n, std::move(v), std::move(s), DType::U8);
+}
+
+namespace {
+template <typename T>
+const std::vector<T>& typed(const std::map<std::string, Message::Array>& data,
+                            const MessageSpec& spec, const std::string& name) {
+    auto it = data.find(name);
+    if (it == data.end())
+        throw SchemaError(spec.name + ": dataset '" + name + "' is missing");
+    if (!std::holds_alternative<std::vector<T>>(it->second))
+        throw SchemaError(spec.name + ": dataset '" + name + "' read with the wrong type");
+    return std::get<std::vector<T>>(it->second);
+}
+} // namespace
+
+const std::vector<double>& Message::f64(const std::string& n) const {
+    return typed<double>(data_, *spec_, n);
+}
+const std::vector<int64_t>& Message::i64(const std::string& n) const {
+    return typed<int64_t>(data_, *spec_, n);
+}
+const std::vector<uint8_t>& Message::u8(const std::string& n) const {
+    return typed<uint8_t>(data_, *spec_, n);
+}
+std::vector<double>& Message::f64_mut(const std::string& n) {
+    return const_cast<std::vector<double>&>(typed<double>(data_, *spec_, n));
+}
+
+const std::vector<size_t>& Message::shape(const std::string& name) const {
+    auto it = shapes_.find(name);
+    if (it == shapes_.end())
+        throw SchemaError(spec_->name + ": dataset '" + name + "' is missing");
+    return it->second;
+}
+
+size_t Message::dim(const std::string& symbol) const {
+    for (const auto& d : spec_->datasets)
+        for (size_t i = 0; i < d.dims.size(); ++i)
+            if (d.dims[i] == symbol && shapes_.count(d.name))
+                return shapes_.at(d.name)[i];
+    throw SchemaError(spec_->name + ": dimension '" + symbol + "' is not set by any dataset");
+}
+
+size_t Message::payload_bytes() const {
+    size_t b = 0;
+    for (const auto& [name, a] : data_)
+        b += count(shapes_.at(name)) * element_size(dtype_of(a));
+    return b;
+}
+
+void Message::check_complete() const {
+    ShapeBinder binder(*spec_);
+    for (const auto& d : spec_->datasets) {
+        auto it = shapes_.find(d.name);
+        if (it == shapes_.end())
+            throw SchemaError(spec_->name + ": dataset '" + d.name + "' is missing");
+        binder.bind(d, it->second);
+    }
+}
+
+namespace {
+// The HDF5 core driver keeps the file in memory obtained through these callbacks: we hand it the
+// destination buffer itself (the shared-memory payload), so the image is built in place and never
+// copied. A request beyond the capacity fails, and HDF5 reports a failed write.
+struct InPlaceImage {
+    std::byte* dest;
+    size_t cap;
+};
+void* image_malloc(size_t size, H5FD_file_image_op_t, void* udata) {
+    auto* im = static_cast<InPlaceImage*>(udata);
+    return size <= im->cap ? im->dest : nullptr;
+}
+void* image_memcpy(void* dest, const void* src, size_t size, H5FD_file_image_op_t, void*) {
+    if (dest != src)
+        std::memmove(dest, src, size);
+    return dest;
+}
+void* image_realloc(void* ptr, size_t size, H5FD_file_image_op_t, void* udata) {
+    auto* im = static_cast<InPlaceImage*>(udata);
+    if (ptr && ptr != im->dest)
+        return nullptr;
+    return size <= im->cap ? im->dest : nullptr;
+}
+herr_t image_free(void*, H5FD_file_image_op_t, void*) { return 0; }
+void* udata_copy(void* udata) { return udata; }
+herr_t udata_free(void*) { return 0; }
+} // namespace
+
+size_t Message::encode_into(std::byte* dest, size_t cap) const {
+    check_complete();
+    h5::quiet();
+    PropList fapl{H5Pcreate(H5P_FILE_ACCESS)};
+    size_t estimate = payload_bytes() + 64 * 1024 + 2048 * spec_->datasets.size();
+    estimate = (estimate + 4095) / 4096 * 4096;
+    if (estimate > cap)
+        throw SchemaError(spec_->name + ": message needs about " + std::to_string(estimate) +
+                          " bytes, the channel holds " + std::to_string(cap) +
+                          " (raise the channel capacity)");
+    InPlaceImage im{dest, cap};
+    H5FD_file_image_callbacks_t callbacks{image_malloc, image_memcpy, image_realloc, image_free,
+                                          udata_copy,   udata_free,   &im};
+    H5Pset_fapl_core(fapl.id, estimate, 0);
+    if (H5Pset_file_image_callbacks(fapl.id, &callbacks) < 0)
+        throw SchemaError(spec_->name + ": cannot set HDF5 file image callbacks");
+    h5::Handle file(H5Fcreate("mush-exchange-image", H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id));
+    if (!file.valid())
+        throw SchemaError(spec_->name + ": cannot create in-memory HDF5 image");
+    PropList dcpl{H5Pcreate(H5P_DATASET_CREATE)};
+    H5Pset_layout(dcpl.id, H5D_CONTIGUOUS);
+    H5Pset_alloc_time(dcpl.id, H5D_ALLOC_TIME_EARLY);
+    H5Pset_fill_time(dcpl.id, H5D_FILL_TIME_NEVER);
+    struct Placement {
+        size_t offset, bytes;
+        const void* source;
+    };
+    std::vector<Placement> placements;
+    h5::attr(file, "schema_version", schema_version);
+    h5::attr(file, "message", spec_->name);
+    h5::attr(file, "step", step);
+    h5::attr(file, "time", time_s);
+    for (const auto& d : spec_->datasets) {
+        const auto& shape = shapes_.at(d.name);
+        auto slash = d.name.rfind('/');
+        h5::Handle group;
+        hid_t loc = file;
+        std::string leaf = d.name;
+        if (slash != std::string::npos) {
+            group = h5::open_or_create_group(file, d.name.substr(0, slash));
+            loc = group;
+            leaf = d.name.substr(slash + 1);
+        }
+        std::vector<hsize_t> dims(shape.begin(), shape.end());
+        h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+        // Contiguous storage allocated at creation, never filled: the raw bytes are copied in
+        // place below, once the file layout is final.
+        h5::Handle ds(H5Dcreate2(loc, leaf.c_str(), native(d.dtype), space, H5P_DEFAULT,
+                                 dcpl.id, H5P_DEFAULT));
+        if (!ds.valid())
+            throw SchemaError(spec_->name + ": cannot create dataset '" + d.name + "'");
+        h5::attr(ds, "units", d.unit);
+        size_t nbytes = count(shape) * element_size(d.dtype);
+        haddr_t offset = nbytes > 0 ? H5Dget_offset(ds) : 0;
+        if (nbytes > 0 && offset == HADDR_UNDEF)
+            throw SchemaError(spec_->name + ": dataset '" + d.name + "' has no storage");
+        placements.push_back({static_cast<size_t>(offset), nbytes, raw(data_.at(d.name))});
+    }
+    // The flush writes all metadata and grows the in-memory file to its end (zero-filled); only
+    // then do the raw bytes go in, each dataset with one memcpy.
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
+        throw SchemaError(spec_->name + ": encoded message does not fit in " +
+                          std::to_string(cap) + " bytes (raise the channel capacity)");
+    ssize_t size = H5Fget_file_image(file, nullptr, 0);
+    if (size <= 0)
+        throw SchemaError(spec_->name + ": cannot take the HDF5 file image");
+    for (const auto& p : placements) {
+        if (p.offset + p.bytes > static_cast<size_t>(size))
+            throw SchemaError(spec_->name + ": dataset storage lies outside the image");
+        std::memcpy(dest + p.offset, p.source, p.bytes);
+    }
+    // Closing finalises the superblock in place (it clears the open-for-write flag).
+    file.reset();
+    return static_cast<size_t>(size);
+}
+
+std::vector<std::byte> Message::encode() const {
+    size_t cap = payload_bytes() + 256 * 1024 + 4096 * spec_->datasets.size();
+    std::vector<std::byte> buf(cap);
+    buf.resize(encode_into(buf.data(), buf.size()));
+    return buf;
+}
+
+Message Message::decode(const MessageSpec& spec, const std::byte* image, size_t size) {
+    Message m(spec);
+    decode_into(image, size, m);
+    return m;
+}
+
+void Message::decode_into(const std::byte* image, size_t size, Message& m) {
+    const MessageSpec& spec = m.spec();
+    h5::quiet();
+    if (size < 8 || std::memcmp(image, "\x89HDF\r\n\x1a\n", 8) != 0)
+        throw SchemaError(spec.name + ": payload is not an HDF5 file image");
+    // Read in place: the image is not copied and not released by HDF5.
+    hid_t fid = H5LTopen_file_image(const_cast<std::byte*>(image), size,
+                                    H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE);
+    if (fid < 0)
+        throw SchemaError(spec.name + ": payload is a damaged HDF5 image");
+    h5::Handle file(fid);
+    try {
+        int64_t version = h5::read_attr_int(file, "schema_version");
+        if (version != schema_version)
+            throw SchemaError(spec.name + ": schema version " + std::to_string(version) +
+                              ", this build speaks version " + std::to_string(schema_version));
+        std::string name = h5::read_attr_string(file, "message");
+        if (name != spec.name)
+            throw SchemaError("expected message '" + spec.name + "', got '" + name + "'");
+        m.step = h5::read_attr_int(file, "step");
+        m.time_s = h5::read_attr_double(file, "time");
+    } catch (const InputError& e) {
+        throw SchemaError(spec.name + ": " + e.what());
+    }
+    ShapeBinder binder(spec);
+    for (const auto& d : spec.datasets) {
+        if (!h5::exists(file, d.name))
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' is missing");
+        h5::Handle ds(H5Dopen2(file, d.name.c_str(), H5P_DEFAULT));
+        if (!ds.valid())
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' cannot be opened");
+        h5::Handle type(H5Dget_type(ds));
+        H5T_class_t cls = H5Tget_class(type);
+        bool ok = (d.dtype == DType::F64 && cls == H5T_FLOAT && H5Tget_size(type) == 8) ||
+                  (d.dtype != DType::F64 && cls == H5T_INTEGER &&
+                   H5Tget_size(type) == element_size(d.dtype));
+        if (!ok)
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' is not " +
+                              dtype_name(d.dtype));
+        h5::Handle space(H5Dget_space(ds));
+        int rank = H5Sget_simple_extent_ndims(space);
+        if (rank < 0 || rank > 8)
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' has an unreadable shape");
+        std::vector<hsize_t> dims(static_cast<size_t>(rank));
+        H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+        std::vector<size_t> shape(dims.begin(), dims.end());
+        binder.bind(d, shape);
+        size_t n = count(shape);
+        if (n * element_size(d.dtype) > size)
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' claims more data than the image holds");
+        std::string units;
+        try {
+            units = h5::read_attr_string(ds, "units");
+        } catch (const InputError&) {
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' has no units attribute");
+        }
+        if (units != d.unit)
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' is in '" + units +
+                              "', schema says '" + d.unit + "'");
+        // Reuse the storage the message already has: no fresh pages to fault in per step.
+        auto it = m.data_.find(d.name);
+        bool reuse = it != m.data_.end();
+        switch (d.dtype) {
+        case DType::F64:
+            if (!reuse || !std::holds_alternative<std::vector<double>>(it->second))
+                it = m.data_.insert_or_assign(d.name, std::vector<double>()).first;
+            break;
+        case DType::I64:
+            if (!reuse || !std::holds_alternative<std::vector<int64_t>>(it->second))
+                it = m.data_.insert_or_assign(d.name, std::vector<int64_t>()).first;
+            break;
+        case DType::U8:
+            if (!reuse || !std::holds_alternative<std::vector<uint8_t>>(it->second))
+                it = m.data_.insert_or_assign(d.name, std::vector<uint8_t>()).first;
+            break;
+        }
+        void* dst = std::visit(
+            [&](auto& vec) {
+                vec.resize(n);
+                return static_cast<void*>(vec.data());
+            },
+            it->second);
+        // Contiguous native-order data is copied straight out of the image; anything else
+        // (chunked, compressed, foreign byte order: another writer's choice) goes through HDF5.
+        haddr_t offset = n > 0 ? H5Dget_offset(ds) : HADDR_UNDEF;
+        size_t nbytes = n * element_size(d.dtype);
+        if (offset != HADDR_UNDEF && H5Tequal(type, native(d.dtype)) > 0 &&
+            offset + nbytes <= size) {
+            std::memcpy(dst, image + offset, nbytes);
+        } else if (n > 0 &&
+                   H5Dread(ds, native(d.dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, dst) < 0) {
+            throw SchemaError(spec.name + ": dataset '" + d.name + "' cannot be read");
+        }
+        m.shapes_[d.name] = shape;
+    }
+}
+
+bool Message::operator==(const Message& o) const {
+    return spec_ == o.spec_ && step == o.step && time_s == o.time_s && data_ == o.data_ &&
+           shapes_ == o.shapes_;
+}
+
+} // namespace mush::exchange

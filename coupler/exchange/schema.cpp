@@ -1,0 +1,115 @@
+#include "schema.hpp"
+
+#include <sstream>
+
+namespace mush::exchange {
+
+const char* dtype_name(DType t) {
+    switch (t) {
+    case DType::F64: return "float64";
+    case DType::I64: return "int64";
+    case DType::U8: return "uint8";
+    }
+    return "?";
+}
+
+const DatasetSpec* MessageSpec::find(std::string_view dataset) const {
+    for (const auto& d : datasets)
+        if (d.name == dataset)
+            return &d;
+    return nullptr;
+}
+
+const MessageSpec& dem_state() {
+    static const MessageSpec spec{
+        "dem_state",
+        "dem -> coupler",
+        {
+            {"bodies/id", DType::I64, {"n_bodies"}, "-", "body identifier (stable over the run)"},
+            {"bodies/position", DType::F64, {"n_bodies", "2"}, "m", "centroid position"},
+            {"bodies/angle", DType::F64, {"n_bodies"}, "rad", "orientation"},
+            {"bodies/velocity", DType::F64, {"n_bodies", "2"}, "m/s", "centroid velocity"},
+            {"bodies/angular_velocity", DType::F64, {"n_bodies"}, "rad/s", "angular velocity"},
+            {"bodies/mass", DType::F64, {"n_bodies"}, "kg", "mass (for the DEM thickness)"},
+            {"bodies/inertia", DType::F64, {"n_bodies"}, "kg m^2", "moment of inertia about centroid"},
+            {"circles/body", DType::I64, {"n_circles"}, "-", "index into bodies of the owner"},
+            {"circles/offset", DType::F64, {"n_circles", "2"}, "m", "centre in the body frame"},
+            {"circles/radius", DType::F64, {"n_circles"}, "m", "radius"},
+            {"walls/endpoints", DType::F64, {"n_walls", "4"}, "m", "segment x0 y0 x1 y1"},
+            {"walls/velocity", DType::F64, {"n_walls", "2"}, "m/s", "translation velocity"},
+            {"membrane/body", DType::I64, {"n_membrane"}, "-",
+             "membrane bodies in chain order (closed polygon)"},
+        }};
+    return spec;
+}
+
+const MessageSpec& lbm_input() {
+    static const MessageSpec spec{
+        "lbm_input",
+        "coupler -> lbm",
+        {
+            {"solid_fraction", DType::F64, {"ny", "nx"}, "1", "solid area fraction per node"},
+            {"solid_velocity", DType::F64, {"ny", "nx", "2"}, "m/s",
+             "rigid-body velocity of the solid (or moving wall) at the node"},
+            {"node_kind", DType::U8, {"ny", "nx"}, "-", "mush::exchange::NodeKind code"},
+        }};
+    return spec;
+}
+
+const MessageSpec& lbm_output() {
+    static const MessageSpec spec{
+        "lbm_output",
+        "lbm -> coupler",
+        {
+            {"hydro_force", DType::F64, {"ny", "nx", "2"}, "N",
+             "force of the liquid on the solid in the node (for the LBM thickness)"},
+            {"pressure", DType::F64, {"ny", "nx"}, "Pa", "liquid pressure change (rho - rho0) c_s^2"},
+        }};
+    return spec;
+}
+
+const MessageSpec& dem_input() {
+    static const MessageSpec spec{
+        "dem_input",
+        "coupler -> dem",
+        {
+            {"body_force", DType::F64, {"n_bodies", "2"}, "N", "hydrodynamic force on each body"},
+            {"body_torque", DType::F64, {"n_bodies"}, "N m", "hydrodynamic torque about centroid"},
+        }};
+    return spec;
+}
+
+const std::vector<const MessageSpec*>& all_messages() {
+    static const std::vector<const MessageSpec*> all{&dem_state(), &lbm_input(), &lbm_output(),
+                                                     &dem_input()};
+    return all;
+}
+
+const MessageSpec* find_message(std::string_view name) {
+    for (const auto* m : all_messages())
+        if (m->name == name)
+            return m;
+    return nullptr;
+}
+
+std::string schema_markdown() {
+    std::ostringstream os;
+    os << "Schema version " << schema_version << ". Every message is one complete HDF5 file image "
+       << "with root attributes `schema_version` (int64), `message` (string), `step` (int64) and "
+       << "`time` (float64, s); every dataset has a `units` attribute.\n\n";
+    for (const auto* m : all_messages()) {
+        os << "### `" << m->name << "` (" << m->direction << ")\n\n"
+           << "| dataset | dtype | shape | unit | meaning |\n|---|---|---|---|---|\n";
+        for (const auto& d : m->datasets) {
+            std::string shape;
+            for (const auto& s : d.dims)
+                shape += (shape.empty() ? "" : ", ") + s;
+            os << "| `" << d.name << "` | " << dtype_name(d.dtype) << " | [" << shape << "] | "
+               << d.unit << " | " << d.description << " |\n";
+        }
+        os << "\n";
+    }
+    return os.str();
+}
+
+} // namespace mush::exchange

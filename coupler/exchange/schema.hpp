@@ -1,0 +1,50 @@
+#pragma once
+// The exchange schema: every dataset that crosses between processes, with its shape, type and SI
+// unit. This header is the whole contract: an executable that writes and reads these messages
+// through exchange channels can play the DEM or LBM role. Bump `schema_version` on any change.
+//
+// Shapes are written with symbolic dimensions. A symbol ("n_bodies", "ny", ...) takes its value
+// from the first dataset that uses it and must agree everywhere else in the same message.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mush::exchange {
+
+inline constexpr int64_t schema_version = 1;
+
+enum class DType : uint8_t { F64, I64, U8 };
+const char* dtype_name(DType t);
+
+struct DatasetSpec {
+    std::string name;               // HDF5 path inside the message image, e.g. "bodies/position"
+    DType dtype;
+    std::vector<std::string> dims;  // symbolic ("n_bodies") or literal ("2")
+    std::string unit;               // SI; "1" for dimensionless, "-" for identifiers and codes
+    std::string description;
+};
+
+struct MessageSpec {
+    std::string name;               // "dem_state", ...
+    std::string direction;          // "dem -> coupler", for documentation and error messages
+    std::vector<DatasetSpec> datasets;
+    const DatasetSpec* find(std::string_view dataset) const;
+};
+
+// DEM -> coupler: the grain state after the DEM's substeps.
+const MessageSpec& dem_state();
+// coupler -> LBM: per-node solid fraction, solid velocity and node kind.
+const MessageSpec& lbm_input();
+// LBM -> coupler: per-node hydrodynamic force on the solid and liquid pressure change.
+const MessageSpec& lbm_output();
+// coupler -> DEM: per-body force and torque from the liquid.
+const MessageSpec& dem_input();
+
+const std::vector<const MessageSpec*>& all_messages();
+const MessageSpec* find_message(std::string_view name);
+
+// Markdown table of every message and dataset (docs/exchange-schema.md is generated from it).
+std::string schema_markdown();
+
+} // namespace mush::exchange

@@ -1,0 +1,210 @@
+// Channels between real processes: fork() gives a second process with its own address space;
+// only the shared-memory segment connects them.
+#include "exchange/channel.hpp"
+#include "fill.hpp"
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace mush::exchange;
+
+namespace {
+std::string unique(const std::string& tag) {
+    return "mush.test." + tag + "." + std::to_string(getpid());
+}
+
+const std::map<std::string, size_t> dims{{"n_bodies", 50}, {"n_circles", 100}, {"n_walls", 4},
+                                         {"n_membrane", 20}, {"ny", 32},       {"nx", 40}};
+
+// Runs `body` in a child process; returns its exit status (0 = the child's checks passed).
+template <typename F>
+pid_t spawn(F body) {
+    pid_t pid = fork();
+    if (pid == 0) {
+        int rc = 1;
+        try {
+            rc = body();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "child: %s\n", e.what());
+            rc = 3;
+        }
+        _exit(rc);
+    }
+    return pid;
+}
+
+int wait_status(pid_t pid) {
+    int st = 0;
+    waitpid(pid, &st, 0);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+} // namespace
+
+TEST_CASE("every schema round-trips through a segment between two processes") {
+    std::string to_child = unique("rt-a"), to_parent = unique("rt-b");
+    Channel a = Channel::create(to_child, 8 << 20);
+    Channel b = Channel::create(to_parent, 8 << 20);
+    pid_t child = spawn([&] {
+        Channel in = Channel::open(to_child, Role::Reader);
+        Channel out = Channel::open(to_parent, Role::Writer);
+        for (const auto* spec : all_messages()) {
+            Message m = in.receive(*spec);
+            out.publish(m); // echo exactly what arrived
+        }
+        return 0;
+    });
+    Channel out = Channel::open(to_child, Role::Writer);
+    Channel in = Channel::open(to_parent, Role::Reader);
+    uint64_t seed = 7;
+    for (const auto* spec : all_messages()) {
+        Message sent = filled_message(*spec, dims, seed++);
+        out.publish(sent);
+        Message back = in.receive(*spec);
+        CHECK(back == sent);
+    }
+    CHECK(wait_status(child) == 0);
+}
+
+TEST_CASE("sequence order holds over 10,000 exchanges") {
+    std::string name = unique("seq");
+    Channel c = Channel::create(name, 1 << 20);
+    const int n = 10000;
+    pid_t child = spawn([&] {
+        Channel w = Channel::open(name, Role::Writer);
+        Message m(dem_input());
+        for (int i = 1; i <= n; ++i) {
+            m.step = i;
+            m.put("body_force", std::vector<double>(8, double(i)), {4, 2});
+            m.put("body_torque", std::vector<double>(4, -double(i)), {4});
+            w.publish(m);
+        }
+        return 0;
+    });
+    Channel r = Channel::open(name, Role::Reader);
+    int in_order = 0;
+    for (int i = 1; i <= n; ++i) {
+        Message m = r.receive(dem_input());
+        if (m.step == i && m.f64("body_force")[0] == double(i) && r.last_sequence() == uint64_t(i))
+            ++in_order;
+    }
+    CHECK(in_order == n);
+    CHECK(wait_status(child) == 0);
+}
+
+TEST_CASE("a writer killed with SIGKILL makes the reader fail clearly within 5 s") {
+    std::string name = unique("kill");
+    Channel c = Channel::create(name, 1 << 20);
+    pid_t child = spawn([&] {
+        Channel w = Channel::open(name, Role::Writer);
+        w.publish(filled_message(dem_input(), dims, 1));
+        pause(); // then wait to be killed
+        return 0;
+    });
+    Channel r = Channel::open(name, Role::Reader);
+    (void)r.receive(dem_input());
+    kill(child, SIGKILL);
+    auto t0 = std::chrono::steady_clock::now();
+    std::string msg;
+    try {
+        (void)r.receive(dem_input(), WaitPolicy{30.0, {}});
+    } catch (const ChannelError& e) {
+        msg = e.what();
+    }
+    double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(dt < 5.0);
+    CHECK(msg.find("writer (pid " + std::to_string(child) + ") died") != std::string::npos);
+    CHECK(msg.find(name) != std::string::npos);
+    wait_status(child);
+}
+
+TEST_CASE("a hung writer (SIGSTOP) is reported after the timeout") {
+    std::string name = unique("hang");
+    Channel c = Channel::create(name, 1 << 20);
+    pid_t child = spawn([&] {
+        Channel w = Channel::open(name, Role::Writer);
+        w.publish(filled_message(dem_input(), dims, 1));
+        for (;;)
+            pause();
+        return 0;
+    });
+    Channel r = Channel::open(name, Role::Reader);
+    (void)r.receive(dem_input());
+    kill(child, SIGSTOP);
+    auto t0 = std::chrono::steady_clock::now();
+    std::string msg;
+    try {
+        (void)r.receive(dem_input(), WaitPolicy{1.0, {}});
+    } catch (const ChannelError& e) {
+        msg = e.what();
+    }
+    double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK(dt >= 1.0);
+    CHECK(dt < 3.0);
+    CHECK(msg.find("hung") != std::string::npos);
+    kill(child, SIGKILL);
+    kill(child, SIGCONT);
+    wait_status(child);
+}
+
+TEST_CASE("a corrupted payload is rejected by its checksum") {
+    std::string name = unique("corrupt");
+    Channel c = Channel::create(name, 1 << 20);
+    pid_t child = spawn([&] {
+        Channel w = Channel::open(name, Role::Writer);
+        w.publish(filled_message(dem_input(), dims, 5));
+        return 0;
+    });
+    REQUIRE(wait_status(child) == 0);
+    // Flip one byte in the payload behind the writer's back, through a second mapping.
+    int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
+    REQUIRE(fd >= 0);
+    size_t total = 4096 + (1 << 20);
+    auto* base = static_cast<unsigned char*>(
+        mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
+    close(fd);
+    base[4096 + 2000] ^= 0xff;
+    munmap(base, total);
+    Channel r = Channel::open(name, Role::Reader);
+    try {
+        (void)r.receive(dem_input(), WaitPolicy{2.0, {}});
+        FAIL("accepted a corrupted payload");
+    } catch (const ChannelError& e) {
+        CHECK(std::string(e.what()).find("bad checksum") != std::string::npos);
+    }
+}
+
+TEST_CASE("a segment of another schema version is refused when opened") {
+    std::string name = unique("version");
+    Channel c = Channel::create(name, 1 << 16);
+    int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
+    REQUIRE(fd >= 0);
+    auto* base = static_cast<int64_t*>(mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
+    close(fd);
+    base[2] = 99; // the header's schema field (offset 16)
+    munmap(base, 4096);
+    try {
+        (void)Channel::open(name, Role::Reader, 1.0);
+        FAIL("opened a foreign segment");
+    } catch (const ChannelError& e) {
+        CHECK(std::string(e.what()).find("schema 99") != std::string::npos);
+    }
+}
+
+TEST_CASE("a stale segment of a dead creator is cleaned up; a live one is protected") {
+    std::string name = unique("stale");
+    pid_t child = spawn([&] {
+        Channel c = Channel::create(name, 1 << 16);
+        _exit(0); // dies without unlinking
+        return 0;
+    });
+    REQUIRE(wait_status(child) == 0);
+    Channel again = Channel::create(name, 1 << 16); // replaces the stale one
+    CHECK_THROWS_AS(Channel::create(name, 1 << 16), ChannelError);
+}

@@ -1,0 +1,111 @@
+#include "exchange/message.hpp"
+#include "fill.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <hdf5.h>
+
+using namespace mush::exchange;
+
+namespace {
+const std::map<std::string, size_t> small_dims{{"n_bodies", 7},  {"n_circles", 14}, {"n_walls", 3},
+                                               {"n_membrane", 5}, {"ny", 6},        {"nx", 9}};
+
+// Finds `needle` in the image and overwrites it (to forge versions, units, names).
+void patch(std::vector<std::byte>& img, const std::string& needle, const std::string& with) {
+    REQUIRE(needle.size() == with.size());
+    auto* b = reinterpret_cast<char*>(img.data());
+    for (size_t i = 0; i + needle.size() <= img.size(); ++i)
+        if (std::memcmp(b + i, needle.data(), needle.size()) == 0) {
+            std::memcpy(b + i, with.data(), with.size());
+            return;
+        }
+    FAIL("needle not found: " << needle);
+}
+} // namespace
+
+TEST_CASE("every schema round-trips through an HDF5 file image") {
+    for (const auto* spec : all_messages()) {
+        Message m = filled_message(*spec, small_dims, 42);
+        auto img = m.encode();
+        Message back = Message::decode(*spec, img.data(), img.size());
+        CHECK(back == m);
+        CHECK(back.step == 42);
+    }
+}
+
+TEST_CASE("a message with a missing dataset or inconsistent shape is refused by name") {
+    Message m(lbm_input());
+    m.put("solid_fraction", std::vector<double>(6 * 9, 0.5), {6, 9});
+    m.put("node_kind", std::vector<uint8_t>(6 * 9, 0), {6, 9});
+    try {
+        (void)m.encode();
+        FAIL("encoded an incomplete message");
+    } catch (const SchemaError& e) {
+        CHECK(std::string(e.what()).find("'solid_velocity' is missing") != std::string::npos);
+    }
+    m.put("solid_velocity", std::vector<double>(5 * 9 * 2, 0.0), {5, 9, 2});
+    try {
+        (void)m.encode();
+        FAIL("encoded an inconsistent message");
+    } catch (const SchemaError& e) {
+        std::string msg = e.what();
+        CHECK(msg.find("ny = 5") != std::string::npos);
+        CHECK(msg.find("solid_fraction") != std::string::npos);
+    }
+    CHECK_THROWS_AS(m.put("solid_fraction", std::vector<int64_t>(54), {6, 9}), SchemaError);
+    CHECK_THROWS_AS(m.put("no_such_thing", std::vector<double>(54), {6, 9}), SchemaError);
+}
+
+TEST_CASE("decode refuses the wrong message, the wrong units and garbage") {
+    Message m = filled_message(dem_input(), small_dims, 1);
+    auto img = m.encode();
+    try {
+        (void)Message::decode(dem_state(), img.data(), img.size());
+        FAIL("decoded the wrong message");
+    } catch (const SchemaError& e) {
+        CHECK(std::string(e.what()).find("expected message 'dem_state'") != std::string::npos);
+    }
+    auto forged = img;
+    patch(forged, "N m", "N s");
+    try {
+        (void)Message::decode(dem_input(), forged.data(), forged.size());
+        FAIL("decoded wrong units");
+    } catch (const SchemaError& e) {
+        CHECK(std::string(e.what()).find("'N s'") != std::string::npos);
+    }
+    std::vector<std::byte> junk(1000, std::byte{0x5a});
+    CHECK_THROWS_AS(Message::decode(dem_input(), junk.data(), junk.size()), SchemaError);
+    auto truncated = img;
+    truncated.resize(img.size() / 2);
+    CHECK_THROWS_AS(Message::decode(dem_input(), truncated.data(), truncated.size()), SchemaError);
+}
+
+TEST_CASE("a message written by another schema version is refused with both versions") {
+    // Write an image by hand with schema_version = 99.
+    Message m = filled_message(dem_input(), small_dims, 3);
+    auto img = m.encode();
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_core(fapl, 1 << 16, 0);
+    H5Pset_file_image(fapl, img.data(), img.size());
+    hid_t f = H5Fopen("forged", H5F_ACC_RDWR, fapl);
+    REQUIRE(f >= 0);
+    hid_t a = H5Aopen(f, "schema_version", H5P_DEFAULT);
+    int64_t v = 99;
+    H5Awrite(a, H5T_NATIVE_INT64, &v);
+    H5Aclose(a);
+    H5Fflush(f, H5F_SCOPE_GLOBAL);
+    ssize_t n = H5Fget_file_image(f, nullptr, 0);
+    std::vector<std::byte> out(static_cast<size_t>(n));
+    H5Fget_file_image(f, out.data(), out.size());
+    H5Fclose(f);
+    H5Pclose(fapl);
+    try {
+        (void)Message::decode(dem_input(), out.data(), out.size());
+        FAIL("decoded a foreign version");
+    } catch (const SchemaError& e) {
+        std::string msg = e.what();
+        CHECK(msg.find("schema version 99") != std::string::npos);
+        CHECK(msg.find("speaks version 1") != std::string::npos);
+    }
+}
