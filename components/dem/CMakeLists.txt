@@ -1,1 +1,26 @@
-# components/dem: its library, validation cases and the thin executable (see docs/).
+# components/dem: the grain model (library mush_dem), its validation cases (mush_dem_validation)
+# and the thin executable mush-dem. See docs/dem.md.
+add_library(mush_dem
+  body/clump_geometry.cpp
+  contact/normal_elastic_plastic.cpp
+  contact/parallel_bond.cpp
+  contact/neighbour_search.cpp
+  walls/servo.cpp
+  simulation.cpp
+)
+target_include_directories(mush_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mush_dem PUBLIC mush_exchange Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl)
+
+add_library(mush_dem_validation
+  validation/register.cpp
+  validation/normal_impact.cpp
+  validation/plastic_cycle.cpp
+  validation/oblique_impact.cpp
+  validation/rolling_decay.cpp
+  validation/clump_mass.cpp
+  validation/energy.cpp
+)
+target_link_libraries(mush_dem_validation PUBLIC mush_dem)
+
+add_executable(mush-dem app/main.cpp app/validate_command.cpp)
+target_link_libraries(mush-dem PRIVATE mush_dem mush_dem_validation)

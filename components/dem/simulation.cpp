@@ -1,0 +1,617 @@
+#include "simulation.hpp"
+
+#include "common/error.hpp"
+#include "contact/normal_elastic_plastic.hpp"
+#include "contact/normal_linear.hpp"
+#include "walls/servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace mush::dem {
+
+namespace {
+// Closest point to p on segment [a, b].
+Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+    const Vec2 ab = b - a;
+    const double L2 = ab.squaredNorm();
+    if (L2 <= 0)
+        return a;
+    const double s = std::clamp((p - a).dot(ab) / L2, 0.0, 1.0);
+    return a + s * ab;
+}
+} // namespace
+
+Simulation::Simulation(Parameters p) { set_parameters(p); }
+
+void Simulation::set_parameters(const Parameters& p) {
+    if (!(p.thickness > 0))
+        throw InputError("dem thickness must be > 0 m");
+    params_ = p;
+    const auto& c = p.contact;
+    std::shared_ptr<const NormalLaw> grain;
+    if (c.plastic)
+        grain = std::make_shared<ElasticPlasticNormal>(c.kn_elastic, c.kn_plastic, c.yield_overlap);
+    else
+        grain = std::make_shared<LinearNormal>(c.kn_elastic);
+    models_[size_t(PairKind::GrainGrain)] =
+        std::make_shared<ContactModel>(grain, c.kappa, c.friction, c.rolling);
+    models_[size_t(PairKind::Membrane)] = std::make_shared<ContactModel>(
+        std::make_shared<LinearNormal>(c.kn_membrane), c.kappa, c.friction, c.rolling);
+    models_[size_t(PairKind::GrainWall)] = std::make_shared<ContactModel>(
+        std::make_shared<LinearNormal>(c.kn_wall), c.kappa, c.wall_friction, c.wall_rolling);
+    bond_sections_.clear();
+    for (const auto& b : bonds_)
+        bond_sections_.push_back(bond_section(params_.bond, circles_.radius[size_t(b.circle_a)],
+                                              circles_.radius[size_t(b.circle_b)],
+                                              params_.thickness));
+    need_rebuild_ = true;
+}
+
+int32_t Simulation::add_body(const std::vector<CircleShape>& world, double density,
+                             BodyGroup group, int64_t id) {
+    if (!(density > 0))
+        throw InputError("body density must be > 0 kg/m^3");
+    const AreaMoments m = union_moments(world);
+    const auto b = int32_t(bodies_.size());
+    bodies_.id.push_back(id >= 0 ? id : b);
+    bodies_.position.push_back(m.centroid);
+    bodies_.angle.push_back(0);
+    bodies_.velocity.push_back({0, 0});
+    bodies_.angular_velocity.push_back(0);
+    bodies_.mass.push_back(density * m.area * params_.thickness);
+    bodies_.inertia.push_back(density * m.polar_about_centroid * params_.thickness);
+    bodies_.group.push_back(group);
+    for (const auto& c : world) {
+        circles_.body.push_back(b);
+        circles_.offset.push_back(c.center - m.centroid);
+        circles_.radius.push_back(c.radius);
+        circles_.position.push_back(c.center);
+    }
+    bodies_.circle_begin.push_back(int32_t(circles_.size()));
+    ext_force_.push_back({0, 0});
+    ext_torque_.push_back(0);
+    need_rebuild_ = true;
+    return b;
+}
+
+int32_t Simulation::add_wall(const Wall& w) {
+    walls_.push_back(w);
+    need_rebuild_ = true;
+    return int32_t(walls_.size() - 1);
+}
+
+void Simulation::remove_walls() {
+    walls_.clear();
+    wall_pairs_.clear();
+    need_rebuild_ = true;
+}
+
+void Simulation::add_bond(int32_t a, int32_t b) {
+    if (a < 0 || b < 0 || size_t(a) >= circles_.size() || size_t(b) >= circles_.size() ||
+        circles_.body[size_t(a)] == circles_.body[size_t(b)])
+        throw InputError("a bond needs two circles of different bodies");
+    ParallelBond bond;
+    bond.circle_a = a;
+    bond.circle_b = b;
+    const BondSection s = bond_section(params_.bond, circles_.radius[size_t(a)],
+                                       circles_.radius[size_t(b)], params_.thickness);
+    bond.radius = s.radius;
+    bonds_.push_back(bond);
+    bond_sections_.push_back(s);
+    bonds_changed_ = true;
+}
+
+void Simulation::set_membrane(std::vector<int32_t> chain) {
+    // Orientation from the signed area of the polygon through the centroids.
+    double area2 = 0;
+    for (size_t k = 0; k < chain.size(); ++k) {
+        const Vec2& p = bodies_.position[size_t(chain[k])];
+        const Vec2& q = bodies_.position[size_t(chain[(k + 1) % chain.size()])];
+        area2 += cross(p, q);
+    }
+    if (area2 < 0)
+        std::reverse(chain.begin(), chain.end());
+    for (int32_t b : chain)
+        bodies_.group[size_t(b)] = BodyGroup::Membrane;
+    membrane_ = std::move(chain);
+    need_rebuild_ = true;
+}
+
+void Simulation::set_external_loads(std::vector<Vec2> f, std::vector<double> t) {
+    if (f.size() != bodies_.size() || t.size() != bodies_.size())
+        throw InputError("external loads need one force and one torque per body (" +
+                         std::to_string(bodies_.size()) + "), got " + std::to_string(f.size()) +
+                         " and " + std::to_string(t.size()));
+    ext_force_ = std::move(f);
+    ext_torque_ = std::move(t);
+}
+
+double Simulation::critical_timestep() const {
+    double k = std::max({params_.contact.kn_elastic, params_.contact.kn_membrane,
+                         params_.contact.kn_wall});
+    for (const auto& s : bond_sections_)
+        k = std::max(k, params_.bond.normal_stiffness_per_area * s.area);
+    double dt = std::numeric_limits<double>::infinity();
+    for (size_t b = 0; b < bodies_.size(); ++b) {
+        double reach = 0;
+        for (int32_t c = bodies_.circle_begin[b]; c < bodies_.circle_begin[b + 1]; ++c)
+            reach = std::max(reach, circles_.offset[size_t(c)].norm() + circles_.radius[size_t(c)]);
+        dt = std::min(dt, std::sqrt(bodies_.mass[b] / k));
+        dt = std::min(dt, std::sqrt(bodies_.inertia[b] / (k * reach * reach)));
+    }
+    return dt;
+}
+
+double Simulation::dt() const {
+    if (params_.dt > 0)
+        return params_.dt;
+    return params_.dt_safety * critical_timestep();
+}
+
+PairKind Simulation::kind_of(int32_t ci, int32_t cj) const {
+    const bool mem = bodies_.group[size_t(circles_.body[size_t(ci)])] == BodyGroup::Membrane ||
+                     bodies_.group[size_t(circles_.body[size_t(cj)])] == BodyGroup::Membrane;
+    return mem ? PairKind::Membrane : PairKind::GrainGrain;
+}
+
+void Simulation::update_circle_positions() {
+    const auto n = int64_t(circles_.size());
+#pragma omp parallel for schedule(static)
+    for (int64_t c = 0; c < n; ++c) {
+        const auto b = size_t(circles_.body[size_t(c)]);
+        circles_.position[size_t(c)] =
+            bodies_.position[b] + rotate(circles_.offset[size_t(c)], bodies_.angle[b]);
+    }
+}
+
+bool Simulation::needs_rebuild() const {
+    if (need_rebuild_ || circle_at_build_.size() != circles_.size() ||
+        wall_at_build_.size() != walls_.size())
+        return true;
+    double max_circle = 0, max_wall = 0;
+    for (size_t c = 0; c < circles_.size(); ++c)
+        max_circle = std::max(max_circle, (circles_.position[c] - circle_at_build_[c]).squaredNorm());
+    for (size_t w = 0; w < walls_.size(); ++w)
+        max_wall = std::max(max_wall, (walls_[w].a - wall_at_build_[w]).squaredNorm());
+    // Two circles approaching each other each move at most max_circle: 2 * d < skin.
+    return 2 * std::sqrt(max_circle) + std::sqrt(max_wall) >= skin_;
+}
+
+void Simulation::rebuild() {
+    if (params_.skin > 0) {
+        skin_ = params_.skin;
+    } else {
+        double mean = 0;
+        for (double r : circles_.radius)
+            mean += r;
+        skin_ = 0.3 * (circles_.size() ? mean / double(circles_.size()) : 1.0);
+    }
+    // Circle pairs, carrying history over from the old list (both sorted by key).
+    std::vector<CirclePair> found = find_circle_pairs(circles_, skin_);
+    std::vector<PairState> old = std::move(pairs_);
+    if (!pending_pairs_.empty()) {
+        old = std::move(pending_pairs_);
+        pending_pairs_.clear();
+    }
+    pairs_.clear();
+    pairs_.reserve(found.size());
+    size_t o = 0;
+    for (const auto& p : found) {
+        while (o < old.size() && old[o].pair.key() < p.key())
+            ++o;
+        PairState s;
+        s.pair = p;
+        if (o < old.size() && old[o].pair.key() == p.key())
+            s = old[o];
+        pairs_.push_back(s);
+    }
+    // Wall candidates: every circle within its radius plus the skin of a wall.
+    std::vector<WallPairState> old_w = std::move(wall_pairs_);
+    if (!pending_wall_pairs_.empty()) {
+        old_w = std::move(pending_wall_pairs_);
+        pending_wall_pairs_.clear();
+    }
+    wall_pairs_.clear();
+    for (size_t c = 0; c < circles_.size(); ++c)
+        for (size_t w = 0; w < walls_.size(); ++w) {
+            const Vec2 q = closest_on_segment(circles_.position[c], walls_[w].a, walls_[w].b);
+            if ((circles_.position[c] - q).norm() < circles_.radius[c] + skin_)
+                wall_pairs_.push_back({int32_t(c), int32_t(w)});
+        }
+    o = 0;
+    for (auto& s : wall_pairs_) {
+        while (o < old_w.size() && old_w[o].key() < s.key())
+            ++o;
+        if (o < old_w.size() && old_w[o].key() == s.key())
+            s = old_w[o];
+    }
+    // Gather lists per body (fixed order: pair index order).
+    const size_t nb = bodies_.size();
+    gather_begin_.assign(nb + 1, 0);
+    for (const auto& s : pairs_) {
+        ++gather_begin_[size_t(circles_.body[size_t(s.pair.i)]) + 1];
+        ++gather_begin_[size_t(circles_.body[size_t(s.pair.j)]) + 1];
+    }
+    std::partial_sum(gather_begin_.begin(), gather_begin_.end(), gather_begin_.begin());
+    gather_pairs_.resize(size_t(gather_begin_[nb]));
+    {
+        std::vector<int32_t> fill(gather_begin_.begin(), gather_begin_.end() - 1);
+        for (size_t k = 0; k < pairs_.size(); ++k) {
+            gather_pairs_[size_t(fill[size_t(circles_.body[size_t(pairs_[k].pair.i)])]++)] = {
+                int32_t(k), 0};
+            gather_pairs_[size_t(fill[size_t(circles_.body[size_t(pairs_[k].pair.j)])]++)] = {
+                int32_t(k), 1};
+        }
+    }
+    wall_gather_begin_.assign(nb + 1, 0);
+    for (const auto& s : wall_pairs_)
+        ++wall_gather_begin_[size_t(circles_.body[size_t(s.circle)]) + 1];
+    std::partial_sum(wall_gather_begin_.begin(), wall_gather_begin_.end(),
+                     wall_gather_begin_.begin());
+    wall_gather_.resize(size_t(wall_gather_begin_[nb]));
+    {
+        std::vector<int32_t> fill(wall_gather_begin_.begin(), wall_gather_begin_.end() - 1);
+        for (size_t k = 0; k < wall_pairs_.size(); ++k)
+            wall_gather_[size_t(fill[size_t(circles_.body[size_t(wall_pairs_[k].circle)])]++)] =
+                int32_t(k);
+    }
+    circle_at_build_ = circles_.position;
+    wall_at_build_.resize(walls_.size());
+    for (size_t w = 0; w < walls_.size(); ++w)
+        wall_at_build_[w] = walls_[w].a;
+    need_rebuild_ = false;
+    bonds_changed_ = true; // body count may have changed
+}
+
+void Simulation::compute_forces() {
+    const double dt = this->dt();
+    const auto np = int64_t(pairs_.size());
+    pair_force_.resize(size_t(np));
+    pair_torque_i_.resize(size_t(np));
+    pair_torque_j_.resize(size_t(np));
+    pair_overlap_.resize(size_t(np));
+    double elastic = 0;
+
+    // --- circle-circle contacts: each pair writes only its own slot ---
+#pragma omp parallel for schedule(static) reduction(+ : elastic)
+    for (int64_t k = 0; k < np; ++k) {
+        PairState& s = pairs_[size_t(k)];
+        const auto ci = size_t(s.pair.i), cj = size_t(s.pair.j);
+        const auto bi = size_t(circles_.body[ci]), bj = size_t(circles_.body[cj]);
+        const Vec2 d = circles_.position[cj] - circles_.position[ci];
+        const double dist = d.norm();
+        const double ri = circles_.radius[ci], rj = circles_.radius[cj];
+        const double overlap = ri + rj - dist;
+        pair_overlap_[size_t(k)] = overlap;
+        if (overlap <= 0 || dist <= 0) {
+            // Separated: the contact and its history end.
+            s.normal = NormalHistory{};
+            s.shear_force = s.rolling_moment = 0;
+            pair_force_[size_t(k)] = {0, 0};
+            pair_torque_i_[size_t(k)] = pair_torque_j_[size_t(k)] = 0;
+            continue;
+        }
+        const Vec2 n = d / dist, t = perp(n);
+        const Vec2 xc = circles_.position[ci] + n * (ri - 0.5 * overlap);
+        const Vec2 li = xc - bodies_.position[bi], lj = xc - bodies_.position[bj];
+        const Vec2 vrel = (bodies_.velocity[bj] + cross(bodies_.angular_velocity[bj], lj)) -
+                          (bodies_.velocity[bi] + cross(bodies_.angular_velocity[bi], li));
+        const ContactModel& m = model(kind_of(s.pair.i, s.pair.j));
+        const double fn = m.normal->force(overlap, s.normal);
+        elastic += m.normal->elastic_energy(overlap, s.normal);
+        m.shear.update(s.shear_force, vrel.dot(t), dt, fn);
+        m.rolling.update(s.rolling_moment,
+                         bodies_.angular_velocity[bj] - bodies_.angular_velocity[bi], dt,
+                         m.shear.stiffness(), RollingResistance::effective_radius(ri, rj), fn);
+        const Vec2 f = fn * n + s.shear_force * t; // on j
+        pair_force_[size_t(k)] = f;
+        pair_torque_j_[size_t(k)] = cross(lj, f) + s.rolling_moment;
+        pair_torque_i_[size_t(k)] = -cross(li, f) - s.rolling_moment;
+    }
+
+    // --- circle-wall contacts ---
+    const auto nw = int64_t(wall_pairs_.size());
+    wall_force_.resize(size_t(nw));
+    wall_torque_.resize(size_t(nw));
+    wall_overlap_.resize(size_t(nw));
+    const ContactModel& wm = model(PairKind::GrainWall);
+#pragma omp parallel for schedule(static) reduction(+ : elastic)
+    for (int64_t k = 0; k < nw; ++k) {
+        WallPairState& s = wall_pairs_[size_t(k)];
+        const auto c = size_t(s.circle);
+        const auto b = size_t(circles_.body[c]);
+        const Wall& w = walls_[size_t(s.wall)];
+        const Vec2 q = closest_on_segment(circles_.position[c], w.a, w.b);
+        const Vec2 d = circles_.position[c] - q;
+        const double dist = d.norm();
+        const double r = circles_.radius[c];
+        const double overlap = r - dist;
+        wall_overlap_[size_t(k)] = overlap;
+        if (overlap <= 0 || dist <= 0) {
+            s.shear_force = s.rolling_moment = 0;
+            wall_force_[size_t(k)] = {0, 0};
+            wall_torque_[size_t(k)] = 0;
+            continue;
+        }
+        const Vec2 n = d / dist, t = perp(n);
+        const Vec2 xc = circles_.position[c] - n * (r - 0.5 * overlap);
+        const Vec2 l = xc - bodies_.position[b];
+        const Vec2 vrel = bodies_.velocity[b] + cross(bodies_.angular_velocity[b], l) - w.velocity;
+        NormalHistory none;
+        const double fn = wm.normal->force(overlap, none);
+        elastic += wm.normal->elastic_energy(overlap, none);
+        wm.shear.update(s.shear_force, vrel.dot(t), dt, fn);
+        wm.rolling.update(s.rolling_moment, bodies_.angular_velocity[b], dt, wm.shear.stiffness(),
+                          r, fn);
+        const Vec2 f = fn * n + s.shear_force * t;
+        wall_force_[size_t(k)] = f;
+        wall_torque_[size_t(k)] = cross(l, f) + s.rolling_moment;
+    }
+    for (auto& w : walls_) {
+        w.contact_force = {0, 0};
+        w.contact_count = 0;
+        w.contact_stiffness_sum = 0;
+    }
+    for (size_t k = 0; k < wall_pairs_.size(); ++k) {
+        if (wall_overlap_[k] <= 0)
+            continue;
+        Wall& w = walls_[size_t(wall_pairs_[k].wall)];
+        w.contact_force -= wall_force_[k];
+        ++w.contact_count;
+        w.contact_stiffness_sum += wm.normal->elastic_stiffness();
+    }
+
+    // --- parallel bonds (few: serial, in index order) ---
+    const size_t nbond = bonds_.size();
+    bond_force_.assign(nbond, {0, 0});
+    bond_torque_a_.assign(nbond, 0);
+    bond_torque_b_.assign(nbond, 0);
+    for (size_t k = 0; k < nbond; ++k) {
+        ParallelBond& bd = bonds_[k];
+        if (bd.broken)
+            continue;
+        const auto ca = size_t(bd.circle_a), cb = size_t(bd.circle_b);
+        const auto ba = size_t(circles_.body[ca]), bb = size_t(circles_.body[cb]);
+        const Vec2 d = circles_.position[cb] - circles_.position[ca];
+        const double dist = d.norm();
+        if (dist <= 0)
+            continue;
+        const Vec2 n = d / dist, t = perp(n);
+        // Bond centre: on the line of centres, split in proportion to the radii.
+        const double ra = circles_.radius[ca], rb = circles_.radius[cb];
+        const Vec2 xc = circles_.position[ca] + d * (ra / (ra + rb));
+        const Vec2 la = xc - bodies_.position[ba], lb = xc - bodies_.position[bb];
+        const Vec2 vrel = (bodies_.velocity[bb] + cross(bodies_.angular_velocity[bb], lb)) -
+                          (bodies_.velocity[ba] + cross(bodies_.angular_velocity[ba], la));
+        if (update_parallel_bond(bd, params_.bond, bond_sections_[k], vrel.dot(n), vrel.dot(t),
+                                 bodies_.angular_velocity[bb] - bodies_.angular_velocity[ba], dt)) {
+            ++broken_bonds_;
+            if (bond_log_)
+                bond_log_("bond " + std::to_string(k) + " between bodies " +
+                          std::to_string(bodies_.id[ba]) + " and " +
+                          std::to_string(bodies_.id[bb]) + " broke at t = " +
+                          std::to_string(time_) + " s");
+            bonds_changed_ = true;
+            continue;
+        }
+        const Vec2 f = bd.normal_force * n + bd.shear_force * t;
+        bond_force_[k] = f;
+        bond_torque_b_[k] = cross(lb, f) + bd.moment;
+        bond_torque_a_[k] = -cross(la, f) - bd.moment;
+    }
+    if (bonds_changed_) {
+        const size_t nb = bodies_.size();
+        bond_gather_begin_.assign(nb + 1, 0);
+        for (const auto& bd : bonds_) {
+            ++bond_gather_begin_[size_t(circles_.body[size_t(bd.circle_a)]) + 1];
+            ++bond_gather_begin_[size_t(circles_.body[size_t(bd.circle_b)]) + 1];
+        }
+        std::partial_sum(bond_gather_begin_.begin(), bond_gather_begin_.end(),
+                         bond_gather_begin_.begin());
+        bond_gather_.resize(size_t(bond_gather_begin_[nb]));
+        std::vector<int32_t> fill(bond_gather_begin_.begin(), bond_gather_begin_.end() - 1);
+        for (size_t k = 0; k < bonds_.size(); ++k) {
+            bond_gather_[size_t(fill[size_t(circles_.body[size_t(bonds_[k].circle_a)])]++)] = {
+                int32_t(k), 0};
+            bond_gather_[size_t(fill[size_t(circles_.body[size_t(bonds_[k].circle_b)])]++)] = {
+                int32_t(k), 1};
+        }
+        bonds_changed_ = false;
+    }
+
+    // --- gather per body: fixed order, no two threads write one body ---
+    const auto nb = int64_t(bodies_.size());
+    force_.resize(size_t(nb));
+    torque_.resize(size_t(nb));
+#pragma omp parallel for schedule(static)
+    for (int64_t b = 0; b < nb; ++b) {
+        Vec2 f = ext_force_[size_t(b)] + bodies_.mass[size_t(b)] * params_.gravity;
+        double tq = ext_torque_[size_t(b)];
+        for (int32_t g = gather_begin_[size_t(b)]; g < gather_begin_[size_t(b) + 1]; ++g) {
+            const Ref r = gather_pairs_[size_t(g)];
+            if (r.side == 1) {
+                f += pair_force_[size_t(r.slot)];
+                tq += pair_torque_j_[size_t(r.slot)];
+            } else {
+                f -= pair_force_[size_t(r.slot)];
+                tq += pair_torque_i_[size_t(r.slot)];
+            }
+        }
+        for (int32_t g = wall_gather_begin_[size_t(b)]; g < wall_gather_begin_[size_t(b) + 1]; ++g) {
+            f += wall_force_[size_t(wall_gather_[size_t(g)])];
+            tq += wall_torque_[size_t(wall_gather_[size_t(g)])];
+        }
+        if (!bond_gather_begin_.empty())
+            for (int32_t g = bond_gather_begin_[size_t(b)]; g < bond_gather_begin_[size_t(b) + 1];
+                 ++g) {
+                const Ref r = bond_gather_[size_t(g)];
+                if (r.side == 1) {
+                    f += bond_force_[size_t(r.slot)];
+                    tq += bond_torque_b_[size_t(r.slot)];
+                } else {
+                    f -= bond_force_[size_t(r.slot)];
+                    tq += bond_torque_a_[size_t(r.slot)];
+                }
+            }
+        force_[size_t(b)] = f;
+        torque_[size_t(b)] = tq;
+    }
+
+    // --- membrane constraint (Fig. 1h-i): inward F_N on a membrane grain moving outward ---
+    const size_t nm = membrane_.size();
+    if (nm >= 3 && params_.membrane_force > 0)
+        for (size_t k = 0; k < nm; ++k) {
+            const auto b = size_t(membrane_[k]);
+            const Vec2& prev = bodies_.position[size_t(membrane_[(k + nm - 1) % nm])];
+            const Vec2& next = bodies_.position[size_t(membrane_[(k + 1) % nm])];
+            const Vec2 tangent = next - prev;
+            const double len = tangent.norm();
+            if (len <= 0)
+                continue;
+            const Vec2 outward{tangent.y() / len, -tangent.x() / len}; // CCW chain
+            if (bodies_.velocity[b].dot(outward) > 0)
+                force_[b] -= params_.membrane_force * outward;
+        }
+    energy_.elastic = elastic;
+}
+
+void Simulation::integrate() {
+    const double dt = this->dt();
+    const double alpha = params_.local_damping;
+    const auto nb = int64_t(bodies_.size());
+    double kinetic = 0;
+#pragma omp parallel for schedule(static) reduction(+ : kinetic)
+    for (int64_t bi = 0; bi < nb; ++bi) {
+        const auto b = size_t(bi);
+        Vec2 f = force_[b];
+        double tq = torque_[b];
+        Vec2& v = bodies_.velocity[b];
+        double& w = bodies_.angular_velocity[b];
+        if (alpha > 0) {
+            // PFC local damping: each component loses alpha |F| against the current motion.
+            for (int a = 0; a < 2; ++a)
+                if (v[a] != 0)
+                    f[a] -= alpha * std::fabs(f[a]) * (v[a] > 0 ? 1 : -1);
+            if (w != 0)
+                tq -= alpha * std::fabs(tq) * (w > 0 ? 1 : -1);
+        }
+        const Vec2 v_old = v;
+        const double w_old = w;
+        v += f * (dt / bodies_.mass[b]);
+        w += tq * (dt / bodies_.inertia[b]);
+        bodies_.position[b] += v * dt;
+        bodies_.angle[b] += w * dt;
+        const Vec2 v_mid = 0.5 * (v_old + v);
+        const double w_mid = 0.5 * (w_old + w);
+        kinetic += 0.5 * bodies_.mass[b] * v_mid.squaredNorm() +
+                   0.5 * bodies_.inertia[b] * w_mid * w_mid;
+    }
+    energy_.kinetic = kinetic;
+    for (auto& wall : walls_) {
+        wall.a += wall.velocity * dt;
+        wall.b += wall.velocity * dt;
+    }
+    update_servo_velocities(walls_, dt);
+}
+
+void Simulation::step() {
+    update_circle_positions();
+    if (needs_rebuild())
+        rebuild();
+    compute_forces();
+    integrate();
+    time_ += dt();
+    ++step_;
+}
+
+void Simulation::advance(int64_t n) {
+    for (int64_t k = 0; k < n; ++k)
+        step();
+    update_circle_positions();
+}
+
+double Simulation::max_speed() const {
+    double v = 0;
+    for (const auto& u : bodies_.velocity)
+        v = std::max(v, u.squaredNorm());
+    return std::sqrt(v);
+}
+
+std::vector<ContactView> Simulation::contacts() const {
+    std::vector<ContactView> out;
+    for (size_t k = 0; k < pairs_.size() && k < pair_overlap_.size(); ++k) {
+        if (pair_overlap_[k] <= 0)
+            continue;
+        const auto ci = size_t(pairs_[k].pair.i), cj = size_t(pairs_[k].pair.j);
+        const Vec2 d = circles_.position[cj] - circles_.position[ci];
+        const Vec2 n = d.normalized();
+        ContactView v{pairs_[k].pair.i, pairs_[k].pair.j,
+                      circles_.position[ci] + n * (circles_.radius[ci] - 0.5 * pair_overlap_[k]),
+                      n, pair_force_[k], pair_overlap_[k], pairs_[k].normal.residual_overlap,
+                      false};
+        out.push_back(v);
+    }
+    for (size_t k = 0; k < wall_pairs_.size() && k < wall_overlap_.size(); ++k) {
+        if (wall_overlap_[k] <= 0)
+            continue;
+        const auto c = size_t(wall_pairs_[k].circle);
+        const Wall& w = walls_[size_t(wall_pairs_[k].wall)];
+        const Vec2 q = closest_on_segment(circles_.position[c], w.a, w.b);
+        const Vec2 n = (circles_.position[c] - q).normalized();
+        out.push_back({-1 - wall_pairs_[k].wall, int32_t(c), q, n, wall_force_[k],
+                       wall_overlap_[k], 0, false});
+    }
+    for (size_t k = 0; k < bonds_.size() && k < bond_force_.size(); ++k) {
+        if (bonds_[k].broken)
+            continue;
+        const auto ca = size_t(bonds_[k].circle_a), cb = size_t(bonds_[k].circle_b);
+        const Vec2 d = circles_.position[cb] - circles_.position[ca];
+        const double ra = circles_.radius[ca], rb = circles_.radius[cb];
+        out.push_back({bonds_[k].circle_a, bonds_[k].circle_b,
+                       circles_.position[ca] + d * (ra / (ra + rb)), d.normalized(),
+                       bond_force_[k], ra + rb - d.norm(), 0, true});
+    }
+    return out;
+}
+
+std::vector<PairState> Simulation::pair_states() const {
+    std::vector<PairState> out;
+    for (const auto& s : pairs_)
+        if (s.normal.residual_overlap != 0 || s.shear_force != 0 || s.rolling_moment != 0)
+            out.push_back(s);
+    return out;
+}
+
+std::vector<WallPairState> Simulation::wall_pair_states() const {
+    std::vector<WallPairState> out;
+    for (const auto& s : wall_pairs_)
+        if (s.shear_force != 0 || s.rolling_moment != 0)
+            out.push_back(s);
+    return out;
+}
+
+void Simulation::restore(double time, int64_t step, std::vector<PairState> pairs,
+                         std::vector<WallPairState> wall_pairs) {
+    time_ = time;
+    step_ = step;
+    std::sort(pairs.begin(), pairs.end(),
+              [](const PairState& a, const PairState& b) { return a.pair.key() < b.pair.key(); });
+    std::sort(wall_pairs.begin(), wall_pairs.end(),
+              [](const WallPairState& a, const WallPairState& b) { return a.key() < b.key(); });
+    pending_pairs_ = std::move(pairs);
+    pending_wall_pairs_ = std::move(wall_pairs);
+    pairs_.clear();
+    wall_pairs_.clear();
+    need_rebuild_ = true;
+    bonds_changed_ = true;
+    bond_sections_.clear();
+    for (const auto& b : bonds_)
+        bond_sections_.push_back(bond_section(params_.bond, circles_.radius[size_t(b.circle_a)],
+                                              circles_.radius[size_t(b.circle_b)],
+                                              params_.thickness));
+}
+
+} // namespace mush::dem

@@ -1,0 +1,14 @@
+#pragma once
+// One factory per validation case (each in its own file); register.cpp lists them.
+#include "common/validation.hpp"
+
+namespace mush::dem::cases {
+
+mush::validation::Case normal_impact();
+mush::validation::Case plastic_cycle();
+mush::validation::Case oblique_impact();
+mush::validation::Case rolling_decay();
+mush::validation::Case clump_mass();
+mush::validation::Case energy();
+
+} // namespace mush::dem::cases

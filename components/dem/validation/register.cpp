@@ -1,0 +1,16 @@
+#include "validation/register.hpp"
+
+#include "validation/cases.hpp"
+
+namespace mush::dem {
+
+void register_validation(mush::validation::Registry& r) {
+    r.add(cases::normal_impact());
+    r.add(cases::plastic_cycle());
+    r.add(cases::oblique_impact());
+    r.add(cases::rolling_decay());
+    r.add(cases::clump_mass());
+    r.add(cases::energy());
+}
+
+} // namespace mush::dem

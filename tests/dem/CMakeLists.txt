@@ -1,0 +1,21 @@
+# DEM unit tests (Catch2) and the ctest entries of the DEM validation cases.
+mush_add_catch_test(test_dem_clump_geometry test_clump_geometry.cpp LIBS mush_dem LABELS dem)
+mush_add_catch_test(test_dem_contact_laws test_contact_laws.cpp LIBS mush_dem LABELS dem)
+mush_add_catch_test(test_dem_simulation test_simulation.cpp LIBS mush_dem LABELS dem TIMEOUT 120)
+
+set(MUSH_DEM_VALIDATION_CASES dem.normal_impact dem.plastic_cycle dem.oblique_impact
+    dem.rolling_decay dem.clump_mass dem.energy)
+# Validation cases run through the project's `mush validate` driver when it exists (decided at the
+# end of configuration, since workflows/ is added after the components), else through mush-dem.
+function(mush_dem_register_validation_tests)
+  foreach(c ${MUSH_DEM_VALIDATION_CASES})
+    if(TARGET mush)
+      mush_add_validation_case(${c} TIMEOUT 120)
+    else()
+      add_test(NAME validation.${c} COMMAND mush-dem validate ${c} --exact)
+      set_tests_properties(validation.${c} PROPERTIES LABELS "validation;dem" TIMEOUT 120
+                           ENVIRONMENT "OMP_NUM_THREADS=2")
+    endif()
+  endforeach()
+endfunction()
+cmake_language(DEFER CALL mush_dem_register_validation_tests)

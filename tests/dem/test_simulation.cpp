@@ -1,0 +1,120 @@
+// Whole-simulation behaviour: neighbour search against brute force, momentum conservation,
+// identical results for 1 and 2 threads, servo walls reaching their target stress.
+#include "contact/neighbour_search.hpp"
+#include "simulation.hpp"
+#include "walls/servo.hpp"
+
+#include <catch2/catch.hpp>
+#include <omp.h>
+#include <random>
+
+using namespace mush::dem;
+
+namespace {
+Simulation random_pack(int n, unsigned seed, double friction = 0.05) {
+    Parameters p;
+    p.contact.kn_elastic = 4e-3;
+    p.contact.friction = friction;
+    p.contact.yield_overlap = 2e-6;
+    Simulation sim(p);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> U(0, 1);
+    const int side = int(std::sqrt(double(n))) + 1;
+    for (int k = 0; k < n; ++k) {
+        const Vec2 c{(k % side) * 110e-6 + 5e-6 * U(rng), (k / side) * 110e-6 + 5e-6 * U(rng)};
+        const double r = 40e-6 + 10e-6 * U(rng);
+        const double a = 6.283 * U(rng);
+        const Vec2 d = 0.5 * r * Vec2(std::cos(a), std::sin(a));
+        sim.add_body({{c - d, r}, {c + d, r}}, 2620);
+        sim.mutable_bodies().velocity.back() = {1e-5 * (U(rng) - 0.5), 1e-5 * (U(rng) - 0.5)};
+    }
+    return sim;
+}
+} // namespace
+
+TEST_CASE("cell-list pairs equal brute force") {
+    Simulation sim = random_pack(300, 3);
+    sim.advance(1);
+    const Circles& c = sim.circles();
+    const double skin = 5e-6;
+    const auto pairs = find_circle_pairs(c, skin);
+    size_t brute = 0;
+    for (size_t i = 0; i < c.size(); ++i)
+        for (size_t j = i + 1; j < c.size(); ++j)
+            if (c.body[i] != c.body[j] &&
+                (c.position[i] - c.position[j]).norm() < c.radius[i] + c.radius[j] + skin)
+                ++brute;
+    CHECK(pairs.size() == brute);
+}
+
+TEST_CASE("free pack conserves linear momentum") {
+    Simulation sim = random_pack(400, 5);
+    Vec2 p0{0, 0};
+    for (size_t b = 0; b < sim.bodies().size(); ++b)
+        p0 += sim.bodies().mass[b] * sim.bodies().velocity[b];
+    sim.advance(2000);
+    Vec2 p1{0, 0};
+    double scale = 0;
+    for (size_t b = 0; b < sim.bodies().size(); ++b) {
+        p1 += sim.bodies().mass[b] * sim.bodies().velocity[b];
+        scale += sim.bodies().mass[b] * sim.bodies().velocity[b].norm();
+    }
+    CHECK((p1 - p0).norm() / scale < 1e-12);
+    CHECK(sim.contacts().size() > 100);
+}
+
+TEST_CASE("results are bit-identical for 1 and 2 threads") {
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        Simulation sim = random_pack(500, 11);
+        sim.advance(1500);
+        return sim;
+    };
+    const Simulation a = run(1), b = run(2);
+    omp_set_num_threads(2);
+    bool same = true;
+    for (size_t k = 0; k < a.bodies().size(); ++k)
+        same = same && a.bodies().position[k] == b.bodies().position[k] &&
+               a.bodies().angular_velocity[k] == b.bodies().angular_velocity[k];
+    CHECK(same);
+}
+
+TEST_CASE("servo box compresses a loose pack to the target stress") {
+    Parameters p;
+    p.contact.plastic = false;
+    p.contact.kn_elastic = 1e4;
+    p.contact.kn_wall = 1e4;
+    p.contact.friction = 0.3;
+    p.contact.wall_friction = 0;
+    p.contact.rolling = p.contact.wall_rolling = 0;
+    p.local_damping = 0.7;
+    Simulation sim(p);
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> U(0, 1);
+    const int side = 20;
+    const double s = 200e-6, L = side * s;
+    for (int k = 0; k < side * side; ++k)
+        sim.add_body({{{(k % side + 0.5) * s, (k / side + 0.5) * s}, 50e-6 + 20e-6 * U(rng)}},
+                     2620);
+    const double target = 500; // N/m
+    // Walls: 0 bottom, 1 right, 2 top, 3 left; extended past the corners.
+    const Vec2 in[4] = {{0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+    const double e = 0.5 * L;
+    const Vec2 a[4] = {{-e, 0}, {L, -e}, {L + e, L}, {0, L + e}};
+    const Vec2 b[4] = {{L + e, 0}, {L, L + e}, {-e, L}, {0, -e}};
+    for (int k = 0; k < 4; ++k) {
+        Wall w;
+        w.a = a[k];
+        w.b = b[k];
+        w.mode = WallMode::Servo;
+        w.inward_normal = in[k];
+        w.target_stress = target;
+        w.servo_max_speed = 0.05;
+        w.span_wall_a = (k % 2 == 0) ? 3 : 0;
+        w.span_wall_b = (k % 2 == 0) ? 1 : 2;
+        sim.add_wall(w);
+    }
+    sim.advance(40000);
+    for (const auto& w : sim.walls())
+        CHECK(measured_stress(w, sim.walls()) == Approx(target).epsilon(0.02));
+}
