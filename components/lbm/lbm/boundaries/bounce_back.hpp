@@ -1,0 +1,55 @@
+#pragma once
+// Half-way bounce-back walls as a list of links. A link joins a liquid node x to a wall node
+// w = x - c_i (fixed wall, moving wall, solid zone or an edge ghost). Before each pull step the
+// wall node's slot for direction i is filled with what bounces back, so the fused loop pulls it
+// like any other population; nothing in the loop tests for walls. Each (w, i) pair has exactly one
+// liquid node, so the slots never collide.
+//
+// The momentum the wall takes in one step over this link is -(f_opp^* + f_i) c_i (Ladd's
+// momentum exchange); it is summed per wall node into the solver's hydro_force.
+#include "lbm/boundaries/moving_wall.hpp"
+#include "lbm/lattice.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mush::lbm {
+
+struct WallLink {
+    uint32_t fluid;          // padded index of the liquid node
+    uint32_t wall;           // padded index of the wall node (may be a ghost)
+    int32_t force_node;      // row-major interior index that receives the force, -1 for none
+    uint8_t dir;             // i: the population pulled from the wall into the liquid node
+    double velocity_coef;    // 6 w_i (c_i . u_w) in lattice units (0 for a wall at rest)
+};
+
+// Fills the bounce-back slots in L.f (the current populations) and accumulates the lattice
+// momentum per step taken by each wall node into force_x/force_y (row-major interior arrays,
+// entries for wall nodes are zeroed first). Serial: links are few next to nodes.
+inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, double* force_x,
+                             double* force_y, bool accumulate_force) {
+    if (accumulate_force)
+        for (const WallLink& l : links)
+            if (l.force_node >= 0)
+                force_x[l.force_node] = force_y[l.force_node] = 0.0;
+    for (const WallLink& l : links) {
+        const int i = l.dir;
+        // h = f - w and w_i = w_opp(i), so bounce-back reads the same on h as on f
+        const double out = L.f[d2q9::opposite[i]][l.fluid];
+        double back = out;
+        if (l.velocity_coef != 0.0) {
+            double rho = 1.0; // the lattice stores f - w
+            for (int k = 0; k < d2q9::q; ++k)
+                rho += L.f[k][l.fluid];
+            back += l.velocity_coef * rho;
+        }
+        L.f[i][l.wall] = back;
+        if (accumulate_force && l.force_node >= 0) {
+            const double sum = out + back + 2.0 * d2q9::w[i]; // f_opp^* + f_i
+            force_x[l.force_node] -= sum * d2q9::cx[i];
+            force_y[l.force_node] -= sum * d2q9::cy[i];
+        }
+    }
+}
+
+} // namespace mush::lbm

@@ -1,0 +1,83 @@
+// Checkpoint of a Solver: the nine population arrays (padded, exactly as in memory), the geometry
+// and the step count, in HDF5. Reading them back and stepping gives bit-for-bit the same lattice as
+// never stopping, for the same thread count.
+#include "common/error.hpp"
+#include "common/h5io.hpp"
+#include "common/run_directory.hpp"
+#include "lbm/solver.hpp"
+
+#include <cmath>
+
+namespace mush::lbm {
+
+void Solver::write_checkpoint(const std::filesystem::path& file) const {
+    AtomicFile out(file);
+    {
+        h5::Handle f = h5::create_file(out.temp_path());
+        h5::attr(f, "program", std::string("mush-lbm"));
+        h5::attr(f, "format", std::string("mush.lbm.checkpoint.1"));
+        h5::attr(f, "nx", static_cast<int64_t>(p_.nx));
+        h5::attr(f, "ny", static_cast<int64_t>(p_.ny));
+        h5::attr(f, "step", static_cast<int64_t>(step_));
+        h5::attr(f, "dx", p_.dx);
+        h5::attr(f, "dt", p_.dt);
+        h5::attr(f, "rho0", p_.rho0);
+        h5::attr(f, "viscosity", p_.viscosity);
+        h5::attr(f, "tau", units_.tau());
+        h5::attr(f, "body_acceleration_x", gx_ * units_.acceleration_scale());
+        h5::attr(f, "body_acceleration_y", gy_ * units_.acceleration_scale());
+        h5::Handle g = h5::open_or_create_group(f, "populations");
+        const std::vector<hsize_t> shape = {p_.ny + 2, p_.nx + 2};
+        for (int i = 0; i < d2q9::q; ++i)
+            h5::write(g, "h" + std::to_string(i), lat_.f[i], shape, "1"); // f_i - w_i
+        const std::vector<hsize_t> s2 = {p_.ny, p_.nx}, s3 = {p_.ny, p_.nx, 2};
+        h5::write(f, "node_kind", kind_, s2, "1");
+        h5::write(f, "solid_fraction", eps_, s2, "1");
+        std::vector<double> us(2 * nodes());
+        const double vs = units_.velocity_scale();
+        for (size_t m = 0; m < nodes(); ++m) {
+            us[2 * m] = us_x_[m] * vs;
+            us[2 * m + 1] = us_y_[m] * vs;
+        }
+        h5::write(f, "solid_velocity", us, s3, "m/s");
+    }
+    out.commit();
+}
+
+void Solver::read_checkpoint(const std::filesystem::path& file) {
+    h5::Handle f = h5::open_file(file);
+    const auto nx = h5::read_attr_int(f, "nx"), ny = h5::read_attr_int(f, "ny");
+    if (nx != static_cast<int64_t>(p_.nx) || ny != static_cast<int64_t>(p_.ny))
+        throw InputError("checkpoint " + file.string() + " is " + std::to_string(nx) + " x " +
+                         std::to_string(ny) + " nodes; this solver is " + std::to_string(p_.nx) +
+                         " x " + std::to_string(p_.ny));
+    const double tau = h5::read_attr_double(f, "tau");
+    if (std::abs(tau - units_.tau()) > 1e-12 * tau)
+        throw InputError("checkpoint " + file.string() + " was written with tau = " +
+                         std::to_string(tau) + "; this solver has tau = " +
+                         std::to_string(units_.tau()) + " (dx, dt, rho0 or viscosity differ)");
+    std::vector<hsize_t> shape;
+    const auto kinds = h5::read<uint8_t>(f, "node_kind", &shape, 2);
+    const auto eps = h5::read<double>(f, "solid_fraction", &shape, 2);
+    const auto us = h5::read<double>(f, "solid_velocity", &shape, 3);
+    std::vector<exchange::NodeKind> k(kinds.size());
+    for (size_t i = 0; i < k.size(); ++i)
+        k[i] = static_cast<exchange::NodeKind>(kinds[i]);
+    // Geometry first (it may initialise nodes), then the populations overwrite everything.
+    set_solid(eps, us);
+    set_node_kind(k);
+    set_body_acceleration(h5::read_attr_double(f, "body_acceleration_x"),
+                          h5::read_attr_double(f, "body_acceleration_y"));
+    h5::Handle g = h5::open_group(f, "populations");
+    for (int i = 0; i < d2q9::q; ++i) {
+        auto v = h5::read<double>(g, "h" + std::to_string(i), &shape, 2);
+        if (v.size() != lat_.padded)
+            throw InputError("checkpoint " + file.string() + ": population array h" +
+                             std::to_string(i) + " has the wrong size");
+        lat_.f[i] = std::move(v);
+    }
+    step_ = h5::read_attr_int(f, "step");
+    prepare();
+}
+
+} // namespace mush::lbm

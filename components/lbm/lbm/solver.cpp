@@ -1,0 +1,609 @@
+#include "lbm/solver.hpp"
+
+#include "common/error.hpp"
+#include "lbm/boundaries/outflow.hpp"
+#include "lbm/boundaries/periodic.hpp"
+#include "lbm/kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace mush::lbm {
+
+using exchange::NodeKind;
+
+namespace {
+constexpr uint8_t kOpenGhost = 255; // outflow ghost: neither liquid nor wall
+
+bool is_wall_kind(uint8_t k) {
+    return k == static_cast<uint8_t>(NodeKind::SolidZone) ||
+           k == static_cast<uint8_t>(NodeKind::FixedWall) ||
+           k == static_cast<uint8_t>(NodeKind::MovingWall);
+}
+bool is_liquid_kind(uint8_t k) {
+    return k == static_cast<uint8_t>(NodeKind::Liquid) ||
+           k == static_cast<uint8_t>(NodeKind::PartiallySaturated);
+}
+const char* edge_name(int e) {
+    static const char* names[] = {"west", "east", "south", "north"};
+    return names[e];
+}
+} // namespace
+
+CollisionModel parse_collision(const std::string& n) {
+    if (n == "bgk")
+        return CollisionModel::BGK;
+    if (n == "trt")
+        return CollisionModel::TRT;
+    throw InputError("LBM collision '" + n + "' unknown; expected bgk or trt");
+}
+PsmWeighting parse_psm_weighting(const std::string& n) {
+    if (n == "noble-torczynski")
+        return PsmWeighting::NobleTorczynski;
+    if (n == "eps")
+        return PsmWeighting::SolidFraction;
+    throw InputError("PSM weighting '" + n + "' unknown; expected noble-torczynski or eps");
+}
+SolidOperator parse_solid_operator(const std::string& n) {
+    if (n == "original")
+        return SolidOperator::Original;
+    if (n == "superposition")
+        return SolidOperator::Superposition;
+    if (n == "modified")
+        return SolidOperator::Modified;
+    throw InputError("PSM solid operator '" + n +
+                     "' unknown; expected original, superposition or modified");
+}
+Edge parse_edge(const std::string& n) {
+    if (n == "wall")
+        return Edge::Wall;
+    if (n == "periodic")
+        return Edge::Periodic;
+    if (n == "outflow")
+        return Edge::Outflow;
+    throw InputError("LBM edge '" + n + "' unknown; expected wall, periodic or outflow");
+}
+
+Solver::Solver(SolverParameters p) : p_(std::move(p)) {
+    if (p_.nx < 2 || p_.ny < 2 || p_.nx > 100000 || p_.ny > 100000)
+        throw InputError("LBM lattice " + std::to_string(p_.nx) + " x " + std::to_string(p_.ny) +
+                         " nodes: each side must be 2 to 100000");
+    if (static_cast<double>(p_.nx + 2) * static_cast<double>(p_.ny + 2) > 4.0e9)
+        throw InputError("LBM lattice too large for 32-bit node indices");
+    units_ = Units::from_physical(p_.dx, p_.dt, p_.rho0, p_.viscosity, p_.thickness);
+    for (int axis = 0; axis < 2; ++axis) {
+        const bool a = p_.edges[2 * axis] == Edge::Periodic;
+        const bool b = p_.edges[2 * axis + 1] == Edge::Periodic;
+        if (a != b)
+            throw InputError(std::string("LBM edges: ") + edge_name(2 * axis) + " and " +
+                             edge_name(2 * axis + 1) + " must both be periodic or neither");
+    }
+    if (p_.collision == CollisionModel::TRT && !(p_.trt_magic > 0))
+        throw InputError("TRT magic parameter must be positive, got " +
+                         std::to_string(p_.trt_magic));
+    lat_ = Lattice(p_.nx, p_.ny);
+    const size_t n = nodes();
+    kind_.assign(n, static_cast<uint8_t>(NodeKind::Liquid));
+    eps_.assign(n, 0.0);
+    us_x_.assign(n, 0.0);
+    us_y_.assign(n, 0.0);
+    weight_b_.assign(n, 0.0);
+    force_x_.assign(n, 0.0);
+    force_y_.assign(n, 0.0);
+    set_body_acceleration(p_.body_acceleration[0], p_.body_acceleration[1]);
+    rebuild();
+    initialise_uniform(p_.rho0, 0.0, 0.0);
+}
+
+void Solver::warn(const std::string& msg) const {
+    if (p_.warn)
+        p_.warn(msg);
+    else
+        std::fprintf(stderr, "mush-lbm: %s\n", msg.c_str());
+}
+
+void Solver::set_body_acceleration(double ax, double ay) {
+    if (!std::isfinite(ax) || !std::isfinite(ay))
+        throw InputError("LBM body acceleration must be finite");
+    gx_ = ax / units_.acceleration_scale();
+    gy_ = ay / units_.acceleration_scale();
+}
+
+bool Solver::is_liquid(size_t node) const { return is_liquid_kind(kind_[node]); }
+
+std::vector<NodeKind> Solver::node_kind() const {
+    std::vector<NodeKind> k(kind_.size());
+    for (size_t i = 0; i < k.size(); ++i)
+        k[i] = static_cast<NodeKind>(kind_[i]);
+    return k;
+}
+
+void Solver::set_solid(std::span<const double> eps, std::span<const double> us) {
+    const size_t n = nodes();
+    if (eps.size() != n || us.size() != 2 * n)
+        throw InputError("LBM set_solid: solid_fraction has " + std::to_string(eps.size()) +
+                         " values and solid_velocity " + std::to_string(us.size()) +
+                         "; expected " + std::to_string(n) + " and " + std::to_string(2 * n) +
+                         " (ny*nx, ny*nx*2)");
+    const double vs = units_.velocity_scale();
+    double vmax = 0;
+    for (size_t i = 0; i < n; ++i) {
+        if (!(eps[i] >= 0.0 && eps[i] <= 1.0)) {
+            std::ostringstream os;
+            os << "LBM set_solid: solid_fraction " << eps[i] << " at node (" << i % p_.nx << ", "
+               << i / p_.nx << ") is outside [0, 1]";
+            throw InputError(os.str());
+        }
+        if (!std::isfinite(us[2 * i]) || !std::isfinite(us[2 * i + 1])) {
+            std::ostringstream os;
+            os << "LBM set_solid: solid_velocity at node (" << i % p_.nx << ", " << i / p_.nx
+               << ") is not finite";
+            throw InputError(os.str());
+        }
+        eps_[i] = eps[i];
+        us_x_[i] = us[2 * i] / vs;
+        us_y_[i] = us[2 * i + 1] / vs;
+        vmax = std::max(vmax, std::hypot(us[2 * i], us[2 * i + 1]));
+    }
+    if (!mach_warned_) {
+        const std::string w = units_.mach_warning(vmax, "solid/wall");
+        if (!w.empty()) {
+            warn(w);
+            mach_warned_ = true;
+        }
+    }
+    rebuild();
+}
+
+void Solver::set_node_kind(std::span<const NodeKind> kinds) {
+    const size_t n = nodes();
+    if (kinds.size() != n)
+        throw InputError("LBM set_node_kind: " + std::to_string(kinds.size()) +
+                         " kinds, expected ny*nx = " + std::to_string(n));
+    std::vector<uint8_t> old = kind_;
+    for (size_t i = 0; i < n; ++i) {
+        const auto k = static_cast<uint8_t>(kinds[i]);
+        if (k >= exchange::node_kind_count)
+            throw InputError("LBM set_node_kind: code " + std::to_string(k) + " at node (" +
+                             std::to_string(i % p_.nx) + ", " + std::to_string(i / p_.nx) +
+                             ") is not a NodeKind (0-4)");
+        kind_[i] = k;
+    }
+    // Nodes that become liquid need populations: equilibrium at the neighbours' mean density.
+    for (size_t i = 0; i < n; ++i) {
+        if (is_liquid_kind(old[i]) || !is_liquid_kind(kind_[i]))
+            continue;
+        const long x = static_cast<long>(i % p_.nx), y = static_cast<long>(i / p_.nx);
+        double sum = 0;
+        int count = 0;
+        for (int d = 1; d < d2q9::q; ++d) {
+            const long xn = x + d2q9::cx[d], yn = y + d2q9::cy[d];
+            if (xn < 0 || yn < 0 || xn >= static_cast<long>(p_.nx) ||
+                yn >= static_cast<long>(p_.ny))
+                continue;
+            const size_t j = static_cast<size_t>(yn) * p_.nx + static_cast<size_t>(xn);
+            if (!is_liquid_kind(old[j]))
+                continue;
+            double r = 1.0;
+            for (int k = 0; k < d2q9::q; ++k)
+                r += lat_.f[k][lat_.at(xn, yn)];
+            sum += r;
+            ++count;
+        }
+        const double rho = count ? sum / count : 1.0;
+        double heq[d2q9::q];
+        d2q9::equilibrium_deviation(rho - 1.0, us_x_[i], us_y_[i], heq);
+        for (int k = 0; k < d2q9::q; ++k)
+            lat_.f[k][lat_.at(x, y)] = heq[k];
+    }
+    rebuild();
+}
+
+void Solver::initialise_uniform(double density, double ux, double uy) {
+    std::vector<double> r(nodes(), density), u(2 * nodes());
+    for (size_t i = 0; i < nodes(); ++i) {
+        u[2 * i] = ux;
+        u[2 * i + 1] = uy;
+    }
+    initialise(r, u);
+}
+
+void Solver::initialise(std::span<const double> density, std::span<const double> velocity) {
+    const size_t n = nodes();
+    if (density.size() != n || velocity.size() != 2 * n)
+        throw InputError("LBM initialise: expected ny*nx densities and ny*nx*2 velocities");
+    const double vs = units_.velocity_scale();
+    double vmax = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const double rho = density[i] / p_.rho0;
+        if (!(rho > 0) || !std::isfinite(rho))
+            throw InputError("LBM initialise: density must be positive and finite");
+        const double ux = velocity[2 * i] / vs, uy = velocity[2 * i + 1] / vs;
+        vmax = std::max(vmax, std::hypot(velocity[2 * i], velocity[2 * i + 1]));
+        double heq[d2q9::q];
+        d2q9::equilibrium_deviation((density[i] - p_.rho0) / p_.rho0, ux, uy, heq);
+        const size_t p = lat_.at(static_cast<long>(i % p_.nx), static_cast<long>(i / p_.nx));
+        for (int k = 0; k < d2q9::q; ++k)
+            lat_.f[k][p] = lat_.f_new[k][p] = heq[k];
+    }
+    const std::string w = units_.mach_warning(vmax, "initial liquid");
+    if (!w.empty())
+        warn(w);
+    step_ = 0;
+    prepare();
+}
+
+void Solver::rebuild() {
+    const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
+    const auto wall = static_cast<uint8_t>(NodeKind::FixedWall);
+    kind_pad_.assign(lat_.padded, wall);
+    // Interior node and, for ghosts, its resolution: image node (periodic), open (outflow), wall.
+    auto resolve = [&](long x, long y, long& ix, long& iy) -> int {
+        int state = 0; // 0 image, 1 open, 2 wall
+        ix = x;
+        iy = y;
+        auto axis = [&](long& c, long n, Edge lo, Edge hi) {
+            if (c >= 0 && c < n)
+                return;
+            const Edge e = c < 0 ? lo : hi;
+            if (e == Edge::Periodic)
+                c = (c + n) % n;
+            else if (e == Edge::Outflow) {
+                c = std::clamp(c, 0L, n - 1);
+                state = std::max(state, 1);
+            } else {
+                c = std::clamp(c, 0L, n - 1);
+                state = 2;
+            }
+        };
+        axis(ix, nx, p_.edges[0], p_.edges[1]);
+        axis(iy, ny, p_.edges[2], p_.edges[3]);
+        return state;
+    };
+    for (long y = -1; y <= ny; ++y)
+        for (long x = -1; x <= nx; ++x) {
+            long ix, iy;
+            const int state = resolve(x, y, ix, iy);
+            uint8_t k = kind_[static_cast<size_t>(iy * nx + ix)];
+            if (state == 2)
+                k = wall;
+            else if (state == 1)
+                k = kOpenGhost;
+            else if (!(x >= 0 && x < nx && y >= 0 && y < ny) && is_liquid_kind(k))
+                k = kOpenGhost; // periodic image of a liquid node: filled by the ghost copy
+            kind_pad_[lat_.at(x, y)] = k;
+        }
+
+    // PSM weights and runs of active nodes, row by row.
+    const double tau = units_.tau();
+    runs_.clear();
+    row_first_run_.assign(p_.ny + 1, 0);
+    active_count_ = 0;
+    for (long y = 0; y < ny; ++y) {
+        row_first_run_[y] = static_cast<uint32_t>(runs_.size());
+        int current = 0; // 0 none, 1 liquid, 2 psm
+        for (long x = 0; x <= nx; ++x) {
+            int cls = 0;
+            if (x < nx) {
+                const size_t m = static_cast<size_t>(y * nx + x);
+                weight_b_[m] = 0.0;
+                if (is_liquid_kind(kind_[m])) {
+                    ++active_count_;
+                    const bool psm = kind_[m] == static_cast<uint8_t>(NodeKind::PartiallySaturated) ||
+                                     eps_[m] > 0.0;
+                    cls = psm ? 2 : 1;
+                    if (psm)
+                        weight_b_[m] = psm_weight(p_.psm_weighting, eps_[m], tau);
+                }
+                if (cls != 2) {
+                    force_x_[m] = 0.0;
+                    force_y_[m] = 0.0;
+                }
+            }
+            if (cls != current) {
+                const auto p = static_cast<uint32_t>(lat_.at(x, y));
+                if (current != 0)
+                    runs_.back().p1 = p;
+                if (cls != 0)
+                    runs_.push_back({p, p, cls == 2});
+                current = cls;
+            }
+        }
+    }
+    row_first_run_[p_.ny] = static_cast<uint32_t>(runs_.size());
+
+    // Bounce-back links from every liquid node to the wall nodes it pulls from.
+    links_.clear();
+    for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+                continue;
+            const size_t p = lat_.at(x, y);
+            for (int i = 1; i < d2q9::q; ++i) {
+                const long wx = x - d2q9::cx[i], wy = y - d2q9::cy[i];
+                const size_t w = lat_.at(wx, wy);
+                const uint8_t k = kind_pad_[w];
+                if (!is_wall_kind(k))
+                    continue;
+                long ix, iy;
+                const int state = resolve(wx, wy, ix, iy);
+                const int32_t force_node = state == 0 ? static_cast<int32_t>(iy * nx + ix) : -1;
+                double coef = 0.0;
+                if (k == static_cast<uint8_t>(NodeKind::MovingWall) && force_node >= 0)
+                    coef = moving_wall_coefficient(i, us_x_[force_node], us_y_[force_node]);
+                links_.push_back({static_cast<uint32_t>(p), static_cast<uint32_t>(w), force_node,
+                                  static_cast<uint8_t>(i), coef});
+            }
+        }
+    prepare();
+}
+
+void Solver::prepare() {
+    if (p_.edges[0] == Edge::Periodic)
+        copy_periodic_x(lat_);
+    if (p_.edges[0] == Edge::Outflow)
+        copy_outflow(lat_, Side::West);
+    if (p_.edges[1] == Edge::Outflow)
+        copy_outflow(lat_, Side::East);
+    if (p_.edges[2] == Edge::Periodic)
+        copy_periodic_y(lat_);
+    if (p_.edges[2] == Edge::Outflow)
+        copy_outflow(lat_, Side::South);
+    if (p_.edges[3] == Edge::Outflow)
+        copy_outflow(lat_, Side::North);
+    apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true);
+}
+
+template <class C>
+void Solver::sweep(const C& col) {
+    KernelArrays a;
+    for (int i = 0; i < d2q9::q; ++i) {
+        a.src[i] = lat_.f[i].data();
+        a.dst[i] = lat_.f_new[i].data();
+    }
+    a.weight_b = weight_b_.data();
+    a.solid_ux = us_x_.data();
+    a.solid_uy = us_y_.data();
+    a.force_x = force_x_.data();
+    a.force_y = force_y_.data();
+    a.gx = gx_;
+    a.gy = gy_;
+    a.omega = 1.0 / units_.tau();
+    a.stride = static_cast<long>(lat_.stride);
+    const bool force = gx_ != 0.0 || gy_ != 0.0;
+    const SolidOperator op = p_.solid_operator;
+    const long ny = static_cast<long>(p_.ny);
+    const long nx = static_cast<long>(p_.nx);
+#pragma omp parallel for schedule(static)
+    for (long y = 0; y < ny; ++y) {
+        // interior index m = p - ((y + 1) stride + 1) + y nx
+        const long shift = -((y + 1) * static_cast<long>(lat_.stride) + 1) + y * nx;
+        for (uint32_t r = row_first_run_[y]; r < row_first_run_[y + 1]; ++r) {
+            const Run& run = runs_[r];
+            if (!run.psm) {
+                if (force)
+                    stream_collide_run<C, false, true, SolidOperator::Original>(col, a, run.p0,
+                                                                              run.p1, shift);
+                else
+                    stream_collide_run<C, false, false, SolidOperator::Original>(col, a, run.p0,
+                                                                               run.p1, shift);
+                continue;
+            }
+            switch (op) {
+            case SolidOperator::Original:
+                if (force)
+                    stream_collide_run<C, true, true, SolidOperator::Original>(col, a, run.p0,
+                                                                             run.p1, shift);
+                else
+                    stream_collide_run<C, true, false, SolidOperator::Original>(col, a, run.p0,
+                                                                              run.p1, shift);
+                break;
+            case SolidOperator::Superposition:
+                if (force)
+                    stream_collide_run<C, true, true, SolidOperator::Superposition>(
+                        col, a, run.p0, run.p1, shift);
+                else
+                    stream_collide_run<C, true, false, SolidOperator::Superposition>(
+                        col, a, run.p0, run.p1, shift);
+                break;
+            case SolidOperator::Modified:
+                if (force)
+                    stream_collide_run<C, true, true, SolidOperator::Modified>(col, a, run.p0,
+                                                                             run.p1, shift);
+                else
+                    stream_collide_run<C, true, false, SolidOperator::Modified>(col, a, run.p0,
+                                                                              run.p1, shift);
+                break;
+            }
+        }
+    }
+}
+
+void Solver::step() {
+    if (p_.collision == CollisionModel::BGK)
+        sweep(BgkCollision::from_tau(units_.tau()));
+    else
+        sweep(TrtCollision::from_tau(units_.tau(), p_.trt_magic));
+    lat_.swap();
+    ++step_;
+    prepare();
+}
+
+void Solver::run(long steps) {
+    for (long s = 0; s < steps; ++s)
+        step();
+}
+
+void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
+                         std::vector<double>& uy) const {
+    const size_t n = nodes();
+    drho.assign(n, 0.0);
+    ux.assign(n, 0.0);
+    uy.assign(n, 0.0);
+    const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
+#pragma omp parallel for schedule(static)
+    for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+            const size_t m = static_cast<size_t>(y * nx + x);
+            if (!is_liquid_kind(kind_[m])) {
+                if (kind_[m] == static_cast<uint8_t>(NodeKind::MovingWall)) {
+                    ux[m] = us_x_[m];
+                    uy[m] = us_y_[m];
+                }
+                continue;
+            }
+            // The populations the next collision will see (pulled), as in the kernel.
+            const size_t p = lat_.at(x, y);
+            double dr = 0, jx = 0, jy = 0;
+            for (int i = 0; i < d2q9::q; ++i) {
+                const double fi = lat_.f[i][p - lat_.offset(i)];
+                dr += fi;
+                jx += fi * d2q9::cx[i];
+                jy += fi * d2q9::cy[i];
+            }
+            const double b = weight_b_[m];
+            const double r = 1.0 + dr;
+            drho[m] = dr;
+            ux[m] = (jx + 0.5 * (1.0 - b) * r * gx_) / r;
+            uy[m] = (jy + 0.5 * (1.0 - b) * r * gy_) / r;
+        }
+}
+
+void Solver::hydro_force(std::span<double> out) const {
+    if (out.size() != 2 * nodes())
+        throw InputError("LBM hydro_force: output must hold ny*nx*2 values");
+    const double s = units_.force_scale();
+    for (size_t m = 0; m < nodes(); ++m) {
+        out[2 * m] = force_x_[m] * s;
+        out[2 * m + 1] = force_y_[m] * s;
+    }
+}
+std::vector<double> Solver::hydro_force() const {
+    std::vector<double> v(2 * nodes());
+    hydro_force(v);
+    return v;
+}
+std::array<double, 2> Solver::total_hydro_force() const {
+    double fx = 0, fy = 0;
+    for (size_t m = 0; m < nodes(); ++m) {
+        fx += force_x_[m];
+        fy += force_y_[m];
+    }
+    return {fx * units_.force_scale(), fy * units_.force_scale()};
+}
+
+void Solver::density(std::span<double> out) const {
+    if (out.size() != nodes())
+        throw InputError("LBM density: output must hold ny*nx values");
+    std::vector<double> r, ux, uy;
+    macroscopic(r, ux, uy);
+    for (size_t m = 0; m < nodes(); ++m)
+        out[m] = (1.0 + r[m]) * p_.rho0;
+}
+std::vector<double> Solver::density() const {
+    std::vector<double> v(nodes());
+    density(v);
+    return v;
+}
+void Solver::pressure_change(std::span<double> out) const {
+    if (out.size() != nodes())
+        throw InputError("LBM pressure_change: output must hold ny*nx values");
+    std::vector<double> r, ux, uy;
+    macroscopic(r, ux, uy);
+    const double ps = units_.pressure_scale();
+    for (size_t m = 0; m < nodes(); ++m)
+        out[m] = is_liquid_kind(kind_[m]) ? r[m] * ps : 0.0;
+}
+std::vector<double> Solver::pressure_change() const {
+    std::vector<double> v(nodes());
+    pressure_change(v);
+    return v;
+}
+void Solver::velocity(std::span<double> out) const {
+    if (out.size() != 2 * nodes())
+        throw InputError("LBM velocity: output must hold ny*nx*2 values");
+    std::vector<double> r, ux, uy;
+    macroscopic(r, ux, uy);
+    const double vs = units_.velocity_scale();
+    for (size_t m = 0; m < nodes(); ++m) {
+        out[2 * m] = ux[m] * vs;
+        out[2 * m + 1] = uy[m] * vs;
+    }
+}
+std::vector<double> Solver::velocity() const {
+    std::vector<double> v(2 * nodes());
+    velocity(v);
+    return v;
+}
+
+double Solver::total_mass() const {
+    // sum of (1 + sum_i h_i); the deviations are summed apart so that they keep their digits
+    double deviation = 0;
+    size_t count = 0;
+    const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
+    for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+                continue;
+            ++count;
+            const size_t p = lat_.at(x, y);
+            for (int i = 0; i < d2q9::q; ++i)
+                deviation += lat_.f[i][p];
+        }
+    return (static_cast<double>(count) + deviation) * units_.node_mass();
+}
+
+double Solver::max_speed() const {
+    std::vector<double> r, ux, uy;
+    macroscopic(r, ux, uy);
+    double vmax = 0;
+    for (size_t m = 0; m < nodes(); ++m)
+        if (is_liquid_kind(kind_[m]))
+            vmax = std::max(vmax, std::hypot(ux[m], uy[m]));
+    return vmax * units_.velocity_scale();
+}
+
+void Solver::check_health() {
+    const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
+    double vmax = 0;
+    for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+                continue;
+            const size_t p = lat_.at(x, y);
+            double r = 1.0, jx = 0, jy = 0;
+            for (int i = 0; i < d2q9::q; ++i) {
+                r += lat_.f[i][p];
+                jx += lat_.f[i][p] * d2q9::cx[i];
+                jy += lat_.f[i][p] * d2q9::cy[i];
+            }
+            if (!std::isfinite(r) || !std::isfinite(jx) || !std::isfinite(jy) ||
+                std::abs(r - 1.0) > p_.max_density_deviation) {
+                std::ostringstream os;
+                os.precision(6);
+                os << "LBM stopped at step " << step_ << " (t = " << time() << " s): node (" << x
+                   << ", " << y << ") has density " << r * p_.rho0 << " kg/m^3 (" << r
+                   << " rho0), velocity (" << jx / r * units_.velocity_scale() << ", "
+                   << jy / r * units_.velocity_scale() << ") m/s";
+                if (std::isfinite(r))
+                    os << "; |rho/rho0 - 1| exceeds " << p_.max_density_deviation
+                       << " (runaway: reduce dt or the driving speed)";
+                else
+                    os << " (not a number: the lattice is unstable; check tau = " << units_.tau()
+                       << " and the lattice Mach number)";
+                throw RuntimeFailure(os.str());
+            }
+            vmax = std::max(vmax, std::hypot(jx, jy) / r);
+        }
+    if (!mach_warned_) {
+        const std::string w = units_.mach_warning(vmax * units_.velocity_scale(), "liquid");
+        if (!w.empty()) {
+            warn(w + " (at step " + std::to_string(step_) + ")");
+            mach_warned_ = true;
+        }
+    }
+}
+
+} // namespace mush::lbm

@@ -1,0 +1,14 @@
+#include "validation/register.hpp"
+
+#include "validation/cases.hpp"
+
+namespace mush::lbm {
+
+void register_validation(mush::validation::Registry& r) {
+    using namespace validation_cases;
+    r.add(poiseuille());
+    r.add(couette());
+    r.add(taylor_green());
+}
+
+} // namespace mush::lbm

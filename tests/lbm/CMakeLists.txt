@@ -1,0 +1,21 @@
+# LBM unit tests (Catch2) and the LBM validation cases as ctest tests.
+mush_add_catch_test(test_lbm_units test_units.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
+mush_add_catch_test(test_lbm_mass test_mass.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
+mush_add_catch_test(test_lbm_solver test_solver.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
+
+# The validation cases run through the `mush validate` driver once it exists (workflows/); until
+# then through a small runner over the same registry, so ctest covers them either way.
+set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green)
+add_executable(lbm_validate_runner validate_runner.cpp)
+target_link_libraries(lbm_validate_runner PRIVATE mush_lbm_validation)
+if(TARGET mush)
+  foreach(c ${MUSH_LBM_CASES})
+    mush_add_validation_case(${c} TIMEOUT 120)
+  endforeach()
+else()
+  foreach(c ${MUSH_LBM_CASES})
+    add_test(NAME validation.${c} COMMAND lbm_validate_runner ${c})
+    set_tests_properties(validation.${c} PROPERTIES LABELS "validation;lbm" TIMEOUT 120
+                         ENVIRONMENT "OMP_NUM_THREADS=2")
+  endforeach()
+endif()

@@ -1,0 +1,117 @@
+#include "common/error.hpp"
+#include "lbm/geometry/disk.hpp"
+#include "lbm/solver.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <unistd.h>
+
+using namespace mush::lbm;
+using mush::exchange::NodeKind;
+
+namespace {
+SolverParameters small(size_t nx, size_t ny, double tau = 0.8) {
+    SolverParameters p;
+    p.nx = nx;
+    p.ny = ny;
+    p.dx = 40e-6;
+    p.rho0 = 2948;
+    p.viscosity = 1.99e-3;
+    p.thickness = 180e-6;
+    p.dt = Units::dt_for_tau(tau, p.dx, p.rho0, p.viscosity);
+    p.edges = {Edge::Periodic, Edge::Periodic, Edge::Wall, Edge::Wall};
+    p.warn = [](const std::string&) {};
+    return p;
+}
+} // namespace
+
+TEST_CASE("liquid at rest stays at rest, dp = 0, no force") {
+    Solver s(small(20, 10));
+    s.run(50);
+    for (double dp : s.pressure_change())
+        CHECK(std::abs(dp) < 1e-9);
+    for (double v : s.velocity())
+        CHECK(std::abs(v) < 1e-15);
+}
+
+TEST_CASE("pressure change is (rho - rho0) c_s^2 in Pa (Eq. 10)") {
+    Solver s(small(8, 8));
+    s.initialise_uniform(2948 * 1.001, 0, 0);
+    const auto dp = s.pressure_change();
+    const double cs2 = s.units().sound_speed_squared();
+    CHECK(dp[10] == Approx(2948 * 0.001 * cs2).epsilon(1e-9));
+}
+
+TEST_CASE("a disk moving with the liquid feels no force") {
+    const size_t n = 48;
+    SolverParameters p = small(n, n);
+    p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
+    Solver s(p);
+    const double u = 0.02 * s.units().velocity_scale();
+    s.initialise_uniform(p.rho0, u, 0.3 * u);
+    for (int k = 0; k < 200; ++k) {
+        std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
+        Disk d{(20 + 0.02 * k) * p.dx, 24.3 * p.dx, 7.3 * p.dx, u, 0.3 * u, 0.0};
+        add_disk(d, n, n, p.dx, true, true, eps, us);
+        s.set_solid(eps, us);
+        s.step();
+    }
+    const auto f = s.total_hydro_force();
+    // Stokes-scale reference: mu U t per node spacing -> a force of order 1e-9 N here
+    const double scale = p.viscosity * u * p.thickness;
+    CHECK(std::abs(f[0]) < 1e-10 * scale);
+    CHECK(std::abs(f[1]) < 1e-10 * scale);
+}
+
+TEST_CASE("checkpoint restarts bit for bit") {
+    const size_t n = 32;
+    SolverParameters p = small(n, n);
+    p.body_acceleration = {0.5, 0.0};
+    std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
+    add_disk({16 * p.dx, 16 * p.dx, 5.5 * p.dx, 1e-4, 0, 0}, n, n, p.dx, true, false, eps, us);
+    Solver a(p);
+    a.set_solid(eps, us);
+    a.run(100);
+    const auto file = std::filesystem::temp_directory_path() /
+                      ("mush-lbm-ckpt-" + std::to_string(getpid()) + ".h5");
+    a.write_checkpoint(file);
+    a.run(100);
+    Solver b(p);
+    b.read_checkpoint(file);
+    CHECK(b.step_count() == 100);
+    b.run(100);
+    for (int i = 0; i < 9; ++i)
+        CHECK(a.lattice().f[i] == b.lattice().f[i]);
+    CHECK(a.hydro_force() == b.hydro_force());
+    std::filesystem::remove(file);
+}
+
+TEST_CASE("NaN and runaway density stop the run naming step, node and value") {
+    Solver s(small(16, 8));
+    s.run(3);
+    // Drive the density away at one node through a checkpoint-free route: a huge initial field.
+    std::vector<double> rho(16 * 8, 2948), vel(2 * 16 * 8, 0.0);
+    rho[3 * 16 + 5] = 2948 * 1.9;
+    s.initialise(rho, vel);
+    try {
+        s.check_health();
+        FAIL("no failure");
+    } catch (const mush::RuntimeFailure& e) {
+        const std::string m = e.what();
+        CHECK(m.find("step 0") != std::string::npos);
+        CHECK(m.find("node (5, 3)") != std::string::npos);
+        CHECK(m.find("5601") != std::string::npos); // 1.9 * 2948 kg/m^3
+    }
+}
+
+TEST_CASE("bad geometry input is refused") {
+    Solver s(small(8, 8));
+    std::vector<double> eps(64, 0.0), us(128, 0.0);
+    eps[9] = 1.5;
+    CHECK_THROWS_AS(s.set_solid(eps, us), mush::InputError);
+    std::vector<double> short_eps(10);
+    CHECK_THROWS_AS(s.set_solid(short_eps, us), mush::InputError);
+    SolverParameters p = small(8, 8);
+    p.edges = {Edge::Periodic, Edge::Wall, Edge::Wall, Edge::Wall};
+    CHECK_THROWS_AS(Solver(p), mush::InputError);
+}
