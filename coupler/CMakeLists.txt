@@ -9,10 +9,12 @@ add_library(mush_exchange
   common/h5io.cpp
   common/xdmf.cpp
   common/validation.cpp
+  common/plot.cpp
   exchange/schema.cpp
   exchange/message.cpp
   exchange/checksum.cpp
   exchange/channel.cpp
+  exchange/endpoint.cpp
 )
 target_include_directories(mush_exchange PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}            # "common/options.hpp", "exchange/channel.hpp"

@@ -1,1 +1,20 @@
-# The `mush` driver: runs workflow INI files, validation cases and exchange utilities.
+# The `mush` driver: runs workflow INI files, the validation cases and exchange utilities.
+add_executable(mush
+  driver/main.cpp
+  driver/cmd_validate.cpp
+  driver/cmd_run.cpp
+  driver/cmd_exchange.cpp
+  driver/workflow_file.cpp
+)
+target_link_libraries(mush PRIVATE mush_exchange)
+target_compile_definitions(mush PRIVATE
+  MUSH_WORKFLOWS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  MUSH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+# Each component contributes its validation cases through one library and one call.
+foreach(comp dem lbm analysis coupler)
+  if(TARGET mush_${comp}_validation)
+    target_link_libraries(mush PRIVATE mush_${comp}_validation)
+    string(TOUPPER ${comp} COMP)
+    target_compile_definitions(mush PRIVATE MUSH_HAVE_${COMP}_VALIDATION=1)
+  endif()
+endforeach()

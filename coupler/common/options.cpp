@@ -156,6 +156,14 @@ void Options::parse_file(const std::string& path) {
     std::ifstream in(path);
     if (!in)
         throw InputError("cannot read configuration file '" + path + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    parse_text(text.str(), path);
+    files_.push_back(path);
+}
+
+void Options::parse_text(const std::string& text, const std::string& path) {
+    std::istringstream in(text);
     po::options_description desc;
     for (const auto& s : specs_)
         desc.add_options()(s.key.c_str(), po::value<std::string>());
@@ -173,7 +181,6 @@ void Options::parse_file(const std::string& path) {
             throw InputError("file '" + path + "': key '" + o.string_key + "' has no value");
         set(o.string_key, o.value.front(), "file " + path);
     }
-    files_.push_back(path);
 }
 
 void Options::parse_args(const std::vector<std::string>& args) {

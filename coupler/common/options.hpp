@@ -33,6 +33,8 @@ class Options {
     bool parse(int argc, char** argv);
     void parse_args(const std::vector<std::string>& args);
     void parse_file(const std::string& path);
+    // INI text that came from `source` (named in errors), e.g. one file's sections.
+    void parse_text(const std::string& text, const std::string& source);
     // Sets one key as if given on the command line (used by drivers composing runs).
     void set(const std::string& key, const std::string& value, const std::string& source);
 

@@ -101,7 +101,7 @@ Channel::Channel(std::string name, void* base, size_t mapped, Role role, bool ow
 
 Channel::Channel(Channel&& o) noexcept
     : name_(std::move(o.name_)), base_(o.base_), mapped_(o.mapped_), role_(o.role_),
-      owner_(o.owner_), last_seq_(o.last_seq_) {
+      owner_(o.owner_), last_seq_(o.last_seq_), waited_s_(o.waited_s_) {
     o.base_ = nullptr;
     o.owner_ = false;
 }
@@ -256,7 +256,12 @@ void Channel::wait_slot(bool want_full, const WaitPolicy& w, const char* what) {
             ts.tv_sec += 1;
             ts.tv_nsec -= 1'000'000'000;
         }
-        if (sem_timedwait(sem, &ts) == 0)
+        if (sem_trywait(sem) == 0)
+            return;
+        double t_block = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        int rc = sem_timedwait(sem, &ts);
+        waited_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - t_block;
+        if (rc == 0)
             return;
         if (errno != ETIMEDOUT && errno != EINTR)
             throw ChannelError(err("channel '" + name_ + "': waiting for " + what + " failed"));
@@ -278,9 +283,10 @@ void Channel::wait_slot(bool want_full, const WaitPolicy& w, const char* what) {
         double waited =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (waited > w.timeout_s)
-            throw ChannelError(where + ": no " + std::string(what) + " from the " + peer_role +
+            throw ChannelError(where + ": waited " + std::to_string(w.timeout_s) + " s for " +
+                               what + " from the " + peer_role +
                                (peer > 0 ? " (pid " + std::to_string(peer) + ")" : "") +
-                               " within " + std::to_string(w.timeout_s) + " s: it is hung");
+                               ": it is hung");
     }
 }
 

@@ -68,6 +68,7 @@ class Channel {
     size_t capacity() const;
     uint64_t sequence() const;             // newest sequence number in the segment
     uint64_t last_sequence() const { return last_seq_; } // last one this end sent or received
+    double waited_s() const { return waited_s_; }         // total time blocked on the peer
     // Removes the segment name (the creator does this at destruction as well).
     static void unlink(const std::string& name);
     // Removes segments named "/mush.*" whose creator process no longer exists; returns how many.
@@ -84,6 +85,7 @@ class Channel {
     Role role_ = Role::Observer;
     bool owner_ = false;
     uint64_t last_seq_ = 0;
+    double waited_s_ = 0;
 };
 
 // True when `pid` names a live (not zombie) process.

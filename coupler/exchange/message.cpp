@@ -226,6 +226,7 @@ size_t Message::encode_into(std::byte* dest, size_t cap) const {
     h5::attr(file, "message", spec_->name);
     h5::attr(file, "step", step);
     h5::attr(file, "time", time_s);
+    h5::attr(file, "command", command);
     for (const auto& d : spec_->datasets) {
         const auto& shape = shapes_.at(d.name);
         auto slash = d.name.rfind('/');
@@ -304,6 +305,8 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
             throw SchemaError("expected message '" + spec.name + "', got '" + name + "'");
         m.step = h5::read_attr_int(file, "step");
         m.time_s = h5::read_attr_double(file, "time");
+        m.command = h5::has_attr(file, "command") ? h5::read_attr_string(file, "command")
+                                                  : std::string("advance");
     } catch (const InputError& e) {
         throw SchemaError(spec.name + ": " + e.what());
     }
@@ -381,7 +384,7 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
 }
 
 bool Message::operator==(const Message& o) const {
-    return spec_ == o.spec_ && step == o.step && time_s == o.time_s && data_ == o.data_ &&
+    return spec_ == o.spec_ && step == o.step && time_s == o.time_s && command == o.command && data_ == o.data_ &&
            shapes_ == o.shapes_;
 }
 

@@ -29,6 +29,9 @@ class Message {
 
     int64_t step = 0;
     double time_s = 0.0;
+    // What the receiver is asked to do with it: "advance" (the default), "checkpoint" (write a
+    // checkpoint for this step, then advance) or "stop" (finish cleanly and exit 0).
+    std::string command = "advance";
 
     // Stores a dataset; its type must be the spec's and `shape` its rank.
     void put(const std::string& name, std::vector<double> data, std::vector<size_t> shape);

@@ -1,0 +1,202 @@
+#include "coupled_run.hpp"
+
+#include "common/error.hpp"
+#include "common/plot.hpp"
+#include "common/progress.hpp"
+#include "common/run_directory.hpp"
+#include "exchange/channel.hpp"
+#include "exchange/endpoint.hpp"
+#include "process.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <unistd.h>
+
+namespace mush::coupler {
+
+using namespace mush::exchange;
+
+namespace {
+void save_image(const std::filesystem::path& dir, const std::string& name, const Message& m) {
+    auto img = m.encode();
+    write_file_atomic(dir / name,
+                      std::string_view(reinterpret_cast<const char*>(img.data()), img.size()));
+}
+} // namespace
+
+CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Summary& summary) {
+    CoupledRunTimings t;
+    double t_start = wall_seconds();
+    Channel::remove_stale();
+    std::string prefix = "mush." + std::to_string(::getpid());
+    Channel c_state = Channel::create(channel_name(prefix, dem_state()), cfg.capacity_bytes);
+    Channel c_dem_in = Channel::create(channel_name(prefix, dem_input()), cfg.capacity_bytes);
+    Channel c_lbm_in = Channel::create(channel_name(prefix, lbm_input()), cfg.capacity_bytes);
+    Channel c_lbm_out = Channel::create(channel_name(prefix, lbm_output()), cfg.capacity_bytes);
+
+    auto launch = [&](const ComponentLaunch& c) {
+        std::filesystem::path out = rd.path() / c.role;
+        std::filesystem::create_directories(out);
+        std::vector<std::string> argv{c.executable};
+        argv.insert(argv.end(), c.args.begin(), c.args.end());
+        argv.push_back("--couple.prefix=" + prefix);
+        // A component may wait on the coupler while the coupler waits on the other component:
+        // its patience must outlast the coupler's, so that the coupler names the right culprit.
+        argv.push_back("--couple.timeout_s=" + std::to_string(2.0 * cfg.timeout_s + 2.0));
+        argv.push_back("--out=" + out.string());
+        std::string line;
+        for (const auto& a : argv)
+            line += a + " ";
+        rd.log().line("starting " + c.role + ": " + line);
+        return ChildProcess(c.role, argv, (out / "console.txt").string());
+    };
+    ChildProcess dem = launch(cfg.dem);
+    ChildProcess lbm = launch(cfg.lbm);
+
+    long step = 0;
+    auto failure = [&](ChildProcess& who, ChildProcess& other, const std::string& how) {
+        other.stop();
+        return RuntimeFailure("the " + who.role() + " component (" + who.executable_name() +
+                              ", pid " + std::to_string(who.pid()) + ") " + how +
+                              " at coupling step " + std::to_string(step) + "; the other component was stopped. Its last output:\n" +
+                              who.console_tail());
+    };
+    WaitPolicy wait{cfg.timeout_s, [&] {
+                        if (!dem.running())
+                            throw failure(dem, lbm, dem.describe());
+                        if (!lbm.running())
+                            throw failure(lbm, dem, lbm.describe());
+                    }};
+    Channel w_dem = Channel::open(c_dem_in.name(), Role::Writer);
+    Channel w_lbm = Channel::open(c_lbm_in.name(), Role::Writer);
+    Channel r_state = Channel::open(c_state.name(), Role::Reader);
+    Channel r_lbm = Channel::open(c_lbm_out.name(), Role::Reader);
+
+    Mapping mapping(cfg.lattice, cfg.mapping);
+    Message state(dem_state()), lbm_in(lbm_input()), lbm_out(lbm_output()), dem_in(dem_input());
+
+    // Exchange calls: the time spent blocked is "waiting" (the solvers' work), the rest is
+    // "exchange" (encoding, copying, checking).
+    auto timed_receive = [&](Channel& c, Message& m, const char* what, ChildProcess& from,
+                             ChildProcess& other) {
+        double w0 = c.waited_s(), t0 = wall_seconds();
+        try {
+            c.receive_into(m, wait);
+        } catch (const ChannelError& e) {
+            if (!from.running())
+                throw failure(from, other, from.describe());
+            if (std::string(e.what()).find("hung") != std::string::npos)
+                throw failure(from, other, std::string("stopped answering (") + what + ")");
+            throw failure(from, other, std::string("sent a bad message: ") + e.what());
+        }
+        double dt = wall_seconds() - t0, dw = c.waited_s() - w0;
+        t.waiting_s += dw;
+        t.exchange_s += dt - dw;
+    };
+    auto timed_publish = [&](Channel& c, const Message& m, ChildProcess& to, ChildProcess& other) {
+        double w0 = c.waited_s(), t0 = wall_seconds();
+        try {
+            c.publish(m, wait);
+        } catch (const ChannelError& e) {
+            throw failure(to, other, std::string("stopped reading: ") + e.what());
+        }
+        double dt = wall_seconds() - t0, dw = c.waited_s() - w0;
+        t.waiting_s += dw;
+        t.exchange_s += dt - dw;
+    };
+    if (!cfg.record_dir.empty())
+        std::filesystem::create_directories(cfg.record_dir);
+    if (!cfg.dump_dir.empty())
+        std::filesystem::create_directories(cfg.dump_dir);
+    auto keep = [&](const Message& m) {
+        char name[64];
+        if (!cfg.record_dir.empty()) {
+            std::snprintf(name, sizeof name, "%06ld_%s.h5", step, m.spec().name.c_str());
+            save_image(cfg.record_dir, name, m);
+        }
+        if (!cfg.dump_dir.empty())
+            save_image(cfg.dump_dir, m.spec().name + ".h5", m);
+    };
+
+    std::ostringstream series;
+    series << "# step time_s mean_solid_fraction total_hydro_force_x_N total_hydro_force_y_N "
+              "mean_pressure_Pa\n";
+    timed_receive(r_state, state, "the initial grain state", dem, lbm);
+    keep(state);
+    Progress progress("coupled", static_cast<double>(cfg.steps), "steps", &rd.log());
+    for (step = 1; step <= cfg.steps; ++step) {
+        double m0 = wall_seconds();
+        mapping.to_lattice(state, lbm_in);
+        lbm_in.step = step;
+        lbm_in.command = "advance";
+        t.mapping_s += wall_seconds() - m0;
+        keep(lbm_in);
+        timed_publish(w_lbm, lbm_in, lbm, dem);
+        timed_receive(r_lbm, lbm_out, "hydrodynamic forces", lbm, dem);
+        keep(lbm_out);
+        m0 = wall_seconds();
+        mapping.to_bodies(lbm_out, dem_in);
+        dem_in.step = step;
+        dem_in.command = "advance";
+        t.mapping_s += wall_seconds() - m0;
+        keep(dem_in);
+        timed_publish(w_dem, dem_in, dem, lbm);
+        timed_receive(r_state, state, "the grain state", dem, lbm);
+        keep(state);
+
+        const auto& frac = lbm_in.f64("solid_fraction");
+        const auto& f = lbm_out.f64("hydro_force");
+        const auto& p = lbm_out.f64("pressure");
+        double fs = 0, fx = 0, fy = 0, ps = 0;
+        for (size_t n = 0; n < frac.size(); ++n) {
+            fs += frac[n];
+            fx += f[2 * n];
+            fy += f[2 * n + 1];
+            ps += p[n];
+        }
+        series << step << " " << state.time_s << " " << fs / frac.size() << " " << fx << " " << fy
+               << " " << ps / p.size() << "\n";
+        progress.update(static_cast<double>(step));
+    }
+    progress.finish();
+    // Stop both: each gets its last message with command "stop" and must exit 0.
+    step = cfg.steps;
+    lbm_in.command = "stop";
+    dem_in.command = "stop";
+    timed_publish(w_lbm, lbm_in, lbm, dem);
+    timed_publish(w_dem, dem_in, dem, lbm);
+    bool dem_ok = dem.wait_exit(cfg.timeout_s), lbm_ok = lbm.wait_exit(cfg.timeout_s);
+    if (!dem_ok)
+        throw failure(dem, lbm, "did not finish cleanly (" + dem.describe() + ")");
+    if (!lbm_ok)
+        throw failure(lbm, dem, "did not finish cleanly (" + lbm.describe() + ")");
+
+    t.total_s = wall_seconds() - t_start;
+    rd.write_text("coupling.dat", series.str());
+    std::string why;
+    if (!draw_plot(rd.path(), "coupling",
+                   gnuplot_preamble("coupling") +
+                       "set multiplot layout 2,1\nset xlabel 'coupling step'\n"
+                       "set ylabel 'total hydrodynamic force (N)'\n"
+                       "plot 'coupling.dat' u 1:4 w l t 'F_x', '' u 1:5 w l t 'F_y'\n"
+                       "set ylabel 'mean liquid pressure change (Pa)'\n"
+                       "plot 'coupling.dat' u 1:6 w l t 'dp'\nunset multiplot",
+                   &why))
+        rd.log().line("plot skipped: " + why);
+    summary.set("coupling_steps", cfg.steps);
+    summary.set("bodies", state.dim("n_bodies"));
+    summary.set("circles", state.dim("n_circles"));
+    summary.set("lattice_nodes", cfg.lattice.nodes());
+    summary.set("final_time_s", state.time_s);
+    summary.set("dem_exit", dem.describe());
+    summary.set("lbm_exit", lbm.describe());
+    summary.wall_time("total", t.total_s);
+    summary.wall_time("mapping", t.mapping_s);
+    summary.wall_time("exchange", t.exchange_s);
+    summary.wall_time("waiting_for_solvers", t.waiting_s);
+    summary.set("coupling_overhead_fraction", (t.mapping_s + t.exchange_s) / t.total_s);
+    return t;
+}
+
+} // namespace mush::coupler

@@ -1,0 +1,43 @@
+#pragma once
+// One coupled run: the coupler's loop over coupling steps (serial staggered scheme, see
+// docs/coupling.md). It owns the four channels, the two component processes and the mapping.
+#include "lattice_geometry.hpp"
+#include "mapping.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mush {
+class RunDirectory;
+class Summary;
+} // namespace mush
+
+namespace mush::coupler {
+
+struct ComponentLaunch {
+    std::string role;                 // "dem" or "lbm"
+    std::string executable;           // resolved path or name on PATH
+    std::vector<std::string> args;    // its INI file and overrides (coupling args are added)
+};
+
+struct CoupledRunConfig {
+    LatticeGeometry lattice;
+    MappingOptions mapping;
+    long steps = 10;                  // coupling steps
+    double timeout_s = 10.0;          // a silent peer is hung after this
+    size_t capacity_bytes = 64u << 20;
+    std::filesystem::path record_dir;    // keep every exchanged buffer as .h5 (empty: off)
+    std::filesystem::path dump_dir;      // keep the last buffer of each channel as .h5 (empty: off)
+    ComponentLaunch dem, lbm;
+};
+
+struct CoupledRunTimings {
+    double mapping_s = 0, exchange_s = 0, waiting_s = 0, total_s = 0;
+};
+
+// Runs the whole coupled simulation; throws RuntimeFailure naming the failed component, how it
+// failed and the last coupling step, after stopping the other component.
+CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Summary& summary);
+
+} // namespace mush::coupler

@@ -1,0 +1,126 @@
+// mush-couple: starts the DEM and LBM executables as separate processes and couples them through
+// shared-memory HDF5 channels (see docs/coupling.md).
+#include "common/error.hpp"
+#include "common/options.hpp"
+#include "common/run_directory.hpp"
+#include "coupled_run.hpp"
+#include "ini_split.hpp"
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace mush;
+
+namespace {
+
+void declare(Options& o) {
+    o.text("components.dem", "mush-dem", "executable playing the DEM role (name beside mush-couple, on PATH, or a path)");
+    o.text("components.lbm", "mush-lbm", "executable playing the LBM role");
+    o.integer("coupling.steps", 10, "1", "coupling steps (one LBM step each)", 1, 1000000000);
+    o.integer("coupling.n_sub", 100, "1", "DEM steps per coupling step (the paper: 100)", 1, 1000000);
+    o.real("coupling.dt", 6.66e-4, "s", "coupling (LBM) timestep; the DEM step is dt / n_sub", 0, 1, true);
+    o.real("coupling.hydrodynamic_radius", 0.8, "1", "factor on grain radii seen by the liquid (the paper: 0.8)", 0, 1, true);
+    o.flag("coupling.solid_zone_outside_membrane", true, "nodes outside the membrane polygon are a no-flow solid zone");
+    o.real("coupling.timeout_s", 10.0, "s", "a component silent this long is reported as hung", 0.1, 86400);
+    o.integer("coupling.capacity_mib", 64, "MiB", "capacity of each shared-memory channel", 1, 16384);
+    o.integer("lattice.nx", 64, "1", "lattice nodes along x", 2, 100000);
+    o.integer("lattice.ny", 64, "1", "lattice nodes along y", 2, 100000);
+    o.real("lattice.dx", 40e-6, "m", "lattice spacing (the paper: 40 um)", 0, 1, true);
+    o.real("lattice.origin_x", 0.0, "m", "x of node (0, 0) in the DEM frame");
+    o.real("lattice.origin_y", 0.0, "m", "y of node (0, 0) in the DEM frame");
+    o.text("out", "runs/coupled", "run directory");
+    o.text("record", "", "keep every exchanged buffer as .h5 files in this directory");
+    o.text("dump-exchange", "", "keep the last buffer of each channel as .h5 in this directory");
+}
+
+std::string resolve(const std::string& exe) {
+    if (exe.find('/') != std::string::npos)
+        return exe;
+    char buf[4096];
+    ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+    if (n > 0) {
+        buf[n] = '\0';
+        fs::path beside = fs::path(buf).parent_path() / exe;
+        if (::access(beside.c_str(), X_OK) == 0)
+            return beside.string();
+    }
+    return exe; // left to PATH
+}
+
+int body(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    Options opts("mush-couple",
+                 "Couples a DEM and an LBM executable through shared-memory HDF5 channels.\n"
+                 "Sections [dem...] and [lbm...] of the INI go to the components unchanged;\n"
+                 "--dem.key=value and --lbm.key=value on the command line likewise.");
+    declare(opts);
+    for (const auto& a : args)
+        if (a == "--help" || a == "--version") {
+            opts.parse(argc, argv);
+            return 0;
+        }
+    std::vector<std::string> files, rest;
+    for (const auto& a : args)
+        (a.rfind("--", 0) == 0 ? rest : files).push_back(a);
+    coupler::SplitConfig split = coupler::split_config(files, rest, {"dem", "lbm"});
+    opts.parse_text(split.own, files.empty() ? "(no file)" : files.front());
+    opts.parse_args(split.own_args);
+
+    RunDirectory rd(opts.get_text("out"));
+    Summary summary;
+    summary.program("mush-couple");
+    rd.write_text("coupler.ini", opts.to_ini());
+    rd.write_text("dem.ini", split.per_role["dem"]);
+    rd.write_text("lbm.ini", split.per_role["lbm"]);
+
+    coupler::CoupledRunConfig cfg;
+    cfg.lattice.nx = static_cast<size_t>(opts.get_integer("lattice.nx"));
+    cfg.lattice.ny = static_cast<size_t>(opts.get_integer("lattice.ny"));
+    cfg.lattice.dx = opts.get_real("lattice.dx");
+    cfg.lattice.origin_x = opts.get_real("lattice.origin_x");
+    cfg.lattice.origin_y = opts.get_real("lattice.origin_y");
+    cfg.mapping.hydrodynamic_radius = opts.get_real("coupling.hydrodynamic_radius");
+    cfg.mapping.solid_zone_outside_membrane = opts.get_flag("coupling.solid_zone_outside_membrane");
+    cfg.steps = opts.get_integer("coupling.steps");
+    cfg.timeout_s = opts.get_real("coupling.timeout_s");
+    cfg.capacity_bytes = static_cast<size_t>(opts.get_integer("coupling.capacity_mib")) << 20;
+    cfg.record_dir = opts.get_text("record");
+    cfg.dump_dir = opts.get_text("dump-exchange");
+    double dt = opts.get_real("coupling.dt");
+    long n_sub = opts.get_integer("coupling.n_sub");
+    char buf[64];
+    cfg.dem.role = "dem";
+    cfg.dem.executable = resolve(opts.get_text("components.dem"));
+    cfg.dem.args = {(rd.path() / "dem.ini").string()};
+    std::snprintf(buf, sizeof buf, "%.17g", dt / static_cast<double>(n_sub));
+    cfg.dem.args.push_back(std::string("--dem.dt=") + buf);
+    cfg.dem.args.push_back("--couple.substeps=" + std::to_string(n_sub));
+    for (const auto& o : split.role_overrides["dem"])
+        cfg.dem.args.push_back(o);
+    cfg.lbm.role = "lbm";
+    cfg.lbm.executable = resolve(opts.get_text("components.lbm"));
+    cfg.lbm.args = {(rd.path() / "lbm.ini").string()};
+    std::snprintf(buf, sizeof buf, "%.17g", dt);
+    cfg.lbm.args.push_back(std::string("--lbm.dt=") + buf);
+    cfg.lbm.args.push_back("--lbm.nx=" + std::to_string(cfg.lattice.nx));
+    cfg.lbm.args.push_back("--lbm.ny=" + std::to_string(cfg.lattice.ny));
+    std::snprintf(buf, sizeof buf, "%.17g", cfg.lattice.dx);
+    cfg.lbm.args.push_back(std::string("--lbm.dx=") + buf);
+    for (const auto& o : split.role_overrides["lbm"])
+        cfg.lbm.args.push_back(o);
+
+    summary.config(opts.to_json());
+    auto timings = coupler::run_coupled(cfg, rd, summary);
+    summary.write(rd);
+    rd.log().line("done in " + std::to_string(timings.total_s) + " s");
+    std::printf("mush-couple: %ld coupling steps in %.2f s (mapping %.2f s, exchange %.2f s); "
+                "results in %s\n",
+                cfg.steps, timings.total_s, timings.mapping_s, timings.exchange_s,
+                rd.path().c_str());
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return mush::run_main("mush-couple", body, argc, argv); }

@@ -1,0 +1,168 @@
+#include "mapping.hpp"
+
+#include "circle_cell_area.hpp"
+#include "exchange/node_kind.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mush::coupler {
+
+using exchange::NodeKind;
+
+Mapping::Mapping(LatticeGeometry g, MappingOptions o) : g_(g), o_(o) {}
+
+bool point_in_polygon(double x, double y, const std::vector<double>& px,
+                      const std::vector<double>& py) {
+    bool inside = false;
+    size_t n = px.size();
+    for (size_t i = 0, j = n - 1; i < n; j = i++) {
+        if ((py[i] > y) != (py[j] > y) &&
+            x < (px[j] - px[i]) * (y - py[i]) / (py[j] - py[i]) + px[i])
+            inside = !inside;
+    }
+    return inside;
+}
+
+void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
+    const auto& pos = s.f64("bodies/position");
+    const auto& ang = s.f64("bodies/angle");
+    const auto& vel = s.f64("bodies/velocity");
+    const auto& omg = s.f64("bodies/angular_velocity");
+    const auto& cbody = s.i64("circles/body");
+    const auto& coff = s.f64("circles/offset");
+    const auto& crad = s.f64("circles/radius");
+    n_bodies_ = s.dim("n_bodies");
+    size_t nn = g_.nodes();
+    const double dx = g_.dx, half = 0.5 * dx, cell = dx * dx;
+
+    body_x_.assign(n_bodies_, 0);
+    body_y_.assign(n_bodies_, 0);
+    for (size_t b = 0; b < n_bodies_; ++b) {
+        body_x_[b] = pos[2 * b];
+        body_y_[b] = pos[2 * b + 1];
+    }
+    shares_.clear();
+    for (size_t c = 0; c < cbody.size(); ++c) {
+        size_t b = static_cast<size_t>(cbody[c]);
+        if (b >= n_bodies_)
+            throw exchange::SchemaError("dem_state: circle " + std::to_string(c) +
+                                        " names body " + std::to_string(b) + " of " +
+                                        std::to_string(n_bodies_));
+        double ca = std::cos(ang[b]), sa = std::sin(ang[b]);
+        double cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
+        double cy = pos[2 * b + 1] + sa * coff[2 * c] + ca * coff[2 * c + 1];
+        double r = crad[c] * o_.hydrodynamic_radius;
+        long i0 = static_cast<long>(std::floor((cx - r - g_.origin_x + half) / dx));
+        long i1 = static_cast<long>(std::floor((cx + r - g_.origin_x + half) / dx));
+        long j0 = static_cast<long>(std::floor((cy - r - g_.origin_y + half) / dx));
+        long j1 = static_cast<long>(std::floor((cy + r - g_.origin_y + half) / dx));
+        i0 = std::max(i0, 0L);
+        j0 = std::max(j0, 0L);
+        i1 = std::min(i1, static_cast<long>(g_.nx) - 1);
+        j1 = std::min(j1, static_cast<long>(g_.ny) - 1);
+        for (long j = j0; j <= j1; ++j)
+            for (long i = i0; i <= i1; ++i) {
+                double x = g_.node_x(static_cast<size_t>(i)), y = g_.node_y(static_cast<size_t>(j));
+                double a = circle_rectangle_area(cx, cy, r, x - half, x + half, y - half, y + half);
+                if (a > 0)
+                    shares_.push_back({static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
+                                                             static_cast<size_t>(i)),
+                                       static_cast<uint32_t>(b), a});
+            }
+    }
+    std::stable_sort(shares_.begin(), shares_.end(),
+                     [](const Share& a, const Share& b) { return a.node < b.node; });
+
+    std::vector<double> frac(nn, 0.0), usol(2 * nn, 0.0);
+    std::vector<uint8_t> kind(nn, static_cast<uint8_t>(NodeKind::Liquid));
+    node_area_.assign(nn, 0.0);
+    for (const auto& sh : shares_) {
+        node_area_[sh.node] += sh.area;
+        double x = g_.node_x(sh.node % g_.nx), y = g_.node_y(sh.node / g_.nx);
+        double rx = x - body_x_[sh.body], ry = y - body_y_[sh.body];
+        // rigid-body velocity at the node: v + omega x r
+        usol[2 * sh.node] += sh.area * (vel[2 * sh.body] - omg[sh.body] * ry);
+        usol[2 * sh.node + 1] += sh.area * (vel[2 * sh.body + 1] + omg[sh.body] * rx);
+    }
+    for (size_t n = 0; n < nn; ++n) {
+        if (node_area_[n] > 0) {
+            usol[2 * n] /= node_area_[n];
+            usol[2 * n + 1] /= node_area_[n];
+            frac[n] = std::min(1.0, node_area_[n] / cell);
+            kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
+        }
+    }
+
+    // Solid zone: nodes outside the polygon through the membrane bodies' centroids.
+    const auto& mem = s.i64("membrane/body");
+    if (o_.solid_zone_outside_membrane && mem.size() >= 3) {
+        std::vector<double> px, py;
+        for (auto b : mem) {
+            px.push_back(pos[2 * static_cast<size_t>(b)]);
+            py.push_back(pos[2 * static_cast<size_t>(b) + 1]);
+        }
+        for (size_t j = 0; j < g_.ny; ++j)
+            for (size_t i = 0; i < g_.nx; ++i)
+                if (!point_in_polygon(g_.node_x(i), g_.node_y(j), px, py)) {
+                    size_t n = j * g_.nx + i;
+                    kind[n] = static_cast<uint8_t>(NodeKind::SolidZone);
+                }
+    }
+    // Walls: nodes within half a spacing of a wall segment become (moving) bounce-back nodes.
+    const auto& wend = s.f64("walls/endpoints");
+    const auto& wvel = s.f64("walls/velocity");
+    size_t nw = s.dim("n_walls");
+    if (o_.walls_as_nodes)
+        for (size_t w = 0; w < nw; ++w) {
+            double x0 = wend[4 * w], y0 = wend[4 * w + 1], x1 = wend[4 * w + 2],
+                   y1 = wend[4 * w + 3];
+            double vx = wvel[2 * w], vy = wvel[2 * w + 1];
+            bool moving = vx != 0.0 || vy != 0.0;
+            double ex = x1 - x0, ey = y1 - y0, len2 = ex * ex + ey * ey;
+            long i0 = std::max(0L, static_cast<long>(std::floor((std::min(x0, x1) - g_.origin_x) / dx)) - 1);
+            long i1 = std::min(static_cast<long>(g_.nx) - 1, static_cast<long>(std::ceil((std::max(x0, x1) - g_.origin_x) / dx)) + 1);
+            long j0 = std::max(0L, static_cast<long>(std::floor((std::min(y0, y1) - g_.origin_y) / dx)) - 1);
+            long j1 = std::min(static_cast<long>(g_.ny) - 1, static_cast<long>(std::ceil((std::max(y0, y1) - g_.origin_y) / dx)) + 1);
+            for (long j = j0; j <= j1; ++j)
+                for (long i = i0; i <= i1; ++i) {
+                    double x = g_.node_x(static_cast<size_t>(i)), y = g_.node_y(static_cast<size_t>(j));
+                    double t = len2 > 0 ? std::clamp(((x - x0) * ex + (y - y0) * ey) / len2, 0.0, 1.0) : 0.0;
+                    double qx = x0 + t * ex - x, qy = y0 + t * ey - y;
+                    if (qx * qx + qy * qy <= 0.25 * dx * dx) {
+                        size_t n = static_cast<size_t>(j) * g_.nx + static_cast<size_t>(i);
+                        kind[n] = static_cast<uint8_t>(moving ? NodeKind::MovingWall : NodeKind::FixedWall);
+                        usol[2 * n] = vx;
+                        usol[2 * n + 1] = vy;
+                        frac[n] = 0.0;
+                    }
+                }
+        }
+    out.step = s.step;
+    out.time_s = s.time_s;
+    out.put("solid_fraction", std::move(frac), {g_.ny, g_.nx});
+    out.put("solid_velocity", std::move(usol), {g_.ny, g_.nx, 2});
+    out.put("node_kind", std::move(kind), {g_.ny, g_.nx});
+}
+
+void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input) const {
+    const auto& f = lbm_output.f64("hydro_force");
+    if (f.size() != 2 * g_.nodes())
+        throw exchange::SchemaError("lbm_output: hydro_force has " + std::to_string(f.size() / 2) +
+                                    " nodes, the lattice has " + std::to_string(g_.nodes()));
+    std::vector<double> force(2 * n_bodies_, 0.0), torque(n_bodies_, 0.0);
+    for (const auto& sh : shares_) {
+        double w = sh.area / node_area_[sh.node];
+        double fx = w * f[2 * sh.node], fy = w * f[2 * sh.node + 1];
+        double x = g_.node_x(sh.node % g_.nx), y = g_.node_y(sh.node / g_.nx);
+        force[2 * sh.body] += fx;
+        force[2 * sh.body + 1] += fy;
+        torque[sh.body] += (x - body_x_[sh.body]) * fy - (y - body_y_[sh.body]) * fx;
+    }
+    dem_input.step = lbm_output.step;
+    dem_input.time_s = lbm_output.time_s;
+    dem_input.put("body_force", std::move(force), {n_bodies_, 2});
+    dem_input.put("body_torque", std::move(torque), {n_bodies_});
+}
+
+} // namespace mush::coupler

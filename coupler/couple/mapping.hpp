@@ -1,0 +1,53 @@
+#pragma once
+// Grains to lattice and back (Cook et al. 2004 as the paper uses it):
+//  - to_lattice: per node the solid fraction covered by the circles shrunk by the hydrodynamic
+//    radius factor (exact circle-square areas, summed over circles and clipped at 1), the
+//    area-weighted rigid-body velocity v + omega x r at the node, and node kinds (solid zone
+//    outside the membrane polygon, moving walls).
+//  - to_bodies: each node's hydrodynamic force is shared among the circles covering it in
+//    proportion to their area there, and summed per body as a force and a torque about the
+//    body's centroid.
+// The contributions of every circle to every node are kept from to_lattice, so to_bodies is the
+// exact transpose of the mapping: momentum given to the liquid is momentum taken from the grains.
+#include "exchange/message.hpp"
+#include "lattice_geometry.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mush::coupler {
+
+struct MappingOptions {
+    double hydrodynamic_radius = 0.8;  // factor on circle radii seen by the liquid
+    bool solid_zone_outside_membrane = true;
+    bool walls_as_nodes = true;        // mark nodes on wall segments as (moving) walls
+};
+
+class Mapping {
+  public:
+    Mapping(LatticeGeometry g, MappingOptions o);
+    // dem_state -> lbm_input (its datasets are overwritten).
+    void to_lattice(const exchange::Message& dem_state, exchange::Message& lbm_input);
+    // lbm_output -> dem_input, for the bodies of the last to_lattice.
+    void to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input) const;
+    const LatticeGeometry& geometry() const { return g_; }
+
+  private:
+    struct Share {
+        uint32_t node;
+        uint32_t body;
+        double area;   // m^2 of this body's circles inside the node's cell
+    };
+    LatticeGeometry g_;
+    MappingOptions o_;
+    std::vector<Share> shares_;          // sorted by node
+    std::vector<double> node_area_;      // total solid area per node (before clipping)
+    std::vector<double> body_x_, body_y_;
+    size_t n_bodies_ = 0;
+};
+
+// True when (x, y) lies inside the closed polygon (even-odd rule).
+bool point_in_polygon(double x, double y, const std::vector<double>& px,
+                      const std::vector<double>& py);
+
+} // namespace mush::coupler

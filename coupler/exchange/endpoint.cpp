@@ -1,0 +1,32 @@
+#include "endpoint.hpp"
+
+#include "common/options.hpp"
+
+namespace mush::exchange {
+
+std::string channel_name(const std::string& prefix, const MessageSpec& m) {
+    return prefix + "." + m.name;
+}
+
+void declare_coupling_options(Options& o) {
+    o.text("couple.prefix", "",
+           "shared-memory channel prefix given by mush-couple; empty for a standalone run");
+    o.real("couple.timeout_s", 10.0, "s",
+           "a coupling peer silent this long is reported as hung", 0.1, 86400.0);
+    o.integer("couple.substeps", 1, "1",
+              "DEM steps per coupling step (set by mush-couple from coupling.n_sub)", 1, 100000000);
+}
+
+Endpoint::Endpoint(const std::string& prefix, ComponentRole role, double timeout_s)
+    : role_(role), wait_{timeout_s, {}},
+      in_(Channel::open(channel_name(prefix, role == ComponentRole::Dem ? dem_input() : lbm_input()),
+                        Role::Reader, timeout_s)),
+      out_(Channel::open(
+          channel_name(prefix, role == ComponentRole::Dem ? dem_state() : lbm_output()),
+          Role::Writer, timeout_s)) {}
+
+void Endpoint::publish(const Message& m) { out_.publish(m, wait_); }
+
+void Endpoint::receive(Message& m) { in_.receive_into(m, wait_); }
+
+} // namespace mush::exchange

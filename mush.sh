@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# mush quick start:
+#   ./mush.sh demo   install what is missing, build, run the main job on its embedded default
+#   ./mush.sh test   install what is missing, build, run every test
+# Also: ./mush.sh build [release|debug], ./mush.sh bench
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+root="$(pwd)"
+preset="${MUSH_PRESET:-release}"
+
+install_deps() { bash scripts/install-deps.sh; }
+
+build() {
+  local p="${1:-$preset}"
+  if [ ! -f "build/$p/build.ninja" ]; then
+    cmake --preset "$p" > "build-$p-configure.log" 2>&1 || { cat "build-$p-configure.log"; exit 1; }
+    rm -f "build-$p-configure.log"
+  fi
+  # Quiet when there is nothing to do; the full log on failure.
+  local log; log="$(mktemp)"
+  if ! cmake --build --preset "$p" > "$log" 2>&1; then cat "$log"; rm -f "$log"; exit 1; fi
+  rm -f "$log"
+}
+
+cmd="${1:-help}"
+shift || true
+case "$cmd" in
+  demo)
+    install_deps
+    build
+    out="${MUSH_DEMO_OUT:-$root/runs/demo}"
+    "build/$preset/bin/mush" run "$root/workflows/demo.ini" --out "$out" "$@"
+    echo "mush demo: results in $out (summary.json, *.png, *.xmf for ParaView, log.txt)"
+    ;;
+  test)
+    install_deps
+    build
+    ctest --preset "$preset" "$@"
+    ;;
+  build)
+    install_deps
+    build "${1:-$preset}"
+    ;;
+  bench)
+    install_deps
+    build
+    bash scripts/run-benchmarks.sh "build/$preset/bin"
+    ;;
+  *)
+    sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+    [ "$cmd" = help ] || exit 2
+    ;;
+esac

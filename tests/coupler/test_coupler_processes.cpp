@@ -1,0 +1,117 @@
+// mush-couple with the test peers as real, separate processes: the coupled answer against its
+// closed form, and faults (crash, kill, hang) reported quickly, naming the component.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path bin() {
+    char buf[4096];
+    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+    buf[n] = '\0';
+    return fs::path(buf).parent_path();
+}
+
+struct Result {
+    int status;
+    double seconds;
+    std::string output;
+};
+
+Result couple(const std::string& name, const std::vector<std::string>& extra) {
+    fs::path out = fs::temp_directory_path() / ("mush-couple-test-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(out);
+    fs::create_directories(out);
+    fs::path ini = out / "case.ini";
+    std::ofstream(ini) << "[components]\ndem = " << (bin() / "peer-dem").string() << "\nlbm = "
+                       << (bin() / "peer-lbm").string()
+                       << "\n[coupling]\nsteps = 40\nn_sub = 10\ndt = 1e-4\nhydrodynamic_radius = 0.8\n"
+                          "timeout_s = 2\n[lattice]\nnx = 64\nny = 64\ndx = 4e-5\n"
+                          "[dem]\nbodies_x = 3\nbodies_y = 3\nradius = 1e-4\nspacing = 6e-4\norigin = 6e-4\n"
+                          "density = 2500\nthickness = 1\nvx = 1e-3\nvy = 5e-4\n"
+                          "[lbm]\ngamma = 1e6\n";
+    std::string cmd = (bin() / "mush-couple").string() + " " + ini.string() + " --out=" + (out / "run").string();
+    for (const auto& e : extra)
+        cmd += " " + e;
+    cmd += " > " + (out / "stdout.txt").string() + " 2>&1";
+    auto t0 = std::chrono::steady_clock::now();
+    int st = std::system(cmd.c_str());
+    double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ifstream in(out / "stdout.txt");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : 128, dt, ss.str() + "\n[run dir " + out.string() + "]"};
+}
+
+int count_segments() {
+    int n = 0;
+    for (auto& e : fs::directory_iterator("/dev/shm"))
+        if (e.path().filename().string().rfind("mush.", 0) == 0)
+            ++n;
+    return n;
+}
+} // namespace
+
+TEST_CASE("three processes couple through shared memory and match the closed form") {
+    Result r = couple("ok", {});
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    fs::path run = fs::temp_directory_path() / ("mush-couple-test-ok-" + std::to_string(getpid())) / "run";
+    nlohmann::json dem = nlohmann::json::parse(std::ifstream(run / "dem" / "summary.json"));
+    // Each disk: m dv/dt = -gamma A_h v, force held over n_sub substeps (explicit in the force).
+    double r0 = 1e-4, m = 2500 * M_PI * r0 * r0, Ah = M_PI * 0.64 * r0 * r0, gamma = 1e6;
+    double factor = 1.0 - gamma * Ah * 10 * 1e-5 / m, v = 1e-3;
+    for (int k = 0; k < 40; ++k)
+        v *= factor;
+    CHECK(dem["momentum_x"].get<double>() == Approx(9 * m * v).epsilon(1e-9));
+    nlohmann::json s = nlohmann::json::parse(std::ifstream(run / "summary.json"));
+    CHECK(s["figures"]["coupling_steps"] == 40);
+    CHECK(s["wall_s"].contains("exchange"));
+    // No file written on the exchange path: the run directory holds only the logs and results.
+    for (auto& e : fs::recursive_directory_iterator(run))
+        CHECK(e.path().extension() != ".h5");
+}
+
+TEST_CASE("a crashing DEM or LBM is reported within seconds, naming the component") {
+    int before = count_segments();
+    for (std::string role : {"dem", "lbm"}) {
+        Result r = couple("crash-" + role, {"--" + role + ".crash_at_step=7"});
+        INFO(r.output);
+        CHECK(r.status != 0);
+        CHECK(r.seconds < 5.0);
+        CHECK(r.output.find("the " + role + " component") != std::string::npos);
+        CHECK(r.output.find("signal 6") != std::string::npos);
+        CHECK(r.output.find("coupling step 7") != std::string::npos);
+    }
+    CHECK(count_segments() <= before);
+}
+
+TEST_CASE("a hung component is reported after the configured timeout") {
+    for (std::string role : {"dem", "lbm"}) {
+        Result r = couple("hang-" + role, {"--" + role + ".hang_at_step=5", "--coupling.timeout_s=1"});
+        INFO(r.output);
+        CHECK(r.status != 0);
+        CHECK(r.seconds < 5.0);
+        CHECK(r.output.find("the " + role + " component") != std::string::npos);
+        CHECK(r.output.find("stopped answering") != std::string::npos);
+    }
+}
+
+TEST_CASE("bad input to a component stops the run with the component's own message") {
+    Result r = couple("badkey", {"--dem.no_such_key=3"});
+    INFO(r.output);
+    CHECK(r.status != 0);
+    CHECK(r.seconds < 5.0);
+    CHECK(r.output.find("no_such_key") != std::string::npos);
+}

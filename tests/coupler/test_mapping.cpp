@@ -1,0 +1,92 @@
+#include "circle_cell_area.hpp"
+#include "fill.hpp"
+#include "mapping.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace mush::coupler;
+using namespace mush::exchange;
+
+TEST_CASE("circle-rectangle area is exact against fine quadrature and limits") {
+    // Whole disc, half disc, quarter disc.
+    CHECK(circle_rectangle_area(0, 0, 1, -2, 2, -2, 2) == Approx(M_PI).epsilon(1e-14));
+    CHECK(circle_rectangle_area(0, 0, 1, 0, 2, -2, 2) == Approx(M_PI / 2).epsilon(1e-14));
+    CHECK(circle_rectangle_area(0, 0, 1, 0, 2, 0, 2) == Approx(M_PI / 4).epsilon(1e-14));
+    CHECK(circle_rectangle_area(0, 0, 1, 2, 3, 0, 1) == 0.0);
+    // Random cells against a 4000 x 4000 midpoint rule.
+    const double cx = 0.37, cy = -0.21, r = 1.3;
+    const double cells[][4] = {{-1, 0, -1, 0}, {0.5, 1.5, 0.2, 1.2}, {-1.2, -0.2, 0.4, 1.4}, {0.2, 0.4, -0.3, -0.1}};
+    for (const auto& c : cells) {
+        const int n = 4000;
+        double hx = (c[1] - c[0]) / n, hy = (c[3] - c[2]) / n, sum = 0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                double x = c[0] + (i + 0.5) * hx - cx, y = c[2] + (j + 0.5) * hy - cy;
+                sum += (x * x + y * y <= r * r) ? hx * hy : 0.0;
+            }
+        CHECK(circle_rectangle_area(cx, cy, r, c[0], c[1], c[2], c[3]) == Approx(sum).margin(2e-5));
+    }
+}
+
+TEST_CASE("mapping: solid fraction integrates to the hydrodynamic area; forces are conserved") {
+    LatticeGeometry g{40, 30, 1e-4, 0.0, 0.0};
+    Mapping map(g, MappingOptions{0.8, false, true});
+    std::map<std::string, size_t> dims{{"n_bodies", 3}, {"n_circles", 6}, {"n_walls", 0}, {"n_membrane", 0}};
+    Message s = filled_message(dem_state(), dims, 3);
+    std::vector<double> pos{1.2e-3, 1.1e-3, 2.5e-3, 1.6e-3, 3.1e-3, 0.9e-3};
+    s.put("bodies/position", pos, {3, 2});
+    s.put("circles/body", std::vector<int64_t>{0, 0, 1, 1, 2, 2}, {6});
+    s.put("circles/offset", std::vector<double>{-1e-4, 0, 1e-4, 0, 0, -1.2e-4, 0, 1.2e-4, 0.5e-4, 0.5e-4, -0.5e-4, -0.5e-4}, {6, 2});
+    std::vector<double> radius{1.5e-4, 1.5e-4, 1.2e-4, 1.2e-4, 1.0e-4, 1.0e-4};
+    s.put("circles/radius", radius, {6});
+    Message in(lbm_input());
+    map.to_lattice(s, in);
+    const auto& eps = in.f64("solid_fraction");
+    double area = 0;
+    for (double e : eps)
+        area += e * g.dx * g.dx;
+    // Circles of one clump overlap; clipping at 1 per node removes only part of the lens.
+    double sum_circles = 0;
+    for (double r : radius)
+        sum_circles += M_PI * 0.64 * r * r;
+    CHECK(area <= sum_circles * (1 + 1e-12));
+    CHECK(area > 0.8 * sum_circles);
+
+    Message out(lbm_output());
+    std::vector<double> f(2 * g.nodes());
+    double fx = 0, fy = 0;
+    for (size_t k = 0; k < g.nodes(); ++k) {
+        f[2 * k] = eps[k] > 0 ? std::sin(0.1 * k) : 0.0;
+        f[2 * k + 1] = eps[k] > 0 ? std::cos(0.07 * k) : 0.0;
+        fx += f[2 * k];
+        fy += f[2 * k + 1];
+    }
+    out.put("hydro_force", f, {g.ny, g.nx, 2});
+    out.put("pressure", std::vector<double>(g.nodes()), {g.ny, g.nx});
+    Message din(dem_input());
+    map.to_bodies(out, din);
+    const auto& bf = din.f64("body_force");
+    double bx = bf[0] + bf[2] + bf[4], by = bf[1] + bf[3] + bf[5];
+    CHECK(bx == Approx(fx).epsilon(1e-12));
+    CHECK(by == Approx(fy).epsilon(1e-12));
+}
+
+TEST_CASE("rigid-body velocity at nodes is v + omega x r") {
+    LatticeGeometry g{20, 20, 1e-4, 0.0, 0.0};
+    Mapping map(g, MappingOptions{1.0, false, false});
+    std::map<std::string, size_t> dims{{"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 0}, {"n_membrane", 0}};
+    Message s = filled_message(dem_state(), dims, 1);
+    s.put("bodies/position", std::vector<double>{1e-3, 1e-3}, {1, 2});
+    s.put("bodies/velocity", std::vector<double>{0.1, -0.2}, {1, 2});
+    s.put("bodies/angular_velocity", std::vector<double>{50.0}, {1});
+    s.put("circles/body", std::vector<int64_t>{0}, {1});
+    s.put("circles/offset", std::vector<double>{0, 0}, {1, 2});
+    s.put("circles/radius", std::vector<double>{4e-4}, {1});
+    Message in(lbm_input());
+    map.to_lattice(s, in);
+    const auto& u = in.f64("solid_velocity");
+    size_t i = 12, j = 9, k = j * 20 + i; // node at (1.2e-3, 0.9e-3): r = (2e-4, -1e-4)
+    CHECK(u[2 * k] == Approx(0.1 - 50.0 * (-1e-4)));
+    CHECK(u[2 * k + 1] == Approx(-0.2 + 50.0 * 2e-4));
+}

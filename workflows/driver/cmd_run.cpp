@@ -1,0 +1,98 @@
+#include "commands.hpp"
+#include "common/error.hpp"
+#include "common/run_directory.hpp"
+#include "workflow_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <algorithm>
+#include <map>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace mush::driver {
+
+namespace {
+// Which executable runs which kind of workflow. A new kind is one line here.
+const std::map<std::string, std::string>& runners() {
+    static const std::map<std::string, std::string> r{
+        {"coupled", "mush-couple"}, {"dem", "mush-dem"}, {"lbm", "mush-lbm"},
+        {"analysis", "mush-analyze"}};
+    return r;
+}
+} // namespace
+
+int cmd_run(const std::vector<std::string>& args) {
+    if (args.empty() || args[0].rfind("--", 0) == 0)
+        throw InputError("usage: mush run FILE.ini [--section.key=value ...] [--out DIR]");
+    std::string file = args[0];
+    if (!fs::exists(file) && fs::exists(fs::path(workflows_dir()) / file))
+        file = (fs::path(workflows_dir()) / file).string();
+    WorkflowFile wf = read_workflow(file);
+    auto it = runners().find(wf.kind);
+    if (it == runners().end()) {
+        std::string kinds;
+        for (const auto& [k, v] : runners())
+            kinds += (kinds.empty() ? "" : ", ") + k;
+        throw InputError("file '" + file + "': [workflow] kind = '" + wf.kind +
+                         "' is not known (known: " + kinds + ")");
+    }
+    std::string out;
+    std::vector<std::string> pass;
+    for (size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == "--out") {
+            if (i + 1 >= args.size())
+                throw InputError("--out needs a directory");
+            out = args[++i];
+        } else if (args[i].rfind("--out=", 0) == 0) {
+            out = args[i].substr(6);
+        } else {
+            pass.push_back(args[i]);
+        }
+    }
+    if (out.empty())
+        out = (fs::path("runs") / fs::path(file).stem()).string();
+    RunDirectory rd(out);
+    // The run keeps its exact input, less the [workflow] section the driver consumed.
+    std::string input = (fs::path(out) / "input.ini").string();
+    write_file_atomic(input, "# from " + fs::absolute(file).string() + "\n" + wf.body);
+    rd.log().line("mush run " + file + " (kind " + wf.kind + ") -> " + it->second);
+
+    std::string exe = (fs::path(bin_dir()) / it->second).string();
+    if (::access(exe.c_str(), X_OK) != 0)
+        throw RuntimeFailure("workflow kind '" + wf.kind + "' needs " + exe +
+                             ", which is not built");
+    std::vector<std::string> argv_s{exe, input};
+    argv_s.insert(argv_s.end(), pass.begin(), pass.end());
+    argv_s.push_back("--out=" + out);
+    std::vector<char*> argv;
+    for (auto& s : argv_s)
+        argv.push_back(s.data());
+    argv.push_back(nullptr);
+    std::fflush(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    throw RuntimeFailure("cannot start " + exe);
+}
+
+int cmd_list(const std::vector<std::string>&) {
+    fs::path root = workflows_dir();
+    std::vector<std::pair<std::string, std::string>> rows;
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+        if (e.path().extension() != ".ini")
+            continue;
+        std::string rel = fs::relative(e.path(), root).string();
+        try {
+            WorkflowFile wf = read_workflow(e.path().string());
+            rows.emplace_back(rel, "[" + wf.kind + "] " + wf.description);
+        } catch (const std::exception& ex) {
+            rows.emplace_back(rel, std::string("(unreadable: ") + ex.what() + ")");
+        }
+    }
+    std::sort(rows.begin(), rows.end());
+    for (const auto& [name, desc] : rows)
+        std::printf("%-36s %s\n", name.c_str(), desc.c_str());
+    return 0;
+}
+
+} // namespace mush::driver

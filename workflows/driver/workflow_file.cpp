@@ -1,0 +1,66 @@
+#include "workflow_file.hpp"
+
+#include "common/error.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace mush::driver {
+
+namespace {
+std::string trim(const std::string& s) {
+    auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos)
+        return "";
+    auto e = s.find_last_not_of(" \t\r");
+    return s.substr(b, e - b + 1);
+}
+} // namespace
+
+WorkflowFile read_workflow(const std::string& path) {
+    std::ifstream in(path);
+    if (!in)
+        throw InputError("cannot read workflow file '" + path + "'");
+    WorkflowFile wf;
+    wf.path = path;
+    std::string line, section;
+    std::ostringstream body;
+    int lineno = 0;
+    while (std::getline(in, line)) {
+        ++lineno;
+        std::string t = trim(line);
+        if (!t.empty() && t.front() == '[') {
+            if (t.back() != ']')
+                throw InputError("file '" + path + "' line " + std::to_string(lineno) +
+                                 ": malformed section header '" + t + "'");
+            section = trim(t.substr(1, t.size() - 2));
+        }
+        if (section != "workflow") {
+            body << line << "\n";
+            continue;
+        }
+        auto hash = t.find('#');
+        if (hash != std::string::npos)
+            t = trim(t.substr(0, hash));
+        if (t.empty() || t.front() == '[')
+            continue;
+        auto eq = t.find('=');
+        if (eq == std::string::npos)
+            throw InputError("file '" + path + "' line " + std::to_string(lineno) +
+                             ": expected key = value in [workflow]");
+        std::string key = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
+        if (key == "kind")
+            wf.kind = value;
+        else if (key == "description")
+            wf.description = value;
+        else
+            throw InputError("file '" + path + "': unknown key 'workflow." + key +
+                             "' (allowed: kind, description)");
+    }
+    if (wf.kind.empty())
+        throw InputError("file '" + path + "': missing [workflow] kind (e.g. kind = coupled)");
+    wf.body = body.str();
+    return wf;
+}
+
+} // namespace mush::driver

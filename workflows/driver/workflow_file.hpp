@@ -1,0 +1,19 @@
+#pragma once
+// A workflow INI file: its [workflow] section (kind, description) tells the driver which program
+// runs it; every other section belongs to that program and is checked by it (unknown keys are its
+// errors, reported with this file's name).
+#include <map>
+#include <string>
+
+namespace mush::driver {
+
+struct WorkflowFile {
+    std::string path;
+    std::string kind;         // "coupled", "dem", "lbm", ...
+    std::string description;  // one line for `mush list`
+    std::string body;         // the file without its [workflow] section
+};
+
+WorkflowFile read_workflow(const std::string& path);
+
+} // namespace mush::driver
