@@ -2,6 +2,12 @@
 # intensity processing, DIC, profiles), its validation cases and the `mush-analyze` executable.
 # Links mush_exchange only (never DEM or LBM code): DEM states arrive as HDF5 snapshots.
 add_library(mush_analysis
+  dic/bspline_image.cpp
+  dic/correlate.cpp
+  dic/dic_field.cpp
+  dic/sequence.cpp
+  dic/strain.cpp
+  dic/subset_correlator.cpp
   image/filters.cpp
   image/hdf5_stack.cpp
   tiff/tiff_io.cpp
@@ -9,3 +15,26 @@ add_library(mush_analysis
 target_include_directories(mush_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mush_analysis PUBLIC mush_exchange Eigen3::Eigen GSL::gsl TIFF::TIFF
                       OpenMP::OpenMP_CXX)
+
+# Validation cases (`mush validate imaging.*`, also `mush-analyze validate`).
+add_library(mush_analysis_validation
+  validation/data_dir.cpp
+  validation/dic_sample14.cpp
+  validation/dic_sample5.cpp
+  validation/register.cpp
+)
+target_link_libraries(mush_analysis_validation PUBLIC mush_analysis)
+target_compile_definitions(mush_analysis_validation PRIVATE
+  MUSH_ANALYSIS_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+foreach(case dic_sample5 dic_sample14)
+  mush_add_validation_case(imaging.${case} TIMEOUT 120)
+endforeach()
+
+add_executable(mush-analyze
+  cli/commands.cpp
+  cli/dic_command.cpp
+  cli/main.cpp
+  cli/subcommand.cpp
+  cli/validate_command.cpp
+)
+target_link_libraries(mush-analyze PRIVATE mush_analysis mush_analysis_validation)

@@ -1,3 +1,4 @@
 # Unit tests of components/analysis (imaging). Validation cases are registered by the component.
 mush_add_catch_test(test_analysis_image_io test_image_io.cpp LIBS mush_analysis TIFF::TIFF
                     LABELS analysis TIMEOUT 60)
+mush_add_catch_test(test_analysis_dic test_dic.cpp LIBS mush_analysis LABELS analysis TIMEOUT 60)

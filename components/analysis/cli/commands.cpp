@@ -1,0 +1,14 @@
+// The subcommands of mush-analyze: one registration line each.
+#include "cli/subcommand.hpp"
+
+namespace mush::analysis::cli {
+
+void register_dic_command(SubcommandTable&);
+void register_validate_command(SubcommandTable&);
+
+void register_all_commands(SubcommandTable& t) {
+    register_dic_command(t);
+    register_validate_command(t);
+}
+
+} // namespace mush::analysis::cli

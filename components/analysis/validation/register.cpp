@@ -1,0 +1,13 @@
+#include "validation/register.hpp"
+
+#include "validation/cases.hpp"
+
+namespace mush::analysis {
+
+void register_validation(mush::validation::Registry& registry) {
+    using namespace validation_cases;
+    registry.add(dic_sample5());
+    registry.add(dic_sample14());
+}
+
+} // namespace mush::analysis
