@@ -45,7 +45,9 @@ configure_file(coupler/common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/mush/
 
 add_subdirectory(coupler)          # exchange library (schema, shm channels) + common conventions
 add_subdirectory(components/dem)
+add_subdirectory(components/dem/coupling)   # mush-dem's coupled mode (the DEM role's loop)
 add_subdirectory(components/lbm)
+add_subdirectory(components/lbm/coupling)   # mush-lbm's coupled mode (the LBM role's loop)
 add_subdirectory(components/analysis)
 add_subdirectory(workflows)        # the `mush` driver, validation registry
 add_subdirectory(tests)

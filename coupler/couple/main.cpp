@@ -27,8 +27,8 @@ void declare(Options& o) {
     o.integer("lattice.nx", 64, "1", "lattice nodes along x", 2, 100000);
     o.integer("lattice.ny", 64, "1", "lattice nodes along y", 2, 100000);
     o.real("lattice.dx", 40e-6, "m", "lattice spacing (the paper: 40 um)", 0, 1, true);
-    o.real("lattice.origin_x", 0.0, "m", "x of node (0, 0) in the DEM frame");
-    o.real("lattice.origin_y", 0.0, "m", "y of node (0, 0) in the DEM frame");
+    o.real("lattice.origin_x", 0.0, "m", "x of the lattice domain's lower-left corner in the DEM frame (nodes at cell centres)");
+    o.real("lattice.origin_y", 0.0, "m", "y of the lattice domain's lower-left corner in the DEM frame");
     o.text("out", "runs/coupled", "run directory");
     o.text("record", "", "keep every exchanged buffer as .h5 files in this directory");
     o.text("dump-exchange", "", "keep the last buffer of each channel as .h5 in this directory");

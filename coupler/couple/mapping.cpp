@@ -53,10 +53,10 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         double cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
         double cy = pos[2 * b + 1] + sa * coff[2 * c] + ca * coff[2 * c + 1];
         double r = crad[c] * o_.hydrodynamic_radius;
-        long i0 = static_cast<long>(std::floor((cx - r - g_.origin_x + half) / dx));
-        long i1 = static_cast<long>(std::floor((cx + r - g_.origin_x + half) / dx));
-        long j0 = static_cast<long>(std::floor((cy - r - g_.origin_y + half) / dx));
-        long j1 = static_cast<long>(std::floor((cy + r - g_.origin_y + half) / dx));
+        long i0 = static_cast<long>(std::floor((cx - r - g_.origin_x) / dx));
+        long i1 = static_cast<long>(std::floor((cx + r - g_.origin_x) / dx));
+        long j0 = static_cast<long>(std::floor((cy - r - g_.origin_y) / dx));
+        long j1 = static_cast<long>(std::floor((cy + r - g_.origin_y) / dx));
         i0 = std::max(i0, 0L);
         j0 = std::max(j0, 0L);
         i1 = std::min(i1, static_cast<long>(g_.nx) - 1);

@@ -86,7 +86,7 @@ TEST_CASE("rigid-body velocity at nodes is v + omega x r") {
     Message in(lbm_input());
     map.to_lattice(s, in);
     const auto& u = in.f64("solid_velocity");
-    size_t i = 12, j = 9, k = j * 20 + i; // node at (1.2e-3, 0.9e-3): r = (2e-4, -1e-4)
-    CHECK(u[2 * k] == Approx(0.1 - 50.0 * (-1e-4)));
-    CHECK(u[2 * k + 1] == Approx(-0.2 + 50.0 * 2e-4));
+    size_t i = 12, j = 9, k = j * 20 + i; // node at (1.25e-3, 0.95e-3): r = (2.5e-4, -0.5e-4)
+    CHECK(u[2 * k] == Approx(0.1 - 50.0 * (-0.5e-4)));
+    CHECK(u[2 * k + 1] == Approx(-0.2 + 50.0 * 2.5e-4));
 }

@@ -1,0 +1,22 @@
+#pragma once
+// The DEM side of a coupled run (the loop in coupler/exchange/endpoint.hpp): publish the grain
+// state, receive per-body force and torque, advance `substeps` DEM steps, repeat until "stop".
+#include <functional>
+#include <string>
+
+namespace mush::dem {
+
+class Simulation;
+
+struct CoupledModeHooks {
+    // Called after each coupling step's substeps with the coupling step number.
+    std::function<void(long coupling_step)> after_step;
+    // Called when the coupler asks for a checkpoint of the current state.
+    std::function<void(long coupling_step)> checkpoint;
+};
+
+// Returns the number of coupling steps done when the coupler said stop.
+long run_coupled(Simulation& sim, const std::string& prefix, double timeout_s, long substeps,
+                 const CoupledModeHooks& hooks = {});
+
+} // namespace mush::dem
