@@ -14,6 +14,8 @@ add_library(mush_lbm_validation
   validation/poiseuille.cpp
   validation/couette.cpp
   validation/taylor_green.cpp
+  validation/permeability.cpp
+  validation/moving_disk.cpp
 )
 target_link_libraries(mush_lbm_validation PUBLIC mush_lbm)
 

@@ -16,6 +16,7 @@ using exchange::NodeKind;
 
 namespace {
 constexpr uint8_t kOpenGhost = 255; // outflow ghost: neither liquid nor wall
+constexpr size_t kParallelThreshold = 40000; // active nodes below which a step runs serially
 
 bool is_wall_kind(uint8_t k) {
     return k == static_cast<uint8_t>(NodeKind::SolidZone) ||
@@ -376,7 +377,9 @@ void Solver::sweep(const C& col) {
     const SolidOperator op = p_.solid_operator;
     const long ny = static_cast<long>(p_.ny);
     const long nx = static_cast<long>(p_.nx);
-#pragma omp parallel for schedule(static)
+    // Small lattices step in well under a millisecond: there a thread team costs more than it
+    // gains (and stalls when a core is shared), so they run on one thread.
+#pragma omp parallel for schedule(static) if (active_count_ > kParallelThreshold)
     for (long y = 0; y < ny; ++y) {
         // interior index m = p - ((y + 1) stride + 1) + y nx
         const long shift = -((y + 1) * static_cast<long>(lat_.stride) + 1) + y * nx;
@@ -443,7 +446,7 @@ void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
     ux.assign(n, 0.0);
     uy.assign(n, 0.0);
     const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
     for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x) {
             const size_t m = static_cast<size_t>(y * nx + x);

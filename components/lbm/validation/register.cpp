@@ -9,6 +9,8 @@ void register_validation(mush::validation::Registry& r) {
     r.add(poiseuille());
     r.add(couette());
     r.add(taylor_green());
+    r.add(permeability());
+    r.add(moving_disk());
 }
 
 } // namespace mush::lbm
