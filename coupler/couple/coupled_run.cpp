@@ -9,6 +9,8 @@
 #include "process.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <sstream>
 #include <unistd.h>
@@ -16,6 +18,20 @@
 namespace mush::coupler {
 
 using namespace mush::exchange;
+
+long latest_checkpoint(const std::filesystem::path& run_dir) {
+    std::filesystem::path p = run_dir / "checkpoints" / "latest.json";
+    if (!std::filesystem::exists(p))
+        return -1;
+    std::ifstream in(p);
+    nlohmann::json j;
+    try {
+        in >> j;
+        return j.at("step").get<long>();
+    } catch (const std::exception& e) {
+        throw InputError("checkpoint record '" + p.string() + "' is unreadable: " + e.what());
+    }
+}
 
 namespace {
 void save_image(const std::filesystem::path& dir, const std::string& name, const Message& m) {
@@ -45,6 +61,11 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         // its patience must outlast the coupler's, so that the coupler names the right culprit.
         argv.push_back("--couple.timeout_s=" + std::to_string(2.0 * cfg.timeout_s + 2.0));
         argv.push_back("--out=" + out.string());
+        argv.push_back("--couple.checkpoint_dir=" + (out / "checkpoints").string());
+        if (cfg.restart_step >= 0)
+            argv.push_back("--couple.restart=" +
+                           checkpoint_path((out / "checkpoints").string(), cfg.restart_step));
+        std::filesystem::create_directories(out / "checkpoints");
         std::string line;
         for (const auto& a : argv)
             line += a + " ";
@@ -122,14 +143,32 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     std::ostringstream series;
     series << "# step time_s mean_solid_fraction total_hydro_force_x_N total_hydro_force_y_N "
               "mean_pressure_Pa\n";
+    long first = 1;
+    if (cfg.restart_step >= 0) {
+        // Resume: keep the history up to the checkpoint, then continue from it.
+        first = cfg.restart_step + 1;
+        std::ifstream old(rd.path() / "coupling.dat");
+        std::string line;
+        while (std::getline(old, line))
+            if (!line.empty() && line[0] != '#' && std::stol(line) <= cfg.restart_step)
+                series << line << "\n";
+        rd.log().line("resuming from the checkpoint set of coupling step " +
+                      std::to_string(cfg.restart_step));
+    }
+    step = first - 1;
     timed_receive(r_state, state, "the initial grain state", dem, lbm);
     keep(state);
-    Progress progress("coupled", static_cast<double>(cfg.steps), "steps", &rd.log());
-    for (step = 1; step <= cfg.steps; ++step) {
+    Progress progress("coupled", static_cast<double>(cfg.steps - first + 1), "steps", &rd.log());
+    for (step = first; step <= cfg.steps; ++step) {
+        // A checkpoint of the state after step k is asked for with the messages of step k + 1
+        // and is consistent once both components have answered them.
+        long prev = step - 1;
+        bool checkpoint = cfg.checkpoint_every > 0 && prev > 0 && prev % cfg.checkpoint_every == 0 &&
+                          prev != cfg.restart_step;
         double m0 = wall_seconds();
         mapping.to_lattice(state, lbm_in);
         lbm_in.step = step;
-        lbm_in.command = "advance";
+        lbm_in.command = checkpoint ? "checkpoint" : "advance";
         t.mapping_s += wall_seconds() - m0;
         keep(lbm_in);
         timed_publish(w_lbm, lbm_in, lbm, dem);
@@ -138,12 +177,22 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         m0 = wall_seconds();
         mapping.to_bodies(lbm_out, dem_in);
         dem_in.step = step;
-        dem_in.command = "advance";
+        dem_in.command = checkpoint ? "checkpoint" : "advance";
         t.mapping_s += wall_seconds() - m0;
         keep(dem_in);
         timed_publish(w_dem, dem_in, dem, lbm);
         timed_receive(r_state, state, "the grain state", dem, lbm);
         keep(state);
+        if (checkpoint) {
+            nlohmann::json rec{{"step", prev},
+                               {"dem", checkpoint_path((rd.path() / "dem" / "checkpoints").string(), prev)},
+                               {"lbm", checkpoint_path((rd.path() / "lbm" / "checkpoints").string(), prev)}};
+            std::filesystem::create_directories(rd.path() / "checkpoints");
+            rd.write_json("checkpoints/step_" + std::to_string(prev) + ".json", rec);
+            rd.write_json("checkpoints/latest.json", rec);
+            // The series up to the checkpoint goes with it, so a resumed run continues it.
+            rd.write_text("coupling.dat", series.str());
+        }
 
         const auto& frac = lbm_in.f64("solid_fraction");
         const auto& f = lbm_out.f64("hydro_force");
@@ -157,7 +206,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         }
         series << step << " " << state.time_s << " " << fs / frac.size() << " " << fx << " " << fy
                << " " << ps / p.size() << "\n";
-        progress.update(static_cast<double>(step));
+        progress.update(static_cast<double>(step - first + 1));
     }
     progress.finish();
     // Stop both: each gets its last message with command "stop" and must exit 0.
@@ -185,6 +234,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
                    &why))
         rd.log().line("plot skipped: " + why);
     summary.set("coupling_steps", cfg.steps);
+    summary.set("resumed_from_step", cfg.restart_step);
     summary.set("bodies", state.dim("n_bodies"));
     summary.set("circles", state.dim("n_circles"));
     summary.set("lattice_nodes", cfg.lattice.nodes());

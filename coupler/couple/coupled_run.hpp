@@ -30,7 +30,12 @@ struct CoupledRunConfig {
     std::filesystem::path record_dir;    // keep every exchanged buffer as .h5 (empty: off)
     std::filesystem::path dump_dir;      // keep the last buffer of each channel as .h5 (empty: off)
     ComponentLaunch dem, lbm;
+    long checkpoint_every = 0;        // coupling steps between coordinated checkpoints (0: off)
+    long restart_step = -1;           // >= 0: resume from the checkpoint set of this step
 };
+
+// The last consistent checkpoint set of a run directory (-1 if none).
+long latest_checkpoint(const std::filesystem::path& run_dir);
 
 struct CoupledRunTimings {
     double mapping_s = 0, exchange_s = 0, waiting_s = 0, total_s = 0;

@@ -29,7 +29,9 @@ void declare(Options& o) {
     o.real("lattice.dx", 40e-6, "m", "lattice spacing (the paper: 40 um)", 0, 1, true);
     o.real("lattice.origin_x", 0.0, "m", "x of the lattice domain's lower-left corner in the DEM frame (nodes at cell centres)");
     o.real("lattice.origin_y", 0.0, "m", "y of the lattice domain's lower-left corner in the DEM frame");
+    o.integer("coupling.checkpoint_every", 0, "1", "coupling steps between coordinated checkpoints (0: none)", 0, 1000000000);
     o.text("out", "runs/coupled", "run directory");
+    o.text("restart", "", "resume the run in this directory from its last consistent checkpoint");
     o.text("record", "", "keep every exchanged buffer as .h5 files in this directory");
     o.text("dump-exchange", "", "keep the last buffer of each channel as .h5 in this directory");
 }
@@ -61,8 +63,29 @@ int body(int argc, char** argv) {
             return 0;
         }
     std::vector<std::string> files, rest;
-    for (const auto& a : args)
-        (a.rfind("--", 0) == 0 ? rest : files).push_back(a);
+    std::string restart_dir;
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--restart" && i + 1 < args.size())
+            restart_dir = args[++i];
+        else if (args[i].rfind("--restart=", 0) == 0)
+            restart_dir = args[i].substr(10);
+        else
+            (args[i].rfind("--", 0) == 0 ? rest : files).push_back(args[i]);
+    }
+    long restart_step = -1;
+    if (!restart_dir.empty()) {
+        // The run directory holds everything: its coupler.ini, dem.ini, lbm.ini and checkpoints.
+        if (!files.empty())
+            throw InputError("--restart takes the run directory alone, not INI files");
+        restart_step = coupler::latest_checkpoint(restart_dir);
+        if (restart_step < 0)
+            throw InputError("run directory '" + restart_dir + "' has no consistent checkpoint "
+                             "(checkpoints/latest.json); was coupling.checkpoint_every set?");
+        files = {(fs::path(restart_dir) / "coupler.ini").string(),
+                 (fs::path(restart_dir) / "dem.ini").string(),
+                 (fs::path(restart_dir) / "lbm.ini").string()};
+        rest.push_back("--out=" + restart_dir);
+    }
     coupler::SplitConfig split = coupler::split_config(files, rest, {"dem", "lbm"});
     opts.parse_text(split.own, files.empty() ? "(no file)" : files.front());
     opts.parse_args(split.own_args);
@@ -70,9 +93,24 @@ int body(int argc, char** argv) {
     RunDirectory rd(opts.get_text("out"));
     Summary summary;
     summary.program("mush-couple");
-    rd.write_text("coupler.ini", opts.to_ini());
-    rd.write_text("dem.ini", split.per_role["dem"]);
-    rd.write_text("lbm.ini", split.per_role["lbm"]);
+    if (restart_step < 0) {
+        // The run keeps its whole input, command-line overrides folded in, so that --restart
+        // (and a reader of the directory) sees exactly what ran.
+        rd.write_text("coupler.ini", opts.to_ini());
+        for (const char* role : {"dem", "lbm"}) {
+            std::string text = split.per_role[role];
+            for (const auto& o : split.role_overrides[role]) {
+                auto eq = o.find('=');
+                if (eq == std::string::npos)
+                    throw InputError("override '" + o + "' needs the form --" + role + ".key=value");
+                std::string key = o.substr(2, eq - 2);
+                auto dot = key.rfind('.');
+                text += "\n# from the command line\n[" + key.substr(0, dot) + "]\n" +
+                        key.substr(dot + 1) + " = " + o.substr(eq + 1) + "\n";
+            }
+            rd.write_text(std::string(role) + ".ini", text);
+        }
+    }
 
     coupler::CoupledRunConfig cfg;
     cfg.lattice.nx = static_cast<size_t>(opts.get_integer("lattice.nx"));
@@ -87,6 +125,8 @@ int body(int argc, char** argv) {
     cfg.capacity_bytes = static_cast<size_t>(opts.get_integer("coupling.capacity_mib")) << 20;
     cfg.record_dir = opts.get_text("record");
     cfg.dump_dir = opts.get_text("dump-exchange");
+    cfg.checkpoint_every = opts.get_integer("coupling.checkpoint_every");
+    cfg.restart_step = restart_step;
     double dt = opts.get_real("coupling.dt");
     long n_sub = opts.get_integer("coupling.n_sub");
     char buf[64];
@@ -96,8 +136,9 @@ int body(int argc, char** argv) {
     std::snprintf(buf, sizeof buf, "%.17g", dt / static_cast<double>(n_sub));
     cfg.dem.args.push_back(std::string("--dem.dt=") + buf);
     cfg.dem.args.push_back("--couple.substeps=" + std::to_string(n_sub));
-    for (const auto& o : split.role_overrides["dem"])
+    for (const auto& o : split.role_overrides["dem"]) // also folded into dem.ini on a fresh run
         cfg.dem.args.push_back(o);
+
     cfg.lbm.role = "lbm";
     cfg.lbm.executable = resolve(opts.get_text("components.lbm"));
     cfg.lbm.args = {(rd.path() / "lbm.ini").string()};
@@ -109,6 +150,7 @@ int body(int argc, char** argv) {
     cfg.lbm.args.push_back(std::string("--lbm.dx=") + buf);
     for (const auto& o : split.role_overrides["lbm"])
         cfg.lbm.args.push_back(o);
+
 
     summary.config(opts.to_json());
     auto timings = coupler::run_coupled(cfg, rd, summary);

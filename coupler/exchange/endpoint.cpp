@@ -2,7 +2,15 @@
 
 #include "common/options.hpp"
 
+#include <cstdio>
+
 namespace mush::exchange {
+
+std::string checkpoint_path(const std::string& dir, long step) {
+    char name[32];
+    std::snprintf(name, sizeof name, "step_%08ld.h5", step);
+    return dir + "/" + name;
+}
 
 std::string channel_name(const std::string& prefix, const MessageSpec& m) {
     return prefix + "." + m.name;
@@ -13,6 +21,10 @@ void declare_coupling_options(Options& o) {
            "shared-memory channel prefix given by mush-couple; empty for a standalone run");
     o.real("couple.timeout_s", 10.0, "s",
            "a coupling peer silent this long is reported as hung", 0.1, 86400.0);
+    o.text("couple.restart", "",
+           "checkpoint file this component resumes from (set by mush-couple --restart)");
+    o.text("couple.checkpoint_dir", "",
+           "where this component writes checkpoints when the coupler asks (step_<k>.h5)");
     o.integer("couple.substeps", 1, "1",
               "DEM steps per coupling step (set by mush-couple from coupling.n_sub)", 1, 100000000);
 }

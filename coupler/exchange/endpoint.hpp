@@ -21,11 +21,14 @@ namespace mush::exchange {
 
 enum class ComponentRole { Dem, Lbm };
 
+// Where a component writes the checkpoint of coupling step k: "<dir>/step_<k>.h5".
+std::string checkpoint_path(const std::string& dir, long step);
+
 // Channel names of a coupled run: "<prefix>.dem_state" etc.
 std::string channel_name(const std::string& prefix, const MessageSpec& m);
 
-// Declares [couple] prefix (empty: standalone run), timeout_s and substeps on a component's
-// options; mush-couple sets all three on the command line.
+// Declares [couple] prefix (empty: standalone run), timeout_s, substeps, restart and
+// checkpoint_dir on a component's options; mush-couple sets them on the command line.
 void declare_coupling_options(Options& o);
 
 class Endpoint {

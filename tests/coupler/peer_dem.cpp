@@ -3,6 +3,7 @@
 // speaking the exchange schema can be coupled, and lets the tests kill, stop or crash a peer.
 #include "common/error.hpp"
 #include "common/options.hpp"
+#include "common/h5io.hpp"
 #include "common/run_directory.hpp"
 #include "exchange/endpoint.hpp"
 
@@ -46,9 +47,17 @@ static int body(int argc, char** argv) {
             vel[2 * b] = o.get_real("dem.vx");
             vel[2 * b + 1] = o.get_real("dem.vy");
         }
+    double dt = o.get_real("dem.dt"), t = 0;
+    if (!o.get_text("couple.restart").empty()) {
+        auto f = h5::open_file(o.get_text("couple.restart"));
+        pos = h5::read<double>(f, "position");
+        vel = h5::read<double>(f, "velocity");
+        ang = h5::read<double>(f, "angle");
+        omg = h5::read<double>(f, "angular_velocity");
+        t = h5::read_attr_double(f, "time");
+    }
     Endpoint ep(o.get_text("couple.prefix"), ComponentRole::Dem, o.get_real("couple.timeout_s"));
     Message state(dem_state()), in(dem_input());
-    double dt = o.get_real("dem.dt"), t = 0;
     long sub = o.get_integer("couple.substeps");
     auto publish = [&](int64_t step) {
         std::vector<int64_t> id(n), cb(n);
@@ -76,6 +85,18 @@ static int body(int argc, char** argv) {
         ep.receive(in);
         if (in.command == "stop")
             break;
+        if (in.command == "checkpoint") {
+            AtomicFile af(checkpoint_path(o.get_text("couple.checkpoint_dir"), in.step - 1));
+            {
+                auto f = h5::create_file(af.temp_path());
+                h5::write(f, "position", pos, {n, 2}, "m");
+                h5::write(f, "velocity", vel, {n, 2}, "m/s");
+                h5::write(f, "angle", ang, {n}, "rad");
+                h5::write(f, "angular_velocity", omg, {n}, "rad/s");
+                h5::attr(f, "time", t);
+            }
+            af.commit();
+        }
         if (in.step == o.get_integer("dem.crash_at_step"))
             std::abort();
         if (in.step == o.get_integer("dem.hang_at_step"))

@@ -2,6 +2,7 @@
 // that pulls on the solid with a linear drag, f = -gamma * solid_fraction * u_s * dx^2 per node.
 #include "common/error.hpp"
 #include "common/options.hpp"
+#include "common/h5io.hpp"
 #include "common/run_directory.hpp"
 #include "exchange/endpoint.hpp"
 
@@ -35,6 +36,14 @@ static int body(int argc, char** argv) {
         ep.receive(in);
         if (in.command == "stop")
             break;
+        if (in.command == "checkpoint") { // stateless liquid: the checkpoint records the step only
+            AtomicFile af(checkpoint_path(o.get_text("couple.checkpoint_dir"), in.step - 1));
+            {
+                auto f = h5::create_file(af.temp_path());
+                h5::attr(f, "step", static_cast<int64_t>(in.step - 1));
+            }
+            af.commit();
+        }
         if (in.step == o.get_integer("lbm.crash_at_step"))
             std::abort();
         if (in.step == o.get_integer("lbm.hang_at_step"))

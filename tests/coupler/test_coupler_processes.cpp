@@ -1,5 +1,7 @@
 // mush-couple with the test peers as real, separate processes: the coupled answer against its
 // closed form, and faults (crash, kill, hang) reported quickly, naming the component.
+#include "test_support.hpp"
+
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -16,12 +18,7 @@
 namespace fs = std::filesystem;
 
 namespace {
-fs::path bin() {
-    char buf[4096];
-    ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-    buf[n] = '\0';
-    return fs::path(buf).parent_path();
-}
+fs::path bin() { return mush::test::bin_dir(); }
 
 struct Result {
     int status;
@@ -108,6 +105,27 @@ TEST_CASE("a hung component is reported after the configured timeout") {
         CHECK(r.output.find("the " + role + " component") != std::string::npos);
         CHECK(r.output.find("stopped answering") != std::string::npos);
     }
+}
+
+TEST_CASE("restart from the last consistent checkpoint ends bit for bit as an uninterrupted run") {
+    Result whole = couple("whole", {"--coupling.checkpoint_every=10"});
+    REQUIRE(whole.status == 0);
+    // Crash the DEM at step 27: checkpoints of steps 10 and 20 exist; 20 is the last consistent.
+    Result broken = couple("broken", {"--coupling.checkpoint_every=10", "--dem.crash_at_step=27"});
+    REQUIRE(broken.status != 0);
+    fs::path base = fs::temp_directory_path();
+    fs::path run_b = base / ("mush-couple-test-broken-" + std::to_string(getpid())) / "run";
+    nlohmann::json latest = nlohmann::json::parse(std::ifstream(run_b / "checkpoints" / "latest.json"));
+    CHECK(latest["step"] == 20);
+    std::string cmd = (bin() / "mush-couple").string() + " --restart " + run_b.string() +
+                      " --dem.crash_at_step=-1 > " + (base / "restart.txt").string() + " 2>&1";
+    int st = std::system(cmd.c_str());
+    REQUIRE(WIFEXITED(st));
+    REQUIRE(WEXITSTATUS(st) == 0);
+    fs::path run_w = base / ("mush-couple-test-whole-" + std::to_string(getpid())) / "run";
+    using mush::test::slurp;
+    CHECK(slurp(run_b / "dem" / "summary.json") == slurp(run_w / "dem" / "summary.json"));
+    CHECK(slurp(run_b / "coupling.dat") == slurp(run_w / "coupling.dat"));
 }
 
 TEST_CASE("bad input to a component stops the run with the component's own message") {

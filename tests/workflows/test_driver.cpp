@@ -1,0 +1,74 @@
+// The `mush` driver as a user meets it: exit codes and messages of run, list, validate.
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path bin() { return mush::test::bin_dir(); }
+
+std::pair<int, std::string> run(const std::string& args) {
+    fs::path out = fs::temp_directory_path() / ("mush-driver-" + std::to_string(getpid()) + ".txt");
+    std::string cmd = (bin() / "mush").string() + " " + args + " > " + out.string() + " 2>&1";
+    int st = std::system(cmd.c_str());
+    std::ifstream in(out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, ss.str()};
+}
+
+fs::path write(const std::string& name, const std::string& text) {
+    fs::path p = fs::temp_directory_path() / ("mush-driver-" + std::to_string(getpid()) + "-" + name);
+    std::ofstream(p) << text;
+    return p;
+}
+} // namespace
+
+TEST_CASE("version and help") {
+    auto [rc, out] = run("--version");
+    CHECK(rc == 0);
+    CHECK(out.find("mush 0.") != std::string::npos);
+    CHECK(out.find("git ") != std::string::npos);
+    CHECK(run("--help").first == 0);
+    CHECK(run("frobnicate").first == 2);
+}
+
+TEST_CASE("mush run refuses bad workflow files with the file and the key") {
+    auto [rc1, o1] = run("run /nonexistent/x.ini");
+    CHECK(rc1 == 2);
+    CHECK(o1.find("/nonexistent/x.ini") != std::string::npos);
+    fs::path nokind = write("nokind.ini", "[workflow]\ndescription = x\n");
+    auto [rc2, o2] = run("run " + nokind.string());
+    CHECK(rc2 == 2);
+    CHECK(o2.find("missing [workflow] kind") != std::string::npos);
+    fs::path badkind = write("badkind.ini", "[workflow]\nkind = teleport\n");
+    auto [rc3, o3] = run("run " + badkind.string());
+    CHECK(rc3 == 2);
+    CHECK(o3.find("'teleport' is not known") != std::string::npos);
+    fs::path badkey = write("badkey.ini", "[workflow]\nkind = coupled\ncolour = red\n");
+    auto [rc4, o4] = run("run " + badkey.string());
+    CHECK(rc4 == 2);
+    CHECK(o4.find("workflow.colour") != std::string::npos);
+}
+
+TEST_CASE("mush list names every shipped workflow with its kind") {
+    auto [rc, out] = run("list");
+    CHECK(rc == 0);
+    for (auto& e : fs::recursive_directory_iterator(MUSH_WORKFLOWS))
+        if (e.path().extension() == ".ini")
+            CHECK(out.find(fs::relative(e.path(), MUSH_WORKFLOWS).string()) != std::string::npos);
+}
+
+TEST_CASE("mush validate refuses unknown cases and options") {
+    CHECK(run("validate no.such.case").first == 2);
+    CHECK(run("validate --bogus").first == 2);
+    auto [rc, out] = run("validate --list");
+    CHECK(rc == 0);
+}
