@@ -7,6 +7,11 @@ add_library(mush_dem
   contact/neighbour_search.cpp
   walls/servo.cpp
   simulation.cpp
+  generate/ellipse_template.cpp
+  generate/sample.cpp
+  measure/measurement_circle.cpp
+  io/snapshot.cpp
+  walls/push_plate.cpp
 )
 target_include_directories(mush_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mush_dem PUBLIC mush_exchange Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl)
@@ -22,5 +27,5 @@ add_library(mush_dem_validation
 )
 target_link_libraries(mush_dem_validation PUBLIC mush_dem)
 
-add_executable(mush-dem app/main.cpp app/validate_command.cpp)
+add_executable(mush-dem app/main.cpp app/validate_command.cpp app/config.cpp app/run_command.cpp)
 target_link_libraries(mush-dem PRIVATE mush_dem mush_dem_validation)

@@ -13,6 +13,10 @@
 namespace mush::dem {
 
 namespace {
+// Below this many items a loop runs on one thread: a parallel region costs microseconds (much
+// more on an oversubscribed machine), more than a few thousand contacts take to evaluate.
+constexpr int64_t kParallelMin = 4096;
+
 // Closest point to p on segment [a, b].
 Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
     const Vec2 ab = b - a;
@@ -159,7 +163,7 @@ PairKind Simulation::kind_of(int32_t ci, int32_t cj) const {
 
 void Simulation::update_circle_positions() {
     const auto n = int64_t(circles_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (int64_t c = 0; c < n; ++c) {
         const auto b = size_t(circles_.body[size_t(c)]);
         circles_.position[size_t(c)] =
@@ -181,6 +185,7 @@ bool Simulation::needs_rebuild() const {
 }
 
 void Simulation::rebuild() {
+    ++rebuilds_;
     if (params_.skin > 0) {
         skin_ = params_.skin;
     } else {
@@ -276,7 +281,7 @@ void Simulation::compute_forces() {
     double elastic = 0;
 
     // --- circle-circle contacts: each pair writes only its own slot ---
-#pragma omp parallel for schedule(static) reduction(+ : elastic)
+#pragma omp parallel for schedule(static) reduction(+ : elastic) if (np >= kParallelMin)
     for (int64_t k = 0; k < np; ++k) {
         PairState& s = pairs_[size_t(k)];
         const auto ci = size_t(s.pair.i), cj = size_t(s.pair.j);
@@ -318,7 +323,7 @@ void Simulation::compute_forces() {
     wall_torque_.resize(size_t(nw));
     wall_overlap_.resize(size_t(nw));
     const ContactModel& wm = model(PairKind::GrainWall);
-#pragma omp parallel for schedule(static) reduction(+ : elastic)
+#pragma omp parallel for schedule(static) reduction(+ : elastic) if (nw >= kParallelMin)
     for (int64_t k = 0; k < nw; ++k) {
         WallPairState& s = wall_pairs_[size_t(k)];
         const auto c = size_t(s.circle);
@@ -426,7 +431,7 @@ void Simulation::compute_forces() {
     const auto nb = int64_t(bodies_.size());
     force_.resize(size_t(nb));
     torque_.resize(size_t(nb));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb >= kParallelMin)
     for (int64_t b = 0; b < nb; ++b) {
         Vec2 f = ext_force_[size_t(b)] + bodies_.mass[size_t(b)] * params_.gravity;
         double tq = ext_torque_[size_t(b)];
@@ -483,7 +488,7 @@ void Simulation::integrate() {
     const double alpha = params_.local_damping;
     const auto nb = int64_t(bodies_.size());
     double kinetic = 0;
-#pragma omp parallel for schedule(static) reduction(+ : kinetic)
+#pragma omp parallel for schedule(static) reduction(+ : kinetic) if (nb >= kParallelMin)
     for (int64_t bi = 0; bi < nb; ++bi) {
         const auto b = size_t(bi);
         Vec2 f = force_[b];
@@ -591,6 +596,15 @@ std::vector<WallPairState> Simulation::wall_pair_states() const {
         if (s.shear_force != 0 || s.rolling_moment != 0)
             out.push_back(s);
     return out;
+}
+
+void Simulation::set_state(Bodies b, Circles c) {
+    bodies_ = std::move(b);
+    circles_ = std::move(c);
+    ext_force_.assign(bodies_.size(), {0, 0});
+    ext_torque_.assign(bodies_.size(), 0);
+    need_rebuild_ = true;
+    bonds_changed_ = true;
 }
 
 void Simulation::restore(double time, int64_t step, std::vector<PairState> pairs,

@@ -132,6 +132,8 @@ class Simulation {
     Energy energy() const { return energy_; }
     double max_speed() const;
     int64_t broken_bond_count() const { return broken_bonds_; }
+    int64_t neighbour_rebuilds() const { return rebuilds_; }
+    size_t neighbour_pairs() const { return pairs_.size(); }
     // Called with a message when a bond breaks (the executable logs it).
     void on_bond_break(std::function<void(const std::string&)> f) { bond_log_ = std::move(f); }
 
@@ -144,6 +146,8 @@ class Simulation {
     std::vector<WallPairState> wall_pair_states() const;
     void restore(double time, int64_t step, std::vector<PairState> pairs,
                  std::vector<WallPairState> wall_pairs);
+    // Replaces bodies and circles wholesale (restart); external loads are reset to zero.
+    void set_state(Bodies bodies, Circles circles);
     // Drops the neighbour list so the next step rebuilds it (after external edits of positions).
     void invalidate_neighbours() { need_rebuild_ = true; }
 
@@ -201,6 +205,7 @@ class Simulation {
     double time_ = 0;
     int64_t step_ = 0;
     int64_t broken_bonds_ = 0;
+    int64_t rebuilds_ = 0;
     std::function<void(const std::string&)> bond_log_;
 };
 

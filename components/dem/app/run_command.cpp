@@ -1,0 +1,244 @@
+#include "app/run_command.hpp"
+
+#include "app/config.hpp"
+#include "common/error.hpp"
+#include "common/progress.hpp"
+#include "common/run_directory.hpp"
+#include "io/snapshot.hpp"
+#include "walls/push_plate.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <omp.h>
+#include <sstream>
+
+namespace mush::dem::app {
+
+namespace {
+
+// Mean equivalent diameter of the grains, from the exact union area of each clump.
+double mean_diameter(const Simulation& sim) {
+    const auto& B = sim.bodies();
+    const auto& C = sim.circles();
+    double sum = 0;
+    for (size_t b = 0; b < B.size(); ++b) {
+        std::vector<CircleShape> shape;
+        for (int32_t c = B.circle_begin[b]; c < B.circle_begin[b + 1]; ++c)
+            shape.push_back({C.offset[size_t(c)], C.radius[size_t(c)]});
+        sum += std::sqrt(4 * union_moments(shape).area / std::numbers::pi);
+    }
+    return B.size() ? sum / double(B.size()) : 0;
+}
+
+// Draws with gnuplot (pngcairo) if it is installed; the script stays in the run directory.
+void gnuplot(const RunDirectory& dir, const std::string& script_name, const std::string& script) {
+    dir.write_text(script_name, script);
+    const std::string cmd = "cd '" + dir.path().string() + "' && gnuplot '" + script_name +
+                            "' > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0)
+        const_cast<RunDirectory&>(dir).log().line("gnuplot failed or missing: " + script_name +
+                                                  " kept for redrawing");
+}
+
+void write_grain_picture(RunDirectory& dir, const Simulation& sim, const std::string& stem) {
+    std::ostringstream grains, membrane, chains;
+    const auto& C = sim.circles();
+    const auto& B = sim.bodies();
+    grains << "# x_m y_m radius_m\n";
+    membrane << "# x_m y_m radius_m (membrane circles)\n";
+    for (size_t c = 0; c < C.size(); ++c) {
+        auto& os = B.group[size_t(C.body[c])] == BodyGroup::Membrane ? membrane : grains;
+        os << C.position[c].x() << " " << C.position[c].y() << " " << C.radius[c] << "\n";
+    }
+    dir.write_text(stem + "_grains.dat", grains.str());
+    dir.write_text(stem + "_membrane.dat", membrane.str());
+    gnuplot(dir, stem + ".gp",
+            "set terminal pngcairo size 1200,1200\nset output '" + stem + ".png'\n"
+            "set size ratio -1\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nunset key\n"
+            "plot '" + stem + "_grains.dat' using 1:2:3 with circles lc rgb '#808080' fs solid 0.5,"
+            " '" + stem + "_membrane.dat' using 1:2:3 with circles lc rgb 'red' fs solid 0.7\n");
+}
+
+} // namespace
+
+int run_command(int argc, char** argv) {
+    mush::Options opts("mush-dem",
+                       "2D DEM of semi-solid grains (two-circle clumps, Fig. 2a contacts, "
+                       "membrane, push plate). Usage: mush-dem [validate case...] | "
+                       "[config.ini...] [--key=value...]. SI units; 2D stresses in N/m; the "
+                       "out-of-plane thickness dem.thickness defaults to 1 m as in PFC2D.");
+    declare_options(opts);
+    opts.text("run.mode", "generate", "generate a sample, or shear it with the push plate",
+              {"generate", "shear"});
+    opts.text("run.input", "", "shear: sample snapshot (sample.h5 of a generate run); empty: "
+                               "generate first");
+    opts.real("shear.plate_speed", 30e-6, "m/s", "push-plate speed (paper: 30 um/s)", 0, 1e3,
+              true);
+    opts.real("shear.plate_x_min", 0.25, "1", "plate start, fraction of the sample width", 0, 1);
+    opts.real("shear.plate_x_max", 0.75, "1", "plate end, fraction of the sample width", 0, 1);
+    opts.real("shear.displacement", 0.1, "1", "plate travel in mean grain diameters", 0, 1e6,
+              true);
+    opts.integer("shear.max_steps", 0, "1", "step limit (0: as the displacement requires)", 0);
+    opts.integer("output.snapshot_every", 0, "1", "steps between snapshots (0: 10 per run)", 0);
+    opts.integer("output.series_every", 0, "1", "steps between time-series rows (0: 1000 per "
+                                                "run)", 0);
+    opts.integer("threads", 0, "1", "OpenMP threads (0: OMP_NUM_THREADS)", 0, 1024);
+    opts.text("out", "dem-run", "output directory");
+    opts.text("restart", "", "snapshot to continue a shear run from (time and step kept)");
+    if (!opts.parse(argc, argv))
+        return 0;
+    if (opts.get_integer("threads") > 0)
+        omp_set_num_threads(int(opts.get_integer("threads")));
+
+    const double t_start = wall_seconds();
+    RunDirectory dir(opts.get_text("out"));
+    dir.log().line("mush-dem " + opts.get_text("run.mode") + " in " + dir.path().string());
+    dir.write_text("config.ini", opts.to_ini());
+    Summary summary;
+    summary.program("mush-dem");
+    summary.config(opts.to_json());
+    const std::string mode = opts.get_text("run.mode");
+    const std::string restart = opts.get_text("restart");
+
+    auto generate = [&]() {
+        SampleSpec spec = sample_spec(opts);
+        GenerationReport rep;
+        Progress prog("generate", double(spec.max_steps), "steps", &dir.log());
+        const double t0 = wall_seconds();
+        Simulation sim = generate_sample(spec, rep, [&](const Simulation&, int64_t k, int64_t) {
+            prog.update(double(k));
+        });
+        prog.finish();
+        summary.wall_time("generate", wall_seconds() - t0);
+        summary.set("grains", rep.grains);
+        summary.set("circles", rep.circles);
+        summary.set("membrane_grains", rep.membrane_grains);
+        summary.set("generation_steps", rep.steps);
+        summary.set("settled", rep.settled);
+        summary.set("settle_max_speed_m_per_s", rep.max_speed);
+        summary.set("box_m", {rep.box_width, rep.box_height});
+        summary.set("F0_N", rep.F0);
+        summary.set("U0_m", rep.U0);
+        summary.set("Uy_m", rep.Uy);
+        summary.set("Fy_N", rep.Fy);
+        summary.set("FN_N", rep.FN);
+        summary.set("packing_fraction_measurement_circles", rep.packing_fraction);
+        summary.set("packing_fraction_std", rep.packing_fraction_std);
+        summary.set("measurement_circle_diameter_m", rep.measurement_diameter);
+        summary.set("packing_fraction_box", rep.box_packing_fraction);
+        summary.set("void_ratio", (1 - rep.packing_fraction) / rep.packing_fraction);
+        summary.set("template_shape_error_max", rep.max_template_shape_error);
+        summary.set("template_area_error_mean", rep.mean_template_area_error);
+        summary.set("target_packing_fraction", spec.target_packing);
+        char line[512];
+        std::snprintf(line, sizeof line,
+                      "generated %d grains (%d circles), %d membrane grains, %lld steps, "
+                      "settled=%d; F_0 = %.4g N, U_0 = %.4g m, f = %.4f +- %.4f",
+                      rep.grains, rep.circles, rep.membrane_grains, (long long)rep.steps,
+                      int(rep.settled), rep.F0, rep.U0, rep.packing_fraction,
+                      rep.packing_fraction_std);
+        dir.log().line(line);
+        std::fprintf(stderr, "%s\n", line);
+        io::write_snapshot(sim, dir.file("sample.h5"));
+        io::XdmfSeries series(dir.path());
+        series.add(sim, "sample.h5");
+        write_grain_picture(dir, sim, "sample");
+        return sim;
+    };
+
+    if (mode == "generate") {
+        generate();
+        summary.wall_time("total", wall_seconds() - t_start);
+        summary.write(dir);
+        return 0;
+    }
+
+    // --- shear ---
+    Simulation sim = !restart.empty() ? io::read_snapshot(restart)
+                     : !opts.get_text("run.input").empty()
+                         ? io::read_snapshot(opts.get_text("run.input"))
+                         : generate();
+    if (restart.empty()) {
+        // Keys set by hand override the sample's stored timestep and damping.
+        Parameters p = sim.parameters();
+        if (opts.source("dem.dt") != "default" || p.dt == 0)
+            p.dt = opts.get_real("dem.dt");
+        if (opts.source("dem.damping") != "default")
+            p.local_damping = opts.get_real("dem.damping");
+        sim.set_parameters(p);
+    }
+    sim.on_bond_break([&](const std::string& m) { dir.log().line(m); });
+    int32_t plate = -1;
+    for (size_t w = 0; w < sim.walls().size(); ++w)
+        if (sim.walls()[w].mode == WallMode::Prescribed && sim.walls()[w].velocity.y() > 0)
+            plate = int32_t(w);
+    if (plate < 0)
+        plate = add_push_plate(sim, opts.get_real("shear.plate_x_min"),
+                               opts.get_real("shear.plate_x_max"),
+                               opts.get_real("shear.plate_speed"));
+    const double d_mean = mean_diameter(sim);
+    const double speed = sim.walls()[size_t(plate)].velocity.y();
+    int64_t total = opts.get_integer("shear.max_steps");
+    if (total == 0)
+        total = int64_t(std::ceil(opts.get_real("shear.displacement") * d_mean / (speed * sim.dt())));
+    const int64_t snap_every = opts.get_integer("output.snapshot_every") > 0
+                                   ? opts.get_integer("output.snapshot_every")
+                                   : std::max<int64_t>(1, total / 10);
+    const int64_t row_every = opts.get_integer("output.series_every") > 0
+                                  ? opts.get_integer("output.series_every")
+                                  : std::max<int64_t>(1, total / 1000);
+    dir.log().line("shear: " + std::to_string(total) + " steps of " + std::to_string(sim.dt()) +
+                   " s, plate at " + std::to_string(speed) + " m/s, mean d " +
+                   std::to_string(d_mean) + " m");
+    const double y_plate0 = sim.walls()[size_t(plate)].a.y();
+    std::ostringstream series_csv;
+    series_csv << "step,time_s,plate_displacement_m,plate_displacement_d,plate_stress_N_per_m,"
+                  "kinetic_energy_J,contacts,max_speed_m_per_s,broken_bonds\n";
+    io::XdmfSeries xdmf(dir.path());
+    Progress prog("shear", double(total), "steps", &dir.log());
+    const double t0 = wall_seconds();
+    const int64_t first = sim.step_count();
+    for (int64_t k = 1; k <= total; ++k) {
+        sim.step();
+        if (k % row_every == 0 || k == total) {
+            const double disp = sim.walls()[size_t(plate)].a.y() - y_plate0;
+            series_csv << sim.step_count() << "," << sim.time() << "," << disp << ","
+                       << disp / d_mean << "," << plate_stress(sim, plate) << ","
+                       << sim.energy().kinetic << "," << sim.contacts().size() << ","
+                       << sim.max_speed() << "," << sim.broken_bond_count() << "\n";
+            prog.update(double(k));
+        }
+        if (k % snap_every == 0 || k == total) {
+            char name[64];
+            std::snprintf(name, sizeof name, "snapshot_%09lld.h5", (long long)sim.step_count());
+            sim.advance(0);
+            io::write_snapshot(sim, dir.file(name));
+            xdmf.add(sim, name);
+            dir.write_text("timeseries.csv", series_csv.str());
+        }
+    }
+    prog.finish();
+    const double wall = wall_seconds() - t0;
+    summary.wall_time("shear", wall);
+    summary.set("shear_steps", sim.step_count() - first);
+    summary.set("grains", sim.bodies().size());
+    summary.set("particle_steps_per_s", double(sim.bodies().size()) * double(total) / wall);
+    summary.set("plate_displacement_m", sim.walls()[size_t(plate)].a.y() - y_plate0);
+    summary.set("plate_stress_N_per_m", plate_stress(sim, plate));
+    summary.set("broken_bonds", sim.broken_bond_count());
+    summary.set("dt_s", sim.dt());
+    summary.set("mean_diameter_m", d_mean);
+    gnuplot(dir, "plate_stress.gp",
+            "set terminal pngcairo size 900,600\nset output 'plate_stress.png'\nset datafile "
+            "separator ','\nset xlabel 'plate displacement / mean d'\nset ylabel 'plate stress "
+            "(N/m)'\nplot 'timeseries.csv' using 4:5 skip 1 with lines title 'push plate'\n");
+    write_grain_picture(dir, sim, "final");
+    summary.wall_time("total", wall_seconds() - t_start);
+    summary.write(dir);
+    return 0;
+}
+
+} // namespace mush::dem::app

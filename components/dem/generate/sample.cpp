@@ -1,0 +1,309 @@
+#include "generate/sample.hpp"
+
+#include "common/error.hpp"
+#include "generate/ellipse_template.hpp"
+#include "measure/measurement_circle.hpp"
+#include "walls/servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <random>
+
+namespace mush::dem {
+
+namespace {
+
+std::vector<Ellipse> sample_ellipses(const SampleSpec& s, std::mt19937_64& rng) {
+    if (!s.ellipse_csv.empty())
+        return read_ellipse_csv(s.ellipse_csv);
+    // Equivalent diameters from a triangular distribution on [d_min, d_max] whose mode makes the
+    // mean the measured mean size; aspect ratios uniform.
+    const double a = s.min_diameter, b = s.max_diameter;
+    const double c = std::clamp(3 * s.mean_diameter - a - b, a, b);
+    std::uniform_real_distribution<double> U(0, 1);
+    std::vector<Ellipse> out;
+    for (int k = 0; k < s.measured_grains; ++k) {
+        const double u = U(rng);
+        const double F = (c - a) / (b - a);
+        const double d = u < F ? a + std::sqrt(u * (b - a) * (c - a))
+                               : b - std::sqrt((1 - u) * (b - a) * (b - c));
+        const double ar = s.aspect_min + (s.aspect_max - s.aspect_min) * U(rng);
+        out.push_back({d * std::sqrt(ar), d / std::sqrt(ar)});
+    }
+    return out;
+}
+
+} // namespace
+
+double mean_grain_contact_force(const Simulation& sim) {
+    double sum = 0;
+    int n = 0;
+    const auto& C = sim.circles();
+    const auto& B = sim.bodies();
+    for (const auto& c : sim.contacts()) {
+        if (c.circle_i < 0 || c.bonded)
+            continue;
+        if (B.group[size_t(C.body[size_t(c.circle_i)])] == BodyGroup::Membrane ||
+            B.group[size_t(C.body[size_t(c.circle_j)])] == BodyGroup::Membrane)
+            continue;
+        sum += c.force_on_j.norm();
+        ++n;
+    }
+    return n ? sum / n : 0.0;
+}
+
+Simulation generate_sample(const SampleSpec& s, GenerationReport& rep,
+                           const std::function<void(const Simulation&, int64_t, int64_t)>& progress) {
+    std::mt19937_64 rng(s.seed);
+    std::uniform_real_distribution<double> U(0, 1);
+    // --- templates ---
+    const auto measured = sample_ellipses(s, rng);
+    const auto ellipses = group_into_templates(measured, std::min<int>(s.templates, int(measured.size())));
+    std::vector<TwoCircleTemplate> templates;
+    double area_sum = 0;
+    for (const auto& e : ellipses) {
+        templates.push_back(fit_two_circles(e));
+        area_sum += templates.back().union_area;
+        rep.max_template_shape_error =
+            std::max(rep.max_template_shape_error, templates.back().shape_error);
+        rep.mean_template_area_error +=
+            std::fabs(templates.back().union_area / templates.back().ellipse_area - 1) /
+            double(ellipses.size());
+    }
+    rep.mean_template_area = area_sum / double(templates.size());
+    const double W = s.width * s.scale, H = s.height * s.scale;
+    const int n = int(std::lround(s.target_packing * W * H / rep.mean_template_area));
+    if (n < 10)
+        throw InputError("sample too small: " + std::to_string(n) + " grains (raise scale)");
+
+    // --- random placement without overlap in the enlarged box ---
+    const double grow = std::sqrt(s.target_packing / s.initial_packing);
+    const double BW = W * grow, BH = H * grow;
+    double r_max = 0;
+    for (const auto& t : templates)
+        r_max = std::max(r_max, t.radius + t.half_separation);
+    const double cell = 2 * r_max;
+    const int gx = int(BW / cell) + 1, gy = int(BH / cell) + 1;
+    std::vector<std::vector<CircleShape>> grid(size_t(gx * gy));
+    struct Placed {
+        std::vector<CircleShape> circles;
+        Vec2 c;
+    };
+    std::vector<Placed> placed;
+    std::uniform_int_distribution<size_t> pick(0, templates.size() - 1);
+    for (int k = 0; k < n; ++k) {
+        const auto& t = templates[pick(rng)];
+        bool ok = false;
+        for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
+            const double ext = t.radius + t.half_separation;
+            const Vec2 c{ext + (BW - 2 * ext) * U(rng), ext + (BH - 2 * ext) * U(rng)};
+            const auto cs = t.circles(c, 2 * std::numbers::pi * U(rng));
+            const int cx = int(c.x() / cell), cy = int(c.y() / cell);
+            ok = true;
+            for (int y = std::max(0, cy - 1); y <= std::min(gy - 1, cy + 1) && ok; ++y)
+                for (int x = std::max(0, cx - 1); x <= std::min(gx - 1, cx + 1) && ok; ++x)
+                    for (const auto& o : grid[size_t(y * gx + x)])
+                        for (const auto& m : cs)
+                            if ((o.center - m.center).norm() < o.radius + m.radius) {
+                                ok = false;
+                                break;
+                            }
+            if (ok) {
+                for (const auto& m : cs) {
+                    const int mx = std::clamp(int(m.center.x() / cell), 0, gx - 1);
+                    const int my = std::clamp(int(m.center.y() / cell), 0, gy - 1);
+                    grid[size_t(my * gx + mx)].push_back(m);
+                }
+                placed.push_back({cs, c});
+            }
+        }
+        if (!ok)
+            throw RuntimeFailure("random placement failed at grain " + std::to_string(k) +
+                                 " of " + std::to_string(n) + "; lower generate.initial_packing");
+    }
+    // Sorted for locality: row-major order of cells one grain wide.
+    std::sort(placed.begin(), placed.end(), [&](const Placed& a, const Placed& b) {
+        const int ay = int(a.c.y() / cell), by = int(b.c.y() / cell);
+        return ay != by ? ay < by : a.c.x() < b.c.x();
+    });
+
+    // --- generation stage: linear contacts, servo walls ---
+    Parameters gen;
+    gen.thickness = s.shear.thickness;
+    gen.contact.plastic = false;
+    gen.contact.kn_elastic = gen.contact.kn_membrane = gen.contact.kn_wall = s.kn_generation;
+    gen.contact.kappa = s.shear.contact.kappa;
+    gen.contact.friction = s.friction_generation;
+    gen.contact.wall_friction = 0;
+    gen.contact.rolling = s.rolling_generation;
+    gen.contact.wall_rolling = 0;
+    gen.local_damping = s.damping_generation;
+    gen.dt_safety = s.dt_safety;
+    Simulation sim(gen);
+    for (const auto& p : placed)
+        sim.add_body(p.circles, s.density);
+    // Walls: 0 bottom, 1 right, 2 top, 3 left, each long enough to cover the corners.
+    const Vec2 in[4] = {{0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+    const double e = 0.5 * std::max(BW, BH);
+    const Vec2 a[4] = {{-e, 0}, {BW, -e}, {BW + e, BH}, {0, BH + e}};
+    const Vec2 b[4] = {{BW + e, 0}, {BW, BH + e}, {-e, BH}, {0, -e}};
+    const char* names[4] = {"bottom", "right", "top", "left"};
+    for (int k = 0; k < 4; ++k) {
+        Wall w;
+        w.name = names[k];
+        w.a = a[k];
+        w.b = b[k];
+        w.mode = WallMode::Servo;
+        w.inward_normal = in[k];
+        w.target_stress = s.target_stress;
+        w.servo_max_speed = s.servo_max_speed;
+        w.span_wall_a = (k % 2 == 0) ? 3 : 0;
+        w.span_wall_b = (k % 2 == 0) ? 1 : 2;
+        sim.add_wall(w);
+    }
+    const int chunk = 200;
+    while (rep.steps < s.max_steps) {
+        sim.advance(chunk);
+        rep.steps += chunk;
+        if (progress)
+            progress(sim, rep.steps, s.max_steps);
+        double smin = 1e300, smax = -1e300, wall_speed = 0;
+        for (const auto& w : sim.walls()) {
+            const double st = measured_stress(w, sim.walls());
+            smin = std::min(smin, st);
+            smax = std::max(smax, st);
+            wall_speed = std::max(wall_speed, w.velocity.norm());
+        }
+        rep.wall_stress_min = smin;
+        rep.wall_stress_max = smax;
+        rep.max_speed = std::max(sim.max_speed(), wall_speed);
+        if (smin > 0.99 * s.target_stress && smax < 1.01 * s.target_stress &&
+            rep.max_speed < s.settle_speed) {
+            rep.settled = true;
+            break;
+        }
+    }
+    rep.box_width = (sim.walls()[1].center() - sim.walls()[3].center()).x();
+    rep.box_height = (sim.walls()[2].center() - sim.walls()[0].center()).y();
+
+    // --- membrane: the grains touching (or within a small gap of) a wall, ordered around ---
+    const auto& C = sim.circles();
+    const auto& B = sim.bodies();
+    const double gap = s.membrane_gap * s.mean_diameter;
+    std::vector<int32_t> surface;
+    for (size_t bi = 0; bi < B.size(); ++bi) {
+        bool near = false;
+        for (int32_t c = B.circle_begin[bi]; c < B.circle_begin[bi + 1] && !near; ++c)
+            for (const auto& w : sim.walls()) {
+                const Vec2 d = C.position[size_t(c)] - w.a;
+                const Vec2 u = (w.b - w.a).normalized();
+                const double dist = std::fabs(cross(u, d));
+                near = near || dist - C.radius[size_t(c)] < gap;
+            }
+        if (near)
+            surface.push_back(int32_t(bi));
+    }
+    const Vec2 mid{0.5 * (sim.walls()[1].center().x() + sim.walls()[3].center().x()),
+                   0.5 * (sim.walls()[0].center().y() + sim.walls()[2].center().y())};
+    std::sort(surface.begin(), surface.end(), [&](int32_t x, int32_t y) {
+        const Vec2 p = B.position[size_t(x)] - mid, q = B.position[size_t(y)] - mid;
+        return std::atan2(p.y(), p.x()) < std::atan2(q.y(), q.x());
+    });
+    rep.membrane_grains = int(surface.size());
+
+    // --- shear stage: delete walls, switch parameters, bond the membrane ---
+    sim.remove_walls();
+    for (auto& v : sim.mutable_bodies().velocity)
+        v = {0, 0};
+    for (auto& w : sim.mutable_bodies().angular_velocity)
+        w = 0;
+    sim.set_membrane(surface);
+    Parameters shear = s.shear;
+    shear.membrane_force = 0; // set below, once F_y is known
+    sim.set_parameters(shear);
+    sim.restore(0.0, 0, {}, {}); // generation history (shear springs at 1e4 N/m) is dropped
+    for (size_t k = 0; k < sim.membrane_chain().size(); ++k) {
+        const auto ba = size_t(sim.membrane_chain()[k]);
+        const auto bb = size_t(sim.membrane_chain()[(k + 1) % sim.membrane_chain().size()]);
+        int32_t best_a = -1, best_b = -1;
+        double best = 1e300;
+        for (int32_t ca = B.circle_begin[ba]; ca < B.circle_begin[ba + 1]; ++ca)
+            for (int32_t cb = B.circle_begin[bb]; cb < B.circle_begin[bb + 1]; ++cb) {
+                const double g = (C.position[size_t(ca)] - C.position[size_t(cb)]).norm() -
+                                 C.radius[size_t(ca)] - C.radius[size_t(cb)];
+                if (g < best) {
+                    best = g;
+                    best_a = ca;
+                    best_b = cb;
+                }
+            }
+        sim.add_bond(best_a, best_b);
+    }
+    rep.bonds = int(sim.bonds().size());
+    // One force evaluation with the shear-stage law (elastic, no history) gives F_0 = k_n,e U_0.
+    {
+        Parameters probe = shear;
+        probe.contact.plastic = false;
+        probe.dt = 1e-30; // evaluate forces without moving anything measurable
+        sim.set_parameters(probe);
+        sim.step();
+        rep.F0 = mean_grain_contact_force(sim);
+    }
+    rep.U0 = rep.F0 / shear.contact.kn_elastic;
+    rep.Uy = rep.U0 + s.yield_overlap_increment;
+    rep.Fy = shear.contact.kn_elastic * rep.Uy;
+    rep.FN = s.membrane_force_fraction * rep.Fy;
+    shear.contact.yield_overlap = rep.Uy;
+    shear.membrane_force = rep.FN;
+    sim.set_parameters(shear);
+    for (auto& v : sim.mutable_bodies().velocity)
+        v = {0, 0};
+    for (auto& w : sim.mutable_bodies().angular_velocity)
+        w = 0;
+    for (auto& bd : sim.mutable_bonds())
+        bd.normal_force = bd.shear_force = bd.moment = 0;
+    sim.restore(0.0, 0, {}, {});
+    sim.advance(0); // circle positions and the neighbour list of the final state
+    {
+        // Contacts for the measurements: one more evaluation at a negligible step.
+        Parameters probe = shear;
+        probe.dt = 1e-30;
+        sim.set_parameters(probe);
+        sim.step();
+        sim.set_parameters(shear);
+        sim.restore(0.0, 0, {}, {});
+        for (auto& v : sim.mutable_bodies().velocity)
+            v = {0, 0};
+        for (auto& w : sim.mutable_bodies().angular_velocity)
+            w = 0;
+    }
+
+    // --- packing fraction from random measurement circles inside the compressed box ---
+    const Measurer measurer(sim);
+    const double x0 = mid.x() - 0.5 * rep.box_width, y0 = mid.y() - 0.5 * rep.box_height;
+    const double D = std::min({s.measurement_diameter * s.mean_diameter, 0.9 * rep.box_width,
+                               0.9 * rep.box_height});
+    rep.measurement_diameter = D;
+    double sum = 0, sum2 = 0;
+    for (int k = 0; k < s.measurement_circles; ++k) {
+        const Vec2 c{x0 + 0.5 * D + (rep.box_width - D) * U(rng),
+                     y0 + 0.5 * D + (rep.box_height - D) * U(rng)};
+        const double f = measurer.measure(c, 0.5 * D).packing_fraction;
+        sum += f;
+        sum2 += f * f;
+    }
+    const double nm = std::max(1, s.measurement_circles);
+    rep.packing_fraction = sum / nm;
+    rep.packing_fraction_std = std::sqrt(std::max(0.0, sum2 / nm - rep.packing_fraction * rep.packing_fraction));
+    double solid = 0;
+    for (size_t bi = 0; bi < B.size(); ++bi)
+        solid += B.mass[bi] / (s.density * shear.thickness);
+    rep.box_packing_fraction = solid / (rep.box_width * rep.box_height);
+    rep.grains = int(B.size());
+    rep.circles = int(C.size());
+    return sim;
+}
+
+} // namespace mush::dem
