@@ -16,6 +16,11 @@ add_library(mush_lbm_validation
   validation/taylor_green.cpp
   validation/permeability.cpp
   validation/moving_disk.cpp
+  validation/cylinder_2d1.cpp
 )
 target_link_libraries(mush_lbm_validation PUBLIC mush_lbm)
 
+
+add_executable(mush-lbm app/main.cpp app/standalone.cpp app/output.cpp)
+target_include_directories(mush-lbm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mush-lbm PRIVATE mush_lbm_validation)

@@ -5,7 +5,7 @@ mush_add_catch_test(test_lbm_solver test_solver.cpp LIBS mush_lbm LABELS lbm TIM
 
 # The validation cases run through the `mush validate` driver once it exists (workflows/); until
 # then through a small runner over the same registry, so ctest covers them either way.
-set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green lbm.permeability lbm.moving_disk)
+set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green lbm.permeability lbm.moving_disk lbm.cylinder_2d1)
 add_executable(lbm_validate_runner validate_runner.cpp)
 target_link_libraries(lbm_validate_runner PRIVATE mush_lbm_validation)
 if(TARGET mush)
@@ -19,3 +19,19 @@ else()
                          ENVIRONMENT "OMP_NUM_THREADS=2")
   endforeach()
 endif()
+
+# The executable end to end: a short run of each example, a restart, and a refused input.
+foreach(ex disk_array cylinder couette moving_disk)
+  add_test(NAME lbm.cli.${ex}
+           COMMAND mush-lbm ${CMAKE_SOURCE_DIR}/components/lbm/examples/${ex}.ini --run.steps=200
+                   --run.output_every=100 --out=${CMAKE_CURRENT_BINARY_DIR}/cli-${ex})
+  set_tests_properties(lbm.cli.${ex} PROPERTIES LABELS "lbm" TIMEOUT 60 ENVIRONMENT OMP_NUM_THREADS=2)
+endforeach()
+add_test(NAME lbm.cli.restart
+         COMMAND mush-lbm ${CMAKE_SOURCE_DIR}/components/lbm/examples/disk_array.ini --run.steps=100
+                 --run.restart=${CMAKE_CURRENT_BINARY_DIR}/cli-disk_array/checkpoint.h5
+                 --out=${CMAKE_CURRENT_BINARY_DIR}/cli-restart)
+set_tests_properties(lbm.cli.restart PROPERTIES LABELS "lbm" TIMEOUT 60 DEPENDS lbm.cli.disk_array
+                     ENVIRONMENT OMP_NUM_THREADS=2)
+add_test(NAME lbm.cli.refuses_tau COMMAND mush-lbm --lbm.dt=1e-20 --out=${CMAKE_CURRENT_BINARY_DIR}/cli-bad)
+set_tests_properties(lbm.cli.refuses_tau PROPERTIES LABELS "lbm" WILL_FAIL TRUE)

@@ -1,7 +1,7 @@
 #pragma once
 // Storage of the D2Q9 lattice: structure-of-arrays double populations (one contiguous array per
 // direction, two copies for the pull scheme) on an nx x ny grid padded by one ghost layer on every
-// side. The ghost layer carries periodic images, outflow copies and the edge walls, so the
+// side. The ghost layer carries periodic images, outlet states and the edge walls, so the
 // stream-and-collide loop never tests for an edge.
 //
 // The arrays hold h_i = f_i - w_i, the populations minus their values at rest at rho = 1: the
@@ -20,7 +20,7 @@ namespace mush::lbm {
 enum class Edge {
     Wall,     // fixed half-way bounce-back (the ghost layer is a wall at rest)
     Periodic, // the opposite edge (both edges of an axis must say so)
-    Outflow,  // zero-gradient: the ghost copies the last interior column/row
+    Outflow,  // open outlet at rho0: equilibrium + extrapolated non-equilibrium (outflow.hpp)
 };
 
 struct Lattice {

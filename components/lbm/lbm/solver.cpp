@@ -16,7 +16,7 @@ using exchange::NodeKind;
 
 namespace {
 constexpr uint8_t kOpenGhost = 255; // outflow ghost: neither liquid nor wall
-constexpr size_t kParallelThreshold = 40000; // active nodes below which a step runs serially
+constexpr size_t kParallelThreshold = 20000; // active nodes below which a step runs serially
 
 bool is_wall_kind(uint8_t k) {
     return k == static_cast<uint8_t>(NodeKind::SolidZone) ||
@@ -345,15 +345,15 @@ void Solver::prepare() {
     if (p_.edges[0] == Edge::Periodic)
         copy_periodic_x(lat_);
     if (p_.edges[0] == Edge::Outflow)
-        copy_outflow(lat_, Side::West);
+        fill_outlet(lat_, Side::West);
     if (p_.edges[1] == Edge::Outflow)
-        copy_outflow(lat_, Side::East);
+        fill_outlet(lat_, Side::East);
     if (p_.edges[2] == Edge::Periodic)
         copy_periodic_y(lat_);
     if (p_.edges[2] == Edge::Outflow)
-        copy_outflow(lat_, Side::South);
+        fill_outlet(lat_, Side::South);
     if (p_.edges[3] == Edge::Outflow)
-        copy_outflow(lat_, Side::North);
+        fill_outlet(lat_, Side::North);
     apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true);
 }
 

@@ -11,6 +11,7 @@ void register_validation(mush::validation::Registry& r) {
     r.add(taylor_green());
     r.add(permeability());
     r.add(moving_disk());
+    r.add(cylinder_2d1());
 }
 
 } // namespace mush::lbm

@@ -1,7 +1,9 @@
 #pragma once
-// Zero-gradient outflow on an edge: the ghost column/row copies the populations of the last
-// interior one, so the populations entering the domain there are those that leave it one node
-// further in (a first-order "do nothing" outlet, adequate well downstream of an obstacle).
+// Open (outlet) edge held at the reference density rho0: before each step the ghost column/row
+// receives, per node, the equilibrium at rho0 and the velocity of the adjacent interior node plus
+// that node's non-equilibrium part (non-equilibrium extrapolation, Guo, Zheng & Shi 2002). The
+// density anchor lets an inflow leave without the pressure level drifting; the copied
+// non-equilibrium keeps the outlet second-order for the stresses.
 #include "lbm/lattice.hpp"
 
 #include <algorithm>
@@ -10,28 +12,42 @@ namespace mush::lbm {
 
 enum class Side { West, East, South, North };
 
-inline void copy_outflow(Lattice& L, Side side) {
+inline void fill_outlet_node(Lattice& L, size_t ghost, size_t inner) {
+    using namespace d2q9;
+    double h[q], heq[q], heq0[q];
+    double drho = 0, jx = 0, jy = 0;
+    for (int i = 0; i < q; ++i) {
+        h[i] = L.f[i][inner];
+        drho += h[i];
+        jx += h[i] * cx[i];
+        jy += h[i] * cy[i];
+    }
+    const double ux = jx / (1.0 + drho), uy = jy / (1.0 + drho);
+    equilibrium_deviation(drho, ux, uy, heq);
+    equilibrium_deviation(0.0, ux, uy, heq0);
+    for (int i = 0; i < q; ++i)
+        L.f[i][ghost] = heq0[i] + (h[i] - heq[i]);
+}
+
+inline void fill_outlet(Lattice& L, Side side) {
     const long nx = static_cast<long>(L.nx), ny = static_cast<long>(L.ny);
-    for (int i = 0; i < d2q9::q; ++i) {
-        double* f = L.f[i].data();
-        switch (side) {
-        case Side::West:
-            for (long y = -1; y <= ny; ++y)
-                f[L.at(-1, y)] = f[L.at(0, std::clamp(y, 0L, ny - 1))];
-            break;
-        case Side::East:
-            for (long y = -1; y <= ny; ++y)
-                f[L.at(nx, y)] = f[L.at(nx - 1, std::clamp(y, 0L, ny - 1))];
-            break;
-        case Side::South:
-            for (long x = -1; x <= nx; ++x)
-                f[L.at(x, -1)] = f[L.at(std::clamp(x, 0L, nx - 1), 0)];
-            break;
-        case Side::North:
-            for (long x = -1; x <= nx; ++x)
-                f[L.at(x, ny)] = f[L.at(std::clamp(x, 0L, nx - 1), ny - 1)];
-            break;
-        }
+    switch (side) {
+    case Side::West:
+        for (long y = -1; y <= ny; ++y)
+            fill_outlet_node(L, L.at(-1, y), L.at(0, std::clamp(y, 0L, ny - 1)));
+        break;
+    case Side::East:
+        for (long y = -1; y <= ny; ++y)
+            fill_outlet_node(L, L.at(nx, y), L.at(nx - 1, std::clamp(y, 0L, ny - 1)));
+        break;
+    case Side::South:
+        for (long x = -1; x <= nx; ++x)
+            fill_outlet_node(L, L.at(x, -1), L.at(std::clamp(x, 0L, nx - 1), 0));
+        break;
+    case Side::North:
+        for (long x = -1; x <= nx; ++x)
+            fill_outlet_node(L, L.at(x, ny), L.at(std::clamp(x, 0L, nx - 1), ny - 1));
+        break;
     }
 }
 

@@ -1,0 +1,160 @@
+// lbm.cylinder_2d1: Schaefer & Turek (1996) benchmark 2D-1, steady flow past a cylinder at Re 20.
+// Channel 2.2 m x 0.41 m, cylinder D = 0.1 m centred at (0.2, 0.2) m, parabolic inflow with
+// U_max = 0.3 m/s, nu = 1e-3 m^2/s, rho = 1 kg/m^3. Reference intervals:
+//   c_D in [5.57, 5.59], c_L in [0.0104, 0.0110], dp = p(0.15, 0.2) - p(0.25, 0.2) in
+//   [0.1172, 0.1176] Pa.
+// Run twice: the cylinder as staircase bounce-back nodes, and as a partially saturated disk (eps
+// from the covered cell area). Inlet: a moving bounce-back column carrying the parabola (velocity
+// inlet); outlet: open edge at rho0 (non-equilibrium extrapolation); channel walls: bounce-back edges. Forces from the momentum
+// exchange (bounce-back) and the PSM solid term.
+#include "common/run_directory.hpp"
+#include "lbm/geometry/disk.hpp"
+#include "validation/cases.hpp"
+
+#include <sstream>
+
+namespace mush::lbm::validation_cases {
+
+namespace {
+constexpr double kH = 0.41, kL = 2.2, kD = 0.1, kUmax = 0.3, kNu = 1e-3, kRho = 1.0;
+
+struct Coefficients {
+    double cd = 0, cl = 0, dp = 0;
+    long steps = 0;
+    double wall_s = 0;
+};
+
+Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice) {
+    const double dx = kD / nodes_per_diameter;
+    SolverParameters p;
+    p.ny = static_cast<size_t>(std::lround(kH / dx));
+    p.nx = static_cast<size_t>(std::lround(kL / dx)) + 1; // + the inlet column
+    p.dx = dx;
+    p.dt = u_max_lattice * dx / kUmax;
+    p.rho0 = kRho;
+    p.viscosity = kNu * kRho;
+    p.thickness = 1.0;
+    p.collision = CollisionModel::TRT;
+    p.edges = {Edge::Wall, Edge::Outflow, Edge::Wall, Edge::Wall}; // outlet at rho0
+    p.warn = [](const std::string&) {};
+    Solver s(p);
+    const size_t nx = p.nx, ny = p.ny, n = nx * ny;
+    // Coordinates of add_disk: node (x, y) covers [x dx, (x+1) dx]; the inlet wall (half-way
+    // between the inlet column and the first liquid column) is at x = dx, the bottom wall at y = 0.
+    const double x0 = dx;
+    const Disk cylinder{x0 + 0.2, 0.2, 0.5 * kD, 0, 0, 0};
+    std::vector<exchange::NodeKind> kind(n, exchange::NodeKind::Liquid);
+    std::vector<double> eps(n, 0.0), us(2 * n, 0.0), rho(n, kRho), vel(2 * n, 0.0);
+    auto inflow = [&](size_t y) {
+        const double yy = (y + 0.5) * dx;
+        return 4.0 * kUmax * yy * (kH - yy) / (kH * kH);
+    };
+    for (size_t y = 0; y < ny; ++y) {
+        kind[y * nx] = exchange::NodeKind::MovingWall;
+        us[2 * (y * nx)] = inflow(y);
+        for (size_t x = 0; x < nx; ++x)
+            vel[2 * (y * nx + x)] = inflow(y);
+    }
+    std::vector<size_t> body;
+    if (psm) {
+        add_disk(cylinder, nx, ny, dx, false, false, eps, us);
+        for (size_t m = 0; m < n; ++m)
+            if (eps[m] > 0)
+                body.push_back(m);
+    } else {
+        body = nodes_inside(cylinder, nx, ny, dx);
+        for (size_t m : body)
+            kind[m] = exchange::NodeKind::FixedWall;
+    }
+    for (size_t m : body) {
+        vel[2 * m] = 0;
+    }
+    s.set_solid(eps, us);
+    s.set_node_kind(kind);
+    s.initialise(rho, vel);
+
+    const double Umean = 2.0 / 3.0 * kUmax;
+    const double scale = 2.0 / (kRho * Umean * Umean * kD); // per unit length (t = 1 m)
+    auto body_force = [&] {
+        const auto f = s.hydro_force();
+        double fx = 0, fy = 0;
+        for (size_t m : body) {
+            fx += f[2 * m];
+            fy += f[2 * m + 1];
+        }
+        return std::array<double, 2>{fx, fy};
+    };
+    // Pressure on the axis y = 0.2 at the cylinder's front and back, extrapolated linearly from
+    // the two nearest liquid, solid-free nodes of the rows around y = 0.2 (interpolated in y).
+    auto surface_pressure = [&](const std::vector<double>& dp, double x_surface, int side) {
+        const double yc = 0.2 / dx - 0.5; // node-centre units
+        const long y_lo = static_cast<long>(std::floor(yc));
+        const double wy = yc - y_lo;
+        double value = 0;
+        for (int r = 0; r < 2; ++r) {
+            const long y = y_lo + r;
+            const double xs = x_surface / dx - 0.5;
+            long x = side < 0 ? static_cast<long>(std::floor(xs)) : static_cast<long>(std::ceil(xs));
+            auto ok = [&](long xx) {
+                const size_t m = static_cast<size_t>(y) * nx + static_cast<size_t>(xx);
+                return s.is_liquid(m) && eps[m] == 0.0;
+            };
+            while (!ok(x))
+                x += side;
+            const long x2 = x + side;
+            const double p1 = dp[static_cast<size_t>(y) * nx + x];
+            const double p2 = dp[static_cast<size_t>(y) * nx + x2];
+            // linear through (x, p1), (x2, p2) evaluated at xs
+            const double v = p1 + (p2 - p1) * (xs - x) / double(x2 - x);
+            value += (r == 0 ? 1.0 - wy : wy) * v;
+        }
+        return value;
+    };
+
+    Coefficients c;
+    const double t0 = mush::wall_seconds();
+    double previous_cd = 0;
+    const long chunk = 500;
+    for (int k = 0; k < 80; ++k) {
+        s.run(chunk);
+        c.steps += chunk;
+        const auto f = body_force();
+        c.cd = f[0] * scale;
+        c.cl = f[1] * scale;
+        if (k > 4 && std::abs(c.cd - previous_cd) < 1e-5 * std::abs(c.cd))
+            break;
+        previous_cd = c.cd;
+    }
+    s.check_health();
+    const auto dp = s.pressure_change();
+    c.dp = surface_pressure(dp, x0 + 0.15, -1) - surface_pressure(dp, x0 + 0.25, +1);
+    c.wall_s = mush::wall_seconds() - t0;
+    return c;
+}
+} // namespace
+
+mush::validation::Case cylinder_2d1() {
+    return {"lbm.cylinder_2d1", "Schaefer-Turek 2D-1 (Re 20): drag, lift, pressure difference", [] {
+                using mush::validation::Metric;
+                const size_t nd = 20;
+                const double u_lattice = 0.1;
+                mush::validation::CaseResult res;
+                for (bool psm : {false, true}) {
+                    const Coefficients c = run(nd, psm, u_lattice);
+                    const std::string tag = psm ? " (PSM disk)" : " (bounce-back)";
+                    res.metrics.push_back(Metric::within("c_D" + tag, c.cd, 5.58, 0.01));
+                    res.metrics.push_back(Metric::within("c_L" + tag, c.cl, 0.0107, 0.0003));
+                    res.metrics.push_back(Metric::within("dp" + tag, c.dp, 0.1174, 0.0002, "Pa"));
+                    std::ostringstream os;
+                    os << (psm ? "PSM disk" : "bounce-back") << ": D = " << nd
+                       << " nodes, u_max = " << u_lattice << " lattice, TRT Lambda = 3/16, tau = "
+                       << 3.0 * kNu * (u_lattice * (kD / nd) / kUmax) / ((kD / nd) * (kD / nd)) + 0.5
+                       << ", " << c.steps << " steps (" << c.wall_s << " s): c_D = " << c.cd
+                       << ", c_L = " << c.cl << ", dp = " << c.dp << " Pa";
+                    res.notes.push_back(os.str());
+                }
+                return res;
+            }};
+}
+
+} // namespace mush::lbm::validation_cases
