@@ -10,6 +10,14 @@ add_library(mush_analysis
   dic/subset_correlator.cpp
   image/filters.cpp
   image/hdf5_stack.cpp
+  normalize/normalize.cpp
+  synth/detector.cpp
+  synth/grain_state.cpp
+  synth/radiograph.cpp
+  synth/rasterize.cpp
+  xip/rolling_ball.cpp
+  xip/scattered_interpolation.cpp
+  xip/xip.cpp
   tiff/tiff_io.cpp
 )
 target_include_directories(mush_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -22,11 +30,13 @@ add_library(mush_analysis_validation
   validation/dic_sample14.cpp
   validation/dic_sample5.cpp
   validation/register.cpp
+  validation/rolling_ball.cpp
+  validation/xip_roundtrip.cpp
 )
 target_link_libraries(mush_analysis_validation PUBLIC mush_analysis)
 target_compile_definitions(mush_analysis_validation PRIVATE
   MUSH_ANALYSIS_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
-foreach(case dic_sample5 dic_sample14)
+foreach(case dic_sample5 dic_sample14 rolling_ball xip_roundtrip)
   mush_add_validation_case(imaging.${case} TIMEOUT 120)
 endforeach()
 
