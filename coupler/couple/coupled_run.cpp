@@ -72,6 +72,16 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         rd.log().line("starting " + c.role + ": " + line);
         return ChildProcess(c.role, argv, (out / "console.txt").string());
     };
+    if (!cfg.record_dir.empty()) {
+        // A record replays on its own: each component's executable and arguments go with it.
+        std::filesystem::create_directories(cfg.record_dir);
+        for (const ComponentLaunch* c : {&cfg.dem, &cfg.lbm}) {
+            std::string text = c->executable + "\n";
+            for (const auto& a : c->args)
+                text += a + "\n";
+            write_file_atomic(cfg.record_dir / (c->role + ".args"), text);
+        }
+    }
     ChildProcess dem = launch(cfg.dem);
     ChildProcess lbm = launch(cfg.lbm);
 

@@ -15,10 +15,23 @@ std::string trim(const std::string& s) {
     return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-std::string role_of(const std::string& key_or_section, const std::vector<std::string>& roles) {
-    for (const auto& r : roles)
-        if (key_or_section == r || key_or_section.rfind(r + ".", 0) == 0)
+// "dem", "dem.contact" and "dem:sample" belong to the role dem; the last is the component's own
+// section "sample" (components may share section names such as [run], so a coupled INI writes
+// them as [dem:run] and [lbm:run]). Returns the role and sets `local` to the component's name.
+std::string role_of(const std::string& key_or_section, const std::vector<std::string>& roles,
+                    std::string* local = nullptr) {
+    for (const auto& r : roles) {
+        if (key_or_section.rfind(r + ":", 0) == 0) {
+            if (local)
+                *local = key_or_section.substr(r.size() + 1);
             return r;
+        }
+        if (key_or_section == r || key_or_section.rfind(r + ".", 0) == 0) {
+            if (local)
+                *local = key_or_section;
+            return r;
+        }
+    }
     return "";
 }
 } // namespace
@@ -35,8 +48,14 @@ SplitConfig split_config(const std::vector<std::string>& files, const std::vecto
         std::ostringstream own;
         while (std::getline(in, line)) {
             std::string t = trim(line);
-            if (!t.empty() && t.front() == '[' && t.back() == ']')
-                role = role_of(trim(t.substr(1, t.size() - 2)), roles);
+            std::string local;
+            if (!t.empty() && t.front() == '[' && t.back() == ']') {
+                role = role_of(trim(t.substr(1, t.size() - 2)), roles, &local);
+                if (!role.empty()) {
+                    parts[role] << "[" << local << "]\n";
+                    continue;
+                }
+            }
             (role.empty() ? own : parts[role]) << line << "\n";
         }
         for (auto& [r, text] : parts)
@@ -47,9 +66,12 @@ SplitConfig split_config(const std::vector<std::string>& files, const std::vecto
         if (a.rfind("--", 0) == 0) {
             std::string key = a.substr(2, a.find('=') == std::string::npos ? std::string::npos
                                                                            : a.find('=') - 2);
-            std::string r = role_of(key, roles);
+            std::string local;
+            std::string r = role_of(key, roles, &local);
             if (!r.empty()) {
-                out.role_overrides[r].push_back(a);
+                auto eq = a.find('=');
+                out.role_overrides[r].push_back("--" + local +
+                                                (eq == std::string::npos ? "" : a.substr(eq)));
                 continue;
             }
         }

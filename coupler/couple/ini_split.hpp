@@ -1,6 +1,8 @@
 #pragma once
 // A coupled run's INI holds every component's sections. Sections named after a role ([dem],
-// [dem.contact], [lbm], ...) go to that component, unchanged; the rest are the coupler's own.
+// [dem.contact], [lbm], ...) go to that component unchanged; [dem:sample] goes to the DEM as its
+// [sample] (components may share section names, such as [run]); the rest are the coupler's own.
+// On the command line likewise: --dem.dt=..., --dem:sample.scale=... .
 #include <map>
 #include <string>
 #include <vector>

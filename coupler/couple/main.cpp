@@ -5,6 +5,9 @@
 #include "common/run_directory.hpp"
 #include "coupled_run.hpp"
 #include "ini_split.hpp"
+#include "replay.hpp"
+
+#include <fstream>
 
 #include <filesystem>
 #include <unistd.h>
@@ -54,14 +57,54 @@ int body(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     Options opts("mush-couple",
                  "Couples a DEM and an LBM executable through shared-memory HDF5 channels.\n"
-                 "Sections [dem...] and [lbm...] of the INI go to the components unchanged;\n"
-                 "--dem.key=value and --lbm.key=value on the command line likewise.");
+                 "Sections [dem...] and [lbm...] of the INI go to the components unchanged, and\n"
+                 "[dem:S] / [lbm:S] go to them as their section [S]; --dem.key=value,\n"
+                 "--dem:S.key=value (and lbm) on the command line likewise.");
     declare(opts);
     for (const auto& a : args)
         if (a == "--help" || a == "--version") {
             opts.parse(argc, argv);
             return 0;
         }
+    // Replay: drive one component with a record's inputs and compare with its outputs.
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] != "--replay")
+            continue;
+        std::string dir, role, exe;
+        for (size_t k = 0; k < args.size(); ++k) {
+            auto value = [&](const char* flag) {
+                if (k + 1 >= args.size())
+                    throw InputError(std::string(flag) + " needs a value");
+                return args[++k];
+            };
+            if (args[k] == "--replay")
+                dir = value("--replay");
+            else if (args[k] == "--role")
+                role = value("--role");
+            else if (args[k] == "--exe")
+                exe = value("--exe");
+            else
+                throw InputError("--replay takes --role dem|lbm and --exe X only, not '" + args[k] + "'");
+        }
+        std::ifstream in(fs::path(dir) / (role + ".args"));
+        if (!in)
+            throw InputError("'" + dir + "' is not a record of a coupled run for role '" + role +
+                             "' (no " + role + ".args; record with --record DIR)");
+        std::string line, recorded_exe;
+        std::getline(in, recorded_exe);
+        std::vector<std::string> cargs;
+        while (std::getline(in, line))
+            cargs.push_back(line);
+        fs::path out = fs::path(dir) / ("replay-" + role);
+        auto rep = coupler::replay(dir, role, exe.empty() ? recorded_exe : resolve(exe), cargs, out, 10.0);
+        std::printf("replayed %ld coupling steps of the %s role (%s)\n", rep.steps, role.c_str(),
+                    exe.empty() ? recorded_exe.c_str() : exe.c_str());
+        std::printf("%-28s %14s %14s\n", "dataset", "max |diff|", "max |record|");
+        for (const auto& d : rep.differences)
+            std::printf("%-28s %14.6g %14.6g\n", d.dataset.c_str(), d.max_abs, d.max_recorded);
+        std::printf("largest relative difference: %.3g\n", rep.max_relative());
+        return 0;
+    }
     std::vector<std::string> files, rest;
     std::string restart_dir;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -105,6 +148,8 @@ int body(int argc, char** argv) {
                     throw InputError("override '" + o + "' needs the form --" + role + ".key=value");
                 std::string key = o.substr(2, eq - 2);
                 auto dot = key.rfind('.');
+                if (dot == std::string::npos)
+                    continue; // a command-line-only switch of the component
                 text += "\n# from the command line\n[" + key.substr(0, dot) + "]\n" +
                         key.substr(dot + 1) + " = " + o.substr(eq + 1) + "\n";
             }

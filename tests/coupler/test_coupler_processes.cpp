@@ -128,6 +128,26 @@ TEST_CASE("restart from the last consistent checkpoint ends bit for bit as an un
     CHECK(slurp(run_b / "coupling.dat") == slurp(run_w / "coupling.dat"));
 }
 
+TEST_CASE("a recorded run replays one component alone and reproduces its outputs") {
+    fs::path rec = fs::temp_directory_path() / ("mush-couple-record-" + std::to_string(getpid()));
+    fs::remove_all(rec);
+    Result r = couple("record", {"--record=" + rec.string()});
+    REQUIRE(r.status == 0);
+    CHECK(fs::exists(rec / "000040_lbm_output.h5"));
+    for (std::string role : {"lbm", "dem"}) {
+        std::string out = (fs::temp_directory_path() / "replay.txt").string();
+        std::string cmd = (bin() / "mush-couple").string() + " --replay " + rec.string() +
+                          " --role " + role + " > " + out + " 2>&1";
+        int st = std::system(cmd.c_str());
+        std::string text = mush::test::slurp(out);
+        INFO(text);
+        REQUIRE(WIFEXITED(st));
+        CHECK(WEXITSTATUS(st) == 0);
+        CHECK(text.find("replayed 40 coupling steps") != std::string::npos);
+        CHECK(text.find("largest relative difference: 0") != std::string::npos);
+    }
+}
+
 TEST_CASE("bad input to a component stops the run with the component's own message") {
     Result r = couple("badkey", {"--dem.no_such_key=3"});
     INFO(r.output);
