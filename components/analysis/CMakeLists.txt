@@ -15,6 +15,7 @@ add_library(mush_analysis
   synth/grain_state.cpp
   synth/radiograph.cpp
   synth/rasterize.cpp
+  synth/speckle.cpp
   xip/rolling_ball.cpp
   xip/scattered_interpolation.cpp
   xip/xip.cpp
@@ -44,7 +45,10 @@ add_executable(mush-analyze
   cli/commands.cpp
   cli/dic_command.cpp
   cli/main.cpp
+  cli/plot.cpp
   cli/subcommand.cpp
+  cli/synth_command.cpp
   cli/validate_command.cpp
+  cli/xip_command.cpp
 )
 target_link_libraries(mush-analyze PRIVATE mush_analysis mush_analysis_validation)
