@@ -11,6 +11,8 @@ add_library(mush_analysis
   image/filters.cpp
   image/hdf5_stack.cpp
   normalize/normalize.cpp
+  profiles/displacement_profile.cpp
+  profiles/roi_profile.cpp
   synth/detector.cpp
   synth/grain_state.cpp
   synth/radiograph.cpp

@@ -2,3 +2,5 @@
 mush_add_catch_test(test_analysis_image_io test_image_io.cpp LIBS mush_analysis TIFF::TIFF
                     LABELS analysis TIMEOUT 60)
 mush_add_catch_test(test_analysis_dic test_dic.cpp LIBS mush_analysis LABELS analysis TIMEOUT 60)
+mush_add_catch_test(test_analysis_synth_xip test_synth_xip.cpp LIBS mush_analysis LABELS analysis
+                    TIMEOUT 60)

@@ -1,0 +1,179 @@
+#include "common/error.hpp"
+#include "common/h5io.hpp"
+#include "dic/correlate.hpp"
+#include "dic/strain.hpp"
+#include "normalize/normalize.hpp"
+#include "profiles/displacement_profile.hpp"
+#include "profiles/roi_profile.hpp"
+#include "synth/detector.hpp"
+#include "synth/radiograph.hpp"
+#include "synth/rasterize.hpp"
+#include "synth/speckle.hpp"
+#include "xip/scattered_interpolation.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace mush::analysis;
+
+namespace {
+ImagingGeometry small_geo() {
+    ImagingGeometry g;
+    g.width = 200;
+    g.height = 160;
+    g.pixel_size_m = 2.5e-6;
+    return g;
+}
+GrainState one_disk(double x, double y, double r) {
+    GrainState g;
+    g.x = {x};
+    g.y = {y};
+    g.r = {r};
+    return g;
+}
+} // namespace
+
+TEST_CASE("anti-aliased coverage integrates to the disk area") {
+    const auto geo = small_geo();
+    const double r = 31.3 * geo.pixel_size_m;
+    const Image c = grain_coverage(one_disk(101.7 * 2.5e-6, 77.2 * 2.5e-6, r), geo);
+    double sum = 0;
+    for (float v : c.pixels)
+        sum += v;
+    CHECK(sum == Approx(M_PI * 31.3 * 31.3).epsilon(2e-3));
+}
+
+TEST_CASE("Eq. 1: column and sphere grains attenuate as Beer-Lambert says") {
+    auto geo = small_geo();
+    SampleModel s;
+    const double r = 40 * geo.pixel_size_m; // 100 um: sphere diameter 200 um > 180 um slab
+    const GrainState g = one_disk(geo.x_m(100), geo.y_m(80), r);
+    const Image lc = solid_path_length(g, geo, s);
+    CHECK(lc.at(100, 80) == Approx(s.thickness_m));
+    CHECK(lc.at(5, 5) == 0.0f);
+    const Image I = transmitted_intensity(lc, s);
+    const double cell = std::exp(-s.mu_cell_per_m * s.cell_thickness_m);
+    CHECK(I.at(100, 80) == Approx(s.incident_counts * cell * std::exp(-s.mu_solid_per_m * s.thickness_m)).epsilon(1e-5));
+    CHECK(I.at(5, 5) == Approx(s.incident_counts * cell * std::exp(-s.mu_liquid_per_m * s.thickness_m)).epsilon(1e-5));
+    s.shape = GrainShape::Sphere;
+    const Image ls = solid_path_length(g, geo, s);
+    CHECK(ls.at(100, 80) == Approx(s.thickness_m)); // chord 200 um clipped to the slab
+    // 30 px off centre: chord 2 sqrt(40^2 - 30^2) px = 132 um < slab
+    CHECK(ls.at(130, 80) == Approx(2 * std::sqrt(1600.0 - 900.0) * 2.5e-6).epsilon(5e-3));
+    CHECK_THROWS_AS(parse_grain_shape("cube"), mush::InputError);
+}
+
+TEST_CASE("dark/open-beam/dose normalisation recovers the transmission") {
+    const int w = 64, h = 48;
+    Image ideal(w, h, 12000.f);
+    for (int i = 0; i < w; ++i)
+        ideal.at(i, 30) = 6000.f;
+    DetectorModel d;
+    d.dark_counts = 150;
+    d.flat_amplitude = 0.1;
+    d.dose_drift_per_frame = -0.01;
+    d.poisson = true;
+    Image raw = expose(ideal, d, 3);
+    raw.at(10, 10) = 60000.f; // a hot pixel
+    const Image dark = dark_image(w, h, d, 0);
+    const Image open = open_beam_image(w, h, 20000, d, 0);
+    NormalizationSettings ns;
+    ns.dose_region = {0, 0, w, 8};
+    ns.dose_reference = 0.6; // transmission of the reference region in frame 0
+    ns.outlier_threshold = 8;
+    NormalizationReport rep;
+    const Image t = normalize_intensity(raw, dark, open, ns, &rep);
+    CHECK(rep.outliers >= 1);
+    CHECK(rep.dose_factor == Approx(std::pow(0.99, 3)).epsilon(2e-3));
+    CHECK(region_mean(t, Region{0, 10, w, 15}) == Approx(0.6).epsilon(2e-3));
+    CHECK(t.at(10, 10) == Approx(0.6).epsilon(0.05)); // the hot pixel is gone
+    Region outside{60, 40, 10, 10};
+    CHECK_THROWS_WITH(region_mean(t, outside), Catch::Contains("not inside"));
+}
+
+TEST_CASE("DEM snapshots round-trip and a wrong schema is named") {
+    fs::path d = fs::temp_directory_path() / ("mush-snap-" + std::to_string(getpid()));
+    fs::create_directories(d);
+    GrainState g = random_disks(1e-3, 1e-3, 50e-6, 0.2, 0.4, 3);
+    REQUIRE(g.size() > 20);
+    for (size_t i = 0; i < g.size(); ++i)
+        for (size_t j = i + 1; j < g.size(); ++j)
+            REQUIRE(std::hypot(g.x[i] - g.x[j], g.y[i] - g.y[j]) >= g.r[i] + g.r[j]);
+    g.time_s = 4.5;
+    write_grain_snapshot(d / "s.h5", g);
+    const GrainState b = read_dem_snapshot(d / "s.h5");
+    CHECK(b.x == g.x);
+    CHECK(b.r == g.r);
+    CHECK(b.time_s == 4.5);
+    {
+        auto f = mush::h5::create_file(d / "bad.h5");
+        auto c = mush::h5::open_or_create_group(f, "circles");
+        mush::h5::write(c, "position", std::vector<double>{0, 0, 1, 1}, {2, 2}, "m");
+    }
+    CHECK_THROWS_WITH(read_dem_snapshot(d / "bad.h5"), Catch::Contains("/circles/radius"));
+}
+
+TEST_CASE("speckle grey levels are fixed per grain") {
+    SpeckleSettings s;
+    const auto a = grain_grey_levels(10, s), b = grain_grey_levels(20, s);
+    for (size_t k = 0; k < 10; ++k) {
+        CHECK(a[k] == b[k]);
+        CHECK(a[k] >= s.grey_min);
+        CHECK(a[k] <= s.grey_max);
+    }
+}
+
+TEST_CASE("thin-plate interpolation reproduces a plane") {
+    std::vector<ScatteredPoint> pts;
+    for (int k = 0; k < 30; ++k) {
+        const double x = (k * 37) % 200, y = (k * 53) % 150;
+        pts.push_back({x, y, 180e-6 + 1e-8 * x - 2e-8 * y});
+    }
+    const Image f = interpolate_scattered(pts, 200, 150, 0, 1e-9);
+    CHECK(f.at(120, 40) == Approx(180e-6 + 1e-8 * 120 - 2e-8 * 40).epsilon(1e-4));
+    CHECK(interpolate_scattered({}, 10, 10, 7.0).at(3, 3) == 7.0f);
+}
+
+TEST_CASE("Eq. 11 profile and e_norm") {
+    DicField f;
+    f.x0 = 0;
+    f.y0 = 0;
+    f.step = 10;
+    f.step_y = 10;
+    f.resize(101, 201);
+    for (int j = 0; j < f.ny; ++j)
+        for (int i = 0; i < f.nx; ++i) {
+            const size_t k = f.index(i, j);
+            f.u[k] = 0;
+            f.v[k] = -(2000 - f.y(j)) * 0.01; // decays away from the plate at row 2000 (px)
+        }
+    ProfileLine l;
+    l.x_px = 500;
+    l.y_plate_px = 2000;
+    const auto p = displacement_profile(f, l, 40 * 2.5e-6);
+    REQUIRE(p.Y_m.size() == 2751);
+    // at Y = 250 um = 100 px: |v| = 1 px = 2.5 um -> relative 2.5/100
+    CHECK(p.relative()[0] == Approx(0.025).epsilon(1e-6));
+    CHECK(e_norm(p, p) == Approx(0.0));
+    auto q = p;
+    for (auto& v : q.delta_m)
+        v *= 1.1;
+    double mean_rel = 0;
+    for (double r : p.relative())
+        mean_rel += r / p.Y_m.size();
+    CHECK(e_norm(p, q) == Approx(10.0 * mean_rel).epsilon(1e-6));
+
+    Image im(50, 40, 1.0f);
+    for (int j = 0; j < 40; ++j)
+        im.at(10, j) = 3.0f;
+    const auto r = roi_profile(im, Region{5, 5, 20, 30}, AverageAlong::Y);
+    CHECK(r.mean[5] == 3.0);
+    CHECK(r.mean[0] == 1.0);
+    compute_strains(f, 1);
+    const auto dv = roi_profile(f, dic_divergence(f), Region{0, 0, 1000, 2000}, AverageAlong::X);
+    CHECK(dv.coordinate_px.size() > 100);
+    CHECK(dv.mean[10] == Approx(0.01).epsilon(1e-6)); // dv/dy = +0.01
+}
