@@ -49,8 +49,10 @@ void Progress::finish() {
     if (finished_)
         return;
     finished_ = true;
-    last_print_ = -1e300;
-    update(total_);
+    if (done_ < total_) { // the closing line, unless the last update already said 100%
+        last_print_ = -1e300;
+        update(total_);
+    }
     if (tty_)
         std::fprintf(stderr, "\n");
 }

@@ -8,6 +8,7 @@
 #include "exchange/endpoint.hpp"
 #include "process.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         // A component may wait on the coupler while the coupler waits on the other component:
         // its patience must outlast the coupler's, so that the coupler names the right culprit.
         argv.push_back("--couple.timeout_s=" + std::to_string(2.0 * cfg.timeout_s + 2.0));
+        argv.push_back("--couple.startup_timeout_s=" + std::to_string(2.0 * cfg.startup_timeout_s + 2.0));
         argv.push_back("--out=" + out.string());
         argv.push_back("--couple.checkpoint_dir=" + (out / "checkpoints").string());
         if (cfg.restart_step >= 0)
@@ -151,8 +153,8 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     };
 
     std::ostringstream series;
-    series << "# step time_s mean_solid_fraction total_hydro_force_x_N total_hydro_force_y_N "
-              "mean_pressure_Pa\n";
+    series << "# step time_s mean_solid_fraction liquid_force_on_grains_x_N "
+              "liquid_force_on_grains_y_N mean_pressure_change_Pa\n";
     long first = 1;
     if (cfg.restart_step >= 0) {
         // Resume: keep the history up to the checkpoint, then continue from it.
@@ -166,7 +168,14 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
                       std::to_string(cfg.restart_step));
     }
     step = first - 1;
-    timed_receive(r_state, state, "the initial grain state", dem, lbm);
+    {
+        // The DEM may generate its sample first: wait long, but watch both children meanwhile.
+        WaitPolicy patient = wait;
+        patient.timeout_s = std::max(cfg.timeout_s, cfg.startup_timeout_s);
+        std::swap(wait, patient);
+        timed_receive(r_state, state, "the initial grain state", dem, lbm);
+        std::swap(wait, patient);
+    }
     keep(state);
     Progress progress("coupled", static_cast<double>(cfg.steps - first + 1), "steps", &rd.log());
     for (step = first; step <= cfg.steps; ++step) {
@@ -205,14 +214,16 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         }
 
         const auto& frac = lbm_in.f64("solid_fraction");
-        const auto& f = lbm_out.f64("hydro_force");
+        const auto& f = dem_in.f64("body_force");
         const auto& p = lbm_out.f64("pressure");
         double fs = 0, fx = 0, fy = 0, ps = 0;
         for (size_t n = 0; n < frac.size(); ++n) {
             fs += frac[n];
-            fx += f[2 * n];
-            fy += f[2 * n + 1];
             ps += p[n];
+        }
+        for (size_t b = 0; b < f.size() / 2; ++b) {
+            fx += f[2 * b];
+            fy += f[2 * b + 1];
         }
         series << step << " " << state.time_s << " " << fs / frac.size() << " " << fx << " " << fy
                << " " << ps / p.size() << "\n";
@@ -237,7 +248,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     if (!draw_plot(rd.path(), "coupling",
                    gnuplot_preamble("coupling") +
                        "set multiplot layout 2,1\nset xlabel 'coupling step'\n"
-                       "set ylabel 'total hydrodynamic force (N)'\n"
+                       "set ylabel 'liquid force on all grains (N)'\n"
                        "plot 'coupling.dat' u 1:4 w l t 'F_x', '' u 1:5 w l t 'F_y'\n"
                        "set ylabel 'mean liquid pressure change (Pa)'\n"
                        "plot 'coupling.dat' u 1:6 w l t 'dp'\nunset multiplot",

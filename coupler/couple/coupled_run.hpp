@@ -26,6 +26,7 @@ struct CoupledRunConfig {
     MappingOptions mapping;
     long steps = 10;                  // coupling steps
     double timeout_s = 10.0;          // a silent peer is hung after this
+    double startup_timeout_s = 3600;  // patience for the DEM's first state (sample generation)
     size_t capacity_bytes = 64u << 20;
     std::filesystem::path record_dir;    // keep every exchanged buffer as .h5 (empty: off)
     std::filesystem::path dump_dir;      // keep the last buffer of each channel as .h5 (empty: off)

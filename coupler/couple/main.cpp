@@ -26,6 +26,7 @@ void declare(Options& o) {
     o.real("coupling.hydrodynamic_radius", 0.8, "1", "factor on grain radii seen by the liquid (the paper: 0.8)", 0, 1, true);
     o.flag("coupling.solid_zone_outside_membrane", true, "nodes outside the membrane polygon are a no-flow solid zone");
     o.real("coupling.timeout_s", 10.0, "s", "a component silent this long is reported as hung", 0.1, 86400);
+    o.real("coupling.startup_timeout_s", 3600.0, "s", "patience for the DEM's first state (it may generate its sample first)", 0.1, 1e7);
     o.integer("coupling.capacity_mib", 64, "MiB", "capacity of each shared-memory channel", 1, 16384);
     o.integer("lattice.nx", 64, "1", "lattice nodes along x", 2, 100000);
     o.integer("lattice.ny", 64, "1", "lattice nodes along y", 2, 100000);
@@ -167,6 +168,7 @@ int body(int argc, char** argv) {
     cfg.mapping.solid_zone_outside_membrane = opts.get_flag("coupling.solid_zone_outside_membrane");
     cfg.steps = opts.get_integer("coupling.steps");
     cfg.timeout_s = opts.get_real("coupling.timeout_s");
+    cfg.startup_timeout_s = opts.get_real("coupling.startup_timeout_s");
     cfg.capacity_bytes = static_cast<size_t>(opts.get_integer("coupling.capacity_mib")) << 20;
     cfg.record_dir = opts.get_text("record");
     cfg.dump_dir = opts.get_text("dump-exchange");

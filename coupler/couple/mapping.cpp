@@ -138,6 +138,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                     }
                 }
         }
+    kind_ = kind;
     out.step = s.step;
     out.time_s = s.time_s;
     out.put("solid_fraction", std::move(frac), {g_.ny, g_.nx});
@@ -152,6 +153,8 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
                                     " nodes, the lattice has " + std::to_string(g_.nodes()));
     std::vector<double> force(2 * n_bodies_, 0.0), torque(n_bodies_, 0.0);
     for (const auto& sh : shares_) {
+        if (kind_[sh.node] != static_cast<uint8_t>(NodeKind::PartiallySaturated))
+            continue;
         double w = sh.area / node_area_[sh.node];
         double fx = w * f[2 * sh.node], fy = w * f[2 * sh.node + 1];
         double x = g_.node_x(sh.node % g_.nx), y = g_.node_y(sh.node / g_.nx);

@@ -4,9 +4,11 @@
 //    radius factor (exact circle-square areas, summed over circles and clipped at 1), the
 //    area-weighted rigid-body velocity v + omega x r at the node, and node kinds (solid zone
 //    outside the membrane polygon, moving walls).
-//  - to_bodies: each node's hydrodynamic force is shared among the circles covering it in
-//    proportion to their area there, and summed per body as a force and a torque about the
-//    body's centroid.
+//  - to_bodies: each partially saturated node's hydrodynamic force is shared among the circles
+//    covering it in proportion to their area there, and summed per body as a force and a torque
+//    about the body's centroid. Forces on solid-zone and wall nodes are not the grains': the
+//    solid zone outside the membrane "has no effect on the DEM simulation of the grains" (the
+//    paper, section 2.5), and walls are the DEM's own.
 // The contributions of every circle to every node are kept from to_lattice, so to_bodies is the
 // exact transpose of the mapping: momentum given to the liquid is momentum taken from the grains.
 #include "exchange/message.hpp"
@@ -42,6 +44,7 @@ class Mapping {
     MappingOptions o_;
     std::vector<Share> shares_;          // sorted by node
     std::vector<double> node_area_;      // total solid area per node (before clipping)
+    std::vector<uint8_t> kind_;          // node kinds of the last to_lattice
     std::vector<double> body_x_, body_y_;
     size_t n_bodies_ = 0;
 };

@@ -2,6 +2,7 @@
 
 #include "common/options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace mush::exchange {
@@ -21,6 +22,8 @@ void declare_coupling_options(Options& o) {
            "shared-memory channel prefix given by mush-couple; empty for a standalone run");
     o.real("couple.timeout_s", 10.0, "s",
            "a coupling peer silent this long is reported as hung", 0.1, 86400.0);
+    o.real("couple.startup_timeout_s", 3600.0, "s",
+           "patience for the first message (the DEM may generate its sample first)", 0.1, 1e7);
     o.text("couple.restart", "",
            "checkpoint file this component resumes from (set by mush-couple --restart)");
     o.text("couple.checkpoint_dir", "",
@@ -29,8 +32,9 @@ void declare_coupling_options(Options& o) {
               "DEM steps per coupling step (set by mush-couple from coupling.n_sub)", 1, 100000000);
 }
 
-Endpoint::Endpoint(const std::string& prefix, ComponentRole role, double timeout_s)
-    : role_(role), wait_{timeout_s, {}},
+Endpoint::Endpoint(const std::string& prefix, ComponentRole role, double timeout_s,
+                   double startup_timeout_s)
+    : role_(role), wait_{timeout_s, {}}, startup_timeout_s_(startup_timeout_s),
       in_(Channel::open(channel_name(prefix, role == ComponentRole::Dem ? dem_input() : lbm_input()),
                         Role::Reader, timeout_s)),
       out_(Channel::open(
@@ -39,6 +43,14 @@ Endpoint::Endpoint(const std::string& prefix, ComponentRole role, double timeout
 
 void Endpoint::publish(const Message& m) { out_.publish(m, wait_); }
 
-void Endpoint::receive(Message& m) { in_.receive_into(m, wait_); }
+void Endpoint::receive(Message& m) {
+    // The first message may be long in coming (the other component starts up); the peers'
+    // liveness is checked all the while, so only a hang waits this long.
+    WaitPolicy w = wait_;
+    if (first_)
+        w.timeout_s = std::max(w.timeout_s, startup_timeout_s_);
+    in_.receive_into(m, w);
+    first_ = false;
+}
 
 } // namespace mush::exchange

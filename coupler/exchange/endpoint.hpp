@@ -33,7 +33,8 @@ void declare_coupling_options(Options& o);
 
 class Endpoint {
   public:
-    Endpoint(const std::string& prefix, ComponentRole role, double timeout_s);
+    Endpoint(const std::string& prefix, ComponentRole role, double timeout_s,
+             double startup_timeout_s = 3600.0);
     // DEM: sends the grain state; LBM: sends hydro_force and pressure.
     void publish(const Message& m);
     // DEM: the next dem_input; LBM: the next lbm_input. Reuses `m`'s storage.
@@ -43,6 +44,8 @@ class Endpoint {
   private:
     ComponentRole role_;
     WaitPolicy wait_;
+    double startup_timeout_s_;
+    bool first_ = true;
     Channel in_, out_;
 };
 

@@ -55,8 +55,8 @@ void fill_state(const Simulation& sim, exchange::Message& m) {
 } // namespace
 
 long run_coupled(Simulation& sim, const std::string& prefix, double timeout_s, long substeps,
-                 const CoupledModeHooks& hooks) {
-    exchange::Endpoint ep(prefix, exchange::ComponentRole::Dem, timeout_s);
+                 const CoupledModeHooks& hooks, double startup_timeout_s) {
+    exchange::Endpoint ep(prefix, exchange::ComponentRole::Dem, timeout_s, startup_timeout_s);
     exchange::Message state(exchange::dem_state()), in(exchange::dem_input());
     long done = 0;
     state.step = 0;
@@ -67,7 +67,7 @@ long run_coupled(Simulation& sim, const std::string& prefix, double timeout_s, l
         if (in.command == "stop")
             return done;
         if (in.command == "checkpoint" && hooks.checkpoint)
-            hooks.checkpoint(in.step);
+            hooks.checkpoint(in.step - 1); // the state after the previous step
         const auto& f = in.f64("body_force");
         const auto& t = in.f64("body_torque");
         size_t nb = sim.bodies().size();

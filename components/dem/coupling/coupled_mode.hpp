@@ -11,12 +11,13 @@ class Simulation;
 struct CoupledModeHooks {
     // Called after each coupling step's substeps with the coupling step number.
     std::function<void(long coupling_step)> after_step;
-    // Called when the coupler asks for a checkpoint of the current state.
+    // Called when the coupler asks for a checkpoint: write the state after `coupling_step` to
+    // exchange::checkpoint_path(couple.checkpoint_dir, coupling_step).
     std::function<void(long coupling_step)> checkpoint;
 };
 
 // Returns the number of coupling steps done when the coupler said stop.
 long run_coupled(Simulation& sim, const std::string& prefix, double timeout_s, long substeps,
-                 const CoupledModeHooks& hooks = {});
+                 const CoupledModeHooks& hooks = {}, double startup_timeout_s = 3600.0);
 
 } // namespace mush::dem

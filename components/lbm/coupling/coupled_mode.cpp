@@ -7,8 +7,8 @@
 namespace mush::lbm {
 
 long run_coupled(Solver& solver, const std::string& prefix, double timeout_s,
-                 const CoupledModeHooks& hooks) {
-    exchange::Endpoint ep(prefix, exchange::ComponentRole::Lbm, timeout_s);
+                 const CoupledModeHooks& hooks, double startup_timeout_s) {
+    exchange::Endpoint ep(prefix, exchange::ComponentRole::Lbm, timeout_s, startup_timeout_s);
     exchange::Message in(exchange::lbm_input()), out(exchange::lbm_output());
     const size_t nx = solver.nx(), ny = solver.ny(), n = nx * ny;
     std::vector<exchange::NodeKind> kinds(n);
@@ -19,7 +19,7 @@ long run_coupled(Solver& solver, const std::string& prefix, double timeout_s,
         if (in.command == "stop")
             return done;
         if (in.command == "checkpoint" && hooks.checkpoint)
-            hooks.checkpoint(in.step);
+            hooks.checkpoint(in.step - 1); // the state after the previous step
         const auto& shape = in.shape("solid_fraction");
         if (shape[0] != ny || shape[1] != nx)
             throw RuntimeFailure("lbm_input is " + std::to_string(shape[1]) + " x " +

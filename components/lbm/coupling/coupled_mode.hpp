@@ -11,10 +11,12 @@ class Solver;
 
 struct CoupledModeHooks {
     std::function<void(long coupling_step)> after_step;
+    // Called when the coupler asks for a checkpoint: write the state after `coupling_step` to
+    // exchange::checkpoint_path(couple.checkpoint_dir, coupling_step).
     std::function<void(long coupling_step)> checkpoint;
 };
 
 long run_coupled(Solver& solver, const std::string& prefix, double timeout_s,
-                 const CoupledModeHooks& hooks = {});
+                 const CoupledModeHooks& hooks = {}, double startup_timeout_s = 3600.0);
 
 } // namespace mush::lbm
