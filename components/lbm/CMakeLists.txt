@@ -5,7 +5,17 @@ add_library(mush_lbm
   lbm/solver.cpp
   lbm/checkpoint.cpp
   lbm/geometry/disk.cpp
+  lbm/sweep_generic.cpp
 )
+# The hot loop once more for AVX2, chosen at run time when the CPU has it (lbm/isa.hpp).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mavx2 MUSH_LBM_COMPILER_HAS_AVX2)
+if(MUSH_LBM_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(mush_lbm PRIVATE lbm/sweep_avx2.cpp)
+  set_source_files_properties(lbm/sweep_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set_source_files_properties(lbm/sweep_generic.cpp PROPERTIES COMPILE_DEFINITIONS
+                              MUSH_LBM_HAVE_AVX2_BUILD=1)
+endif()
 target_include_directories(mush_lbm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # "lbm/solver.hpp", "validation/register.hpp"
 target_link_libraries(mush_lbm PUBLIC mush_exchange OpenMP::OpenMP_CXX)
 
@@ -23,4 +33,4 @@ target_link_libraries(mush_lbm_validation PUBLIC mush_lbm)
 
 add_executable(mush-lbm app/main.cpp app/standalone.cpp app/output.cpp)
 target_include_directories(mush-lbm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mush-lbm PRIVATE mush_lbm_validation)
+target_link_libraries(mush-lbm PRIVATE mush_lbm_validation mush_lbm_coupling)

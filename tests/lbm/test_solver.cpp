@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <cstdlib>
 #include <unistd.h>
 
 using namespace mush::lbm;
@@ -114,4 +115,27 @@ TEST_CASE("bad geometry input is refused") {
     SolverParameters p = small(8, 8);
     p.edges = {Edge::Periodic, Edge::Wall, Edge::Wall, Edge::Wall};
     CHECK_THROWS_AS(Solver(p), mush::InputError);
+}
+
+TEST_CASE("the AVX2 and baseline builds of the sweep agree bit for bit") {
+    const size_t n = 40;
+    SolverParameters p = small(n, n);
+    p.body_acceleration = {0.3, 0.1};
+    std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
+    add_disk({20 * p.dx, 18 * p.dx, 7.7 * p.dx, 2e-5, -1e-5, 3.0}, n, n, p.dx, true, false, eps,
+             us);
+    for (CollisionModel c : {CollisionModel::TRT, CollisionModel::BGK}) {
+        p.collision = c;
+        Solver fast(p);
+        setenv("MUSH_LBM_NO_AVX2", "1", 1);
+        Solver base(p);
+        unsetenv("MUSH_LBM_NO_AVX2");
+        fast.set_solid(eps, us);
+        base.set_solid(eps, us);
+        fast.run(200);
+        base.run(200);
+        for (int i = 0; i < 9; ++i)
+            CHECK(fast.lattice().f[i] == base.lattice().f[i]);
+        CHECK(fast.hydro_force() == base.hydro_force());
+    }
 }

@@ -9,6 +9,8 @@
 #include "common/validation.hpp"
 #include "lbm/geometry/disk.hpp"
 #include "lbm/solver.hpp"
+#include "coupling/coupled_mode.hpp"
+#include "exchange/endpoint.hpp"
 #include "validation/register.hpp"
 
 #include <cmath>
@@ -30,6 +32,7 @@ Options declare() {
               "  mush-lbm [config.ini...] [--section.key=value...] --out=DIR\n"
               "  mush-lbm validate [case...] [--exact]");
     o.text("out", "lbm-run", "run directory (created)");
+    exchange::declare_coupling_options(o);
     // liquid and lattice (defaults: the paper's simulation B, Table 4)
     o.integer("lbm.nx", 200, "1", "nodes along x", 2, 100000)
         .integer("lbm.ny", 100, "1", "nodes along y", 2, 100000)
@@ -252,7 +255,9 @@ int standalone_command(int argc, char** argv) {
     };
     s.set_solid(g.eps, g.us);
     s.set_node_kind(g.kind);
-    const std::string restart = o.get_text("run.restart");
+    const bool coupled = !o.get_text("couple.prefix").empty();
+    const std::string restart =
+        coupled ? o.get_text("couple.restart") : o.get_text("run.restart");
     if (!restart.empty()) {
         s.read_checkpoint(restart);
         log.line("continued from " + restart + " at step " + std::to_string(s.step_count()));
@@ -306,7 +311,22 @@ int standalone_command(int argc, char** argv) {
     Progress progress("lbm", static_cast<double>(steps), "steps", &log);
     const double t_loop = wall_seconds();
     std::array<double, 4> last{};
-    for (long k = 1; k <= steps; ++k) {
+    if (coupled) {
+        // Coupled: mush-couple sends the solid (grains, membrane zone, walls, push plate) each
+        // step; fields and the series every run.output_every coupling steps, as standalone.
+        CoupledModeHooks hooks;
+        hooks.after_step = [&](long k) {
+            if (k % every == 0)
+                last = record();
+        };
+        hooks.checkpoint = [&](long k) {
+            s.write_checkpoint(exchange::checkpoint_path(o.get_text("couple.checkpoint_dir"), k));
+        };
+        run_coupled(s, o.get_text("couple.prefix"), o.get_real("couple.timeout_s"), hooks,
+                    o.get_real("couple.startup_timeout_s"));
+        last = record();
+    }
+    for (long k = 1; !coupled && k <= steps; ++k) {
         if (moving)
             place_moving(s.time());
         s.step();
@@ -332,7 +352,7 @@ int standalone_command(int argc, char** argv) {
     sum.set("steps", s.step_count() - first);
     sum.set("simulated_time_s", s.time());
     sum.set("liquid_nodes", s.active_nodes());
-    sum.set("mlups", loop_s > 0 ? double(s.active_nodes()) * double(steps) / loop_s / 1e6 : 0.0);
+    sum.set("mlups", loop_s > 0 ? double(s.active_nodes()) * double(s.step_count() - first) / loop_s / 1e6 : 0.0);
     sum.set("max_speed_m_s", s.max_speed());
     sum.set("lattice_mach_max", s.units().lattice_mach(s.max_speed()));
     sum.set("force_on_solid_x_N", last[0]);

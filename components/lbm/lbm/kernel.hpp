@@ -7,24 +7,14 @@
 #include "lbm/d2q9.hpp"
 #include "lbm/forcing/guo.hpp"
 #include "lbm/psm/solid_operator.hpp"
+#include "lbm/sweep.hpp"
 
 #include <cstddef>
 
 namespace mush::lbm {
 
-struct KernelArrays {
-    const double* src[d2q9::q]; // padded, current populations
-    double* dst[d2q9::q];       // padded, next populations
-    // Row-major interior arrays [ny*nx]:
-    const double* weight_b = nullptr;  // PSM weight B per node
-    const double* solid_ux = nullptr;  // lattice units
-    const double* solid_uy = nullptr;
-    double* force_x = nullptr;         // momentum taken by the solid per step, lattice units
-    double* force_y = nullptr;
-    double gx = 0, gy = 0;             // body acceleration, lattice units
-    double omega = 1;                  // 1/tau (for the superposition operator)
-    long stride = 0;                   // padded row length
-};
+inline namespace MUSH_LBM_ISA {
+
 
 // Nodes p in [p0, p1) (padded indices); m = p + interior_shift is the row-major interior index.
 template <class Collision, bool kPsm, bool kForce, SolidOperator kOp>
@@ -41,11 +31,26 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
     const double* __restrict s6 = a.src[6] + 1 - s;
     const double* __restrict s7 = a.src[7] + 1 + s;
     const double* __restrict s8 = a.src[8] - 1 + s;
-    double* __restrict d[q];
-    for (int i = 0; i < q; ++i)
-        d[i] = a.dst[i];
+    double* __restrict d0 = a.dst[0];
+    double* __restrict d1 = a.dst[1];
+    double* __restrict d2 = a.dst[2];
+    double* __restrict d3 = a.dst[3];
+    double* __restrict d4 = a.dst[4];
+    double* __restrict d5 = a.dst[5];
+    double* __restrict d6 = a.dst[6];
+    double* __restrict d7 = a.dst[7];
+    double* __restrict d8 = a.dst[8];
+    // Everything the loop reads is hoisted into locals so that the compiler sees no aliasing and
+    // vectorises along the row.
+    const double* __restrict weight_b = a.weight_b + interior_shift;
+    const double* __restrict solid_ux = a.solid_ux + interior_shift;
+    const double* __restrict solid_uy = a.solid_uy + interior_shift;
+    double* __restrict force_x = a.force_x + interior_shift;
+    double* __restrict force_y = a.force_y + interior_shift;
+    const double gx = a.gx, gy = a.gy, omega = a.omega;
+    const Collision c = col;
 
-#pragma omp simd
+#pragma GCC ivdep
     for (size_t p = p0; p < p1; ++p) {
         double f[q] = {s0[p], s1[p], s2[p], s3[p], s4[p], s5[p], s6[p], s7[p], s8[p]};
         // f holds h = f - w: its sum is rho - 1
@@ -55,47 +60,54 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
         const double jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8];
         const double inv_rho = 1.0 / rho;
         double b = 0.0;
-        long m = 0;
-        if constexpr (kPsm) {
-            m = static_cast<long>(p) + interior_shift;
-            b = a.weight_b[m];
-        }
+        if constexpr (kPsm)
+            b = weight_b[p];
         double fx = 0.0, fy = 0.0;
         if constexpr (kForce) {
-            fx = (1.0 - b) * rho * a.gx;
-            fy = (1.0 - b) * rho * a.gy;
+            fx = (1.0 - b) * rho * gx;
+            fy = (1.0 - b) * rho * gy;
         }
         const double ux = (jx + 0.5 * fx) * inv_rho;
         const double uy = (jy + 0.5 * fy) * inv_rho;
         double feq[q], delta[q];
         d2q9::equilibrium_deviation(drho, ux, uy, feq);
-        col.relax(f, feq, delta);
+        c.relax(f, feq, delta);
         if constexpr (kPsm) {
+            #pragma GCC unroll 9
             for (int i = 0; i < q; ++i)
                 delta[i] *= (1.0 - b);
         }
         if constexpr (kForce) {
             double src[q];
             guo::source(ux, uy, fx, fy, src);
-            col.add_source(src, delta);
+            c.add_source(src, delta);
         }
         if constexpr (kPsm) {
             double feq_s[q], omega_s[q];
-            d2q9::equilibrium_deviation(drho, a.solid_ux[m], a.solid_uy[m], feq_s);
-            solid_operator<kOp>(f, feq, feq_s, a.omega, omega_s);
+            d2q9::equilibrium_deviation(drho, solid_ux[p], solid_uy[p], feq_s);
+            solid_operator<kOp>(f, feq, feq_s, omega, omega_s);
             double px = 0.0, py = 0.0;
+            #pragma GCC unroll 9
             for (int i = 0; i < q; ++i) {
                 const double t = b * omega_s[i];
                 delta[i] += t;
                 px += t * d2q9::cx[i];
                 py += t * d2q9::cy[i];
             }
-            a.force_x[m] = -px;
-            a.force_y[m] = -py;
+            force_x[p] = -px;
+            force_y[p] = -py;
         }
-        for (int i = 0; i < q; ++i)
-            d[i][p] = f[i] + delta[i];
+        d0[p] = f[0] + delta[0];
+        d1[p] = f[1] + delta[1];
+        d2[p] = f[2] + delta[2];
+        d3[p] = f[3] + delta[3];
+        d4[p] = f[4] + delta[4];
+        d5[p] = f[5] + delta[5];
+        d6[p] = f[6] + delta[6];
+        d7[p] = f[7] + delta[7];
+        d8[p] = f[8] + delta[8];
     }
 }
 
+} // namespace MUSH_LBM_ISA
 } // namespace mush::lbm

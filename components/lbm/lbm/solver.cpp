@@ -3,11 +3,11 @@
 #include "common/error.hpp"
 #include "lbm/boundaries/outflow.hpp"
 #include "lbm/boundaries/periodic.hpp"
-#include "lbm/kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace mush::lbm {
@@ -85,6 +85,7 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
         throw InputError("TRT magic parameter must be positive, got " +
                          std::to_string(p_.trt_magic));
     lat_ = Lattice(p_.nx, p_.ny);
+    use_avx2_ = cpu_has_avx2() && std::getenv("MUSH_LBM_NO_AVX2") == nullptr;
     const size_t n = nodes();
     kind_.assign(n, static_cast<uint8_t>(NodeKind::Liquid));
     eps_.assign(n, 0.0);
@@ -357,9 +358,9 @@ void Solver::prepare() {
     apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true);
 }
 
-template <class C>
-void Solver::sweep(const C& col) {
-    KernelArrays a;
+void Solver::sweep() {
+    SweepSetup st;
+    KernelArrays& a = st.arrays;
     for (int i = 0; i < d2q9::q; ++i) {
         a.src[i] = lat_.f[i].data();
         a.dst[i] = lat_.f_new[i].data();
@@ -373,62 +374,26 @@ void Solver::sweep(const C& col) {
     a.gy = gy_;
     a.omega = 1.0 / units_.tau();
     a.stride = static_cast<long>(lat_.stride);
-    const bool force = gx_ != 0.0 || gy_ != 0.0;
-    const SolidOperator op = p_.solid_operator;
-    const long ny = static_cast<long>(p_.ny);
-    const long nx = static_cast<long>(p_.nx);
+    st.runs = runs_.data();
+    st.row_first_run = row_first_run_.data();
+    st.nx = static_cast<long>(p_.nx);
+    st.ny = static_cast<long>(p_.ny);
+    st.trt = p_.collision == CollisionModel::TRT;
+    st.tau = units_.tau();
+    st.trt_magic = p_.trt_magic;
+    st.solid_operator = p_.solid_operator;
+    st.force = gx_ != 0.0 || gy_ != 0.0;
     // Small lattices step in well under a millisecond: there a thread team costs more than it
     // gains (and stalls when a core is shared), so they run on one thread.
-#pragma omp parallel for schedule(static) if (active_count_ > kParallelThreshold)
-    for (long y = 0; y < ny; ++y) {
-        // interior index m = p - ((y + 1) stride + 1) + y nx
-        const long shift = -((y + 1) * static_cast<long>(lat_.stride) + 1) + y * nx;
-        for (uint32_t r = row_first_run_[y]; r < row_first_run_[y + 1]; ++r) {
-            const Run& run = runs_[r];
-            if (!run.psm) {
-                if (force)
-                    stream_collide_run<C, false, true, SolidOperator::Original>(col, a, run.p0,
-                                                                              run.p1, shift);
-                else
-                    stream_collide_run<C, false, false, SolidOperator::Original>(col, a, run.p0,
-                                                                               run.p1, shift);
-                continue;
-            }
-            switch (op) {
-            case SolidOperator::Original:
-                if (force)
-                    stream_collide_run<C, true, true, SolidOperator::Original>(col, a, run.p0,
-                                                                             run.p1, shift);
-                else
-                    stream_collide_run<C, true, false, SolidOperator::Original>(col, a, run.p0,
-                                                                              run.p1, shift);
-                break;
-            case SolidOperator::Superposition:
-                if (force)
-                    stream_collide_run<C, true, true, SolidOperator::Superposition>(
-                        col, a, run.p0, run.p1, shift);
-                else
-                    stream_collide_run<C, true, false, SolidOperator::Superposition>(
-                        col, a, run.p0, run.p1, shift);
-                break;
-            case SolidOperator::Modified:
-                if (force)
-                    stream_collide_run<C, true, true, SolidOperator::Modified>(col, a, run.p0,
-                                                                             run.p1, shift);
-                else
-                    stream_collide_run<C, true, false, SolidOperator::Modified>(col, a, run.p0,
-                                                                              run.p1, shift);
-                break;
-            }
-        }
-    }
+    st.parallel = active_count_ > kParallelThreshold;
+    if (use_avx2_)
+        sweep_avx2(st);
+    else
+        sweep_generic(st);
 }
 
 void Solver::step() {
-    if (p_.collision == CollisionModel::BGK)
-        sweep(BgkCollision::from_tau(units_.tau()));
-    else
-        sweep(TrtCollision::from_tau(units_.tau(), p_.trt_magic));
+    sweep();
     lat_.swap();
     ++step_;
     prepare();

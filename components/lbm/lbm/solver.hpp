@@ -14,12 +14,11 @@
 //     solver.hydro_force(force);                  // N per node, force ON the solid, depth t
 //     solver.pressure_change(dp);                 // Pa, Eq. 10
 #include "exchange/node_kind.hpp"
-#include "lbm/collision/bgk.hpp"
-#include "lbm/collision/trt.hpp"
 #include "lbm/boundaries/bounce_back.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/psm/solid_operator.hpp"
 #include "lbm/psm/weighting.hpp"
+#include "lbm/sweep.hpp"
 #include "lbm/units.hpp"
 
 #include <array>
@@ -117,13 +116,9 @@ class Solver {
     size_t active_nodes() const { return active_count_; }
 
   private:
-    struct Run {
-        uint32_t p0, p1; // padded indices [p0, p1)
-        bool psm;
-    };
     void rebuild();   // kinds/eps -> padded kinds, runs, links, B
     void prepare();   // ghost layer + wall slots (+ wall forces) for the current populations
-    template <class C> void sweep(const C& collision);
+    void sweep(); // one fused stream-and-collide over all active nodes
     void macroscopic(std::vector<double>& drho, std::vector<double>& ux,
                      std::vector<double>& uy) const; // lattice units, drho = rho - 1
     void warn(const std::string& msg) const;
@@ -137,13 +132,14 @@ class Solver {
     std::vector<double> us_x_, us_y_; // lattice units [ny*nx]
     std::vector<double> weight_b_;   // [ny*nx]
     std::vector<double> force_x_, force_y_; // lattice momentum per step [ny*nx]
-    std::vector<Run> runs_;
+    std::vector<SweepRun> runs_;
     std::vector<uint32_t> row_first_run_; // runs of row y: [row_first_run_[y], [y+1])
     std::vector<WallLink> links_;
     size_t active_count_ = 0;
     double gx_ = 0, gy_ = 0; // lattice acceleration
     long step_ = 0;
     bool mach_warned_ = false;
+    bool use_avx2_ = false;
 };
 
 CollisionModel parse_collision(const std::string& name);     // "bgk" | "trt"

@@ -4,6 +4,7 @@
 #include "lbm/d2q9.hpp"
 
 namespace mush::lbm {
+inline namespace MUSH_LBM_ISA {
 
 struct BgkCollision {
     double omega = 1.0; // 1/tau
@@ -13,15 +14,18 @@ struct BgkCollision {
     // delta[i] = Omega_i(f)
     inline void relax(const double f[d2q9::q], const double feq[d2q9::q],
                       double delta[d2q9::q]) const {
+        #pragma GCC unroll 9
         for (int i = 0; i < d2q9::q; ++i)
             delta[i] = -omega * (f[i] - feq[i]);
     }
     // delta[i] += the forcing contribution of the Guo source S_i.
     inline void add_source(const double source[d2q9::q], double delta[d2q9::q]) const {
         const double k = 1.0 - 0.5 * omega;
+        #pragma GCC unroll 9
         for (int i = 0; i < d2q9::q; ++i)
             delta[i] += k * source[i];
     }
 };
 
+} // namespace MUSH_LBM_ISA
 } // namespace mush::lbm

@@ -7,6 +7,7 @@
 #include "lbm/d2q9.hpp"
 
 namespace mush::lbm {
+inline namespace MUSH_LBM_ISA {
 
 struct TrtCollision {
     double omega_plus = 1.0;
@@ -21,6 +22,7 @@ struct TrtCollision {
                       double delta[d2q9::q]) const {
         using d2q9::opposite;
         delta[0] = -omega_plus * (f[0] - feq[0]);
+        #pragma GCC unroll 9
         for (int i = 1; i < d2q9::q; ++i) {
             const int o = opposite[i];
             const double sym = 0.5 * ((f[i] + f[o]) - (feq[i] + feq[o]));
@@ -32,6 +34,7 @@ struct TrtCollision {
         using d2q9::opposite;
         const double kp = 1.0 - 0.5 * omega_plus, km = 1.0 - 0.5 * omega_minus;
         delta[0] += kp * source[0];
+        #pragma GCC unroll 9
         for (int i = 1; i < d2q9::q; ++i) {
             const int o = opposite[i];
             delta[i] += kp * 0.5 * (source[i] + source[o]) + km * 0.5 * (source[i] - source[o]);
@@ -39,4 +42,5 @@ struct TrtCollision {
     }
 };
 
+} // namespace MUSH_LBM_ISA
 } // namespace mush::lbm

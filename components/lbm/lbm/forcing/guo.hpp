@@ -5,11 +5,14 @@
 // which the collision operator weights by (1 - omega/2) (see collision/*.hpp).
 #include "lbm/d2q9.hpp"
 
-namespace mush::lbm::guo {
+namespace mush::lbm {
+inline namespace MUSH_LBM_ISA {
+namespace guo {
 
 inline void source(double ux, double uy, double fx, double fy, double s[d2q9::q]) {
     using namespace d2q9;
     const double uf = ux * fx + uy * fy;
+    #pragma GCC unroll 9
     for (int i = 0; i < q; ++i) {
         const double cu = cx[i] * ux + cy[i] * uy;
         const double cf = cx[i] * fx + cy[i] * fy;
@@ -17,4 +20,6 @@ inline void source(double ux, double uy, double fx, double fy, double s[d2q9::q]
     }
 }
 
-} // namespace mush::lbm::guo
+} // namespace guo
+} // namespace MUSH_LBM_ISA
+} // namespace mush::lbm

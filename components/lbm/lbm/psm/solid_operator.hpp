@@ -15,6 +15,8 @@ namespace mush::lbm {
 
 enum class SolidOperator { Original, Superposition, Modified };
 
+inline namespace MUSH_LBM_ISA {
+
 // feq: equilibrium at the fluid velocity; feq_s: at the solid velocity. omega = 1/tau.
 // The form is a template argument so that the choice is made once, outside the node loop.
 template <SolidOperator kind>
@@ -23,15 +25,19 @@ inline void solid_operator(const double f[d2q9::q], const double feq[d2q9::q],
     using d2q9::opposite;
     using d2q9::q;
     if constexpr (kind == SolidOperator::Original) {
+        #pragma GCC unroll 9
         for (int i = 0; i < q; ++i)
             out[i] = (f[opposite[i]] - feq[opposite[i]]) - (f[i] - feq_s[i]);
     } else if constexpr (kind == SolidOperator::Superposition) {
+        #pragma GCC unroll 9
         for (int i = 0; i < q; ++i)
             out[i] = feq_s[i] - f[i] + (1.0 - omega) * (f[i] - feq[i]);
     } else {
+        #pragma GCC unroll 9
         for (int i = 0; i < q; ++i)
             out[i] = (f[opposite[i]] - feq_s[opposite[i]]) - (f[i] - feq_s[i]);
     }
 }
 
+} // namespace MUSH_LBM_ISA
 } // namespace mush::lbm
