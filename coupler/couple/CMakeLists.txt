@@ -8,7 +8,7 @@ add_library(mush_coupler
   replay.cpp
 )
 target_include_directories(mush_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mush_coupler PUBLIC mush_exchange)
+target_link_libraries(mush_coupler PUBLIC mush_exchange OpenMP::OpenMP_CXX)
 
 add_executable(mush-couple main.cpp)
 target_link_libraries(mush-couple PRIVATE mush_coupler)

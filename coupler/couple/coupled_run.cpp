@@ -177,6 +177,10 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         std::swap(wait, patient);
     }
     keep(state);
+    // Start-up (sample generation, first exchange) is reported apart from the coupled loop.
+    const double startup_s = wall_seconds() - t_start;
+    const double t_loop = wall_seconds();
+    t.waiting_s = t.exchange_s = t.mapping_s = 0;
     Progress progress("coupled", static_cast<double>(cfg.steps - first + 1), "steps", &rd.log());
     for (step = first; step <= cfg.steps; ++step) {
         // A checkpoint of the state after step k is asked for with the messages of step k + 1
@@ -242,7 +246,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     if (!lbm_ok)
         throw failure(lbm, dem, "did not finish cleanly (" + lbm.describe() + ")");
 
-    t.total_s = wall_seconds() - t_start;
+    t.total_s = wall_seconds() - t_loop;
     rd.write_text("coupling.dat", series.str());
     std::string why;
     if (!draw_plot(rd.path(), "coupling",
@@ -262,6 +266,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     summary.set("final_time_s", state.time_s);
     summary.set("dem_exit", dem.describe());
     summary.set("lbm_exit", lbm.describe());
+    summary.wall_time("startup", startup_s);
     summary.wall_time("total", t.total_s);
     summary.wall_time("mapping", t.mapping_s);
     summary.wall_time("exchange", t.exchange_s);

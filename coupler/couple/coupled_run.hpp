@@ -38,6 +38,7 @@ struct CoupledRunConfig {
 // The last consistent checkpoint set of a run directory (-1 if none).
 long latest_checkpoint(const std::filesystem::path& run_dir);
 
+// Seconds spent in the coupled loop (start-up, e.g. the DEM's sample generation, excluded).
 struct CoupledRunTimings {
     double mapping_s = 0, exchange_s = 0, waiting_s = 0, total_s = 0;
 };

@@ -42,37 +42,65 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         body_x_[b] = pos[2 * b];
         body_y_[b] = pos[2 * b + 1];
     }
-    shares_.clear();
-    for (size_t c = 0; c < cbody.size(); ++c) {
+    // Each circle's candidate cells (its bounding box) get fixed slots, filled in parallel; a
+    // stable counting sort by node then orders the shares by (node, circle) whatever the thread
+    // count, so sums per node are bitwise reproducible.
+    const size_t nc = cbody.size();
+    struct Box {
+        double cx, cy, r;
+        long i0, i1, j0, j1;
+        uint32_t body;
+    };
+    std::vector<Box> boxes(nc);
+    std::vector<size_t> first(nc + 1, 0);
+    for (size_t c = 0; c < nc; ++c) {
         size_t b = static_cast<size_t>(cbody[c]);
         if (b >= n_bodies_)
             throw exchange::SchemaError("dem_state: circle " + std::to_string(c) +
                                         " names body " + std::to_string(b) + " of " +
                                         std::to_string(n_bodies_));
         double ca = std::cos(ang[b]), sa = std::sin(ang[b]);
-        double cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
-        double cy = pos[2 * b + 1] + sa * coff[2 * c] + ca * coff[2 * c + 1];
-        double r = crad[c] * o_.hydrodynamic_radius;
-        long i0 = static_cast<long>(std::floor((cx - r - g_.origin_x) / dx));
-        long i1 = static_cast<long>(std::floor((cx + r - g_.origin_x) / dx));
-        long j0 = static_cast<long>(std::floor((cy - r - g_.origin_y) / dx));
-        long j1 = static_cast<long>(std::floor((cy + r - g_.origin_y) / dx));
-        i0 = std::max(i0, 0L);
-        j0 = std::max(j0, 0L);
-        i1 = std::min(i1, static_cast<long>(g_.nx) - 1);
-        j1 = std::min(j1, static_cast<long>(g_.ny) - 1);
-        for (long j = j0; j <= j1; ++j)
-            for (long i = i0; i <= i1; ++i) {
+        Box& bx = boxes[c];
+        bx.cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
+        bx.cy = pos[2 * b + 1] + sa * coff[2 * c] + ca * coff[2 * c + 1];
+        bx.r = crad[c] * o_.hydrodynamic_radius;
+        bx.body = static_cast<uint32_t>(b);
+        bx.i0 = std::max(0L, static_cast<long>(std::floor((bx.cx - bx.r - g_.origin_x) / dx)));
+        bx.j0 = std::max(0L, static_cast<long>(std::floor((bx.cy - bx.r - g_.origin_y) / dx)));
+        bx.i1 = std::min(static_cast<long>(g_.nx) - 1,
+                         static_cast<long>(std::floor((bx.cx + bx.r - g_.origin_x) / dx)));
+        bx.j1 = std::min(static_cast<long>(g_.ny) - 1,
+                         static_cast<long>(std::floor((bx.cy + bx.r - g_.origin_y) / dx)));
+        size_t cells = (bx.i1 >= bx.i0 && bx.j1 >= bx.j0)
+                           ? static_cast<size_t>((bx.i1 - bx.i0 + 1) * (bx.j1 - bx.j0 + 1))
+                           : 0;
+        first[c + 1] = first[c] + cells;
+    }
+    std::vector<Share> raw(first[nc]);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (size_t c = 0; c < nc; ++c) {
+        const Box& bx = boxes[c];
+        size_t k = first[c];
+        for (long j = bx.j0; j <= bx.j1; ++j)
+            for (long i = bx.i0; i <= bx.i1; ++i) {
                 double x = g_.node_x(static_cast<size_t>(i)), y = g_.node_y(static_cast<size_t>(j));
-                double a = circle_rectangle_area(cx, cy, r, x - half, x + half, y - half, y + half);
-                if (a > 0)
-                    shares_.push_back({static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
-                                                             static_cast<size_t>(i)),
-                                       static_cast<uint32_t>(b), a});
+                double a = circle_rectangle_area(bx.cx, bx.cy, bx.r, x - half, x + half,
+                                                 y - half, y + half);
+                raw[k++] = {static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
+                                                  static_cast<size_t>(i)),
+                            bx.body, a};
             }
     }
-    std::stable_sort(shares_.begin(), shares_.end(),
-                     [](const Share& a, const Share& b) { return a.node < b.node; });
+    std::vector<size_t> per_node(nn + 1, 0);
+    for (const auto& sh : raw)
+        if (sh.area > 0)
+            ++per_node[sh.node + 1];
+    for (size_t n = 0; n < nn; ++n)
+        per_node[n + 1] += per_node[n];
+    shares_.resize(per_node[nn]);
+    for (const auto& sh : raw)
+        if (sh.area > 0)
+            shares_[per_node[sh.node]++] = sh;
 
     std::vector<double> frac(nn, 0.0), usol(2 * nn, 0.0);
     std::vector<uint8_t> kind(nn, static_cast<uint8_t>(NodeKind::Liquid));
@@ -102,12 +130,26 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             px.push_back(pos[2 * static_cast<size_t>(b)]);
             py.push_back(pos[2 * static_cast<size_t>(b) + 1]);
         }
-        for (size_t j = 0; j < g_.ny; ++j)
-            for (size_t i = 0; i < g_.nx; ++i)
-                if (!point_in_polygon(g_.node_x(i), g_.node_y(j), px, py)) {
-                    size_t n = j * g_.nx + i;
-                    kind[n] = static_cast<uint8_t>(NodeKind::SolidZone);
-                }
+        // Scanline: per row the polygon's crossings, sorted; a node is inside when an odd
+        // number of crossings lie to its right (the even-odd rule of point_in_polygon).
+        const size_t nv = px.size();
+#pragma omp parallel for schedule(static)
+        for (size_t j = 0; j < g_.ny; ++j) {
+            const double y = g_.node_y(j);
+            std::vector<double> cross;
+            for (size_t v = 0, w = nv - 1; v < nv; w = v++)
+                if ((py[v] > y) != (py[w] > y))
+                    cross.push_back((px[w] - px[v]) * (y - py[v]) / (py[w] - py[v]) + px[v]);
+            std::sort(cross.begin(), cross.end());
+            size_t right = 0; // crossings at or left of the node
+            for (size_t i = 0; i < g_.nx; ++i) {
+                const double x = g_.node_x(i);
+                while (right < cross.size() && cross[right] <= x)
+                    ++right;
+                if ((cross.size() - right) % 2 == 0)
+                    kind[j * g_.nx + i] = static_cast<uint8_t>(NodeKind::SolidZone);
+            }
+        }
     }
     // Walls: nodes within half a spacing of a wall segment become (moving) bounce-back nodes.
     const auto& wend = s.f64("walls/endpoints");

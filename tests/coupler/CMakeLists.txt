@@ -7,3 +7,5 @@ mush_add_catch_test(test_mapping test_mapping.cpp ${CMAKE_SOURCE_DIR}/tests/exch
 target_include_directories(test_mapping PRIVATE ${CMAKE_SOURCE_DIR}/tests/exchange)
 mush_add_catch_test(test_coupler_processes test_coupler_processes.cpp LIBS mush_coupler LABELS faults)
 add_dependencies(test_coupler_processes peer-dem peer-lbm mush-couple)
+mush_add_catch_test(test_coupled_momentum test_coupled_momentum.cpp LIBS mush_exchange LABELS validation)
+add_dependencies(test_coupled_momentum peer-dem mush-lbm mush-couple)

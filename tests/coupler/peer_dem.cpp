@@ -119,10 +119,13 @@ static int body(int argc, char** argv) {
     }
     RunDirectory rd(o.get_text("out"));
     nlohmann::json j;
-    double px = 0;
-    for (size_t b = 0; b < n; ++b)
+    double px = 0, py = 0;
+    for (size_t b = 0; b < n; ++b) {
         px += mass * vel[2 * b];
+        py += mass * vel[2 * b + 1];
+    }
     j["momentum_x"] = px;
+    j["momentum_y"] = py;
     j["time_s"] = t;
     rd.write_json("summary.json", j);
     return 0;

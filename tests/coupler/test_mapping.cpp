@@ -1,5 +1,6 @@
 #include "circle_cell_area.hpp"
 #include "fill.hpp"
+#include "exchange/node_kind.hpp"
 #include "mapping.hpp"
 
 #include <catch2/catch.hpp>
@@ -89,4 +90,40 @@ TEST_CASE("rigid-body velocity at nodes is v + omega x r") {
     size_t i = 12, j = 9, k = j * 20 + i; // node at (1.25e-3, 0.95e-3): r = (2.5e-4, -0.5e-4)
     CHECK(u[2 * k] == Approx(0.1 - 50.0 * (-0.5e-4)));
     CHECK(u[2 * k + 1] == Approx(-0.2 + 50.0 * 2.5e-4));
+}
+
+TEST_CASE("solid zone: nodes outside the membrane polygon, as point_in_polygon says") {
+    LatticeGeometry g{60, 50, 1e-4, -1e-3, -1e-3};
+    Mapping map(g, MappingOptions{0.8, true, false});
+    const size_t nb = 24;
+    std::map<std::string, size_t> dims{{"n_bodies", nb}, {"n_circles", nb}, {"n_walls", 0}, {"n_membrane", nb}};
+    Message s = filled_message(dem_state(), dims, 5);
+    std::vector<double> pos(2 * nb), px, py;
+    std::vector<int64_t> chain(nb), cb(nb);
+    for (size_t b = 0; b < nb; ++b) { // a star: radius alternating 1.5 and 2.3 mm
+        double t = 2 * M_PI * b / nb, r = (b % 2 ? 1.5e-3 : 2.3e-3);
+        pos[2 * b] = 2e-3 + r * std::cos(t);
+        pos[2 * b + 1] = 1.5e-3 + r * std::sin(t);
+        px.push_back(pos[2 * b]);
+        py.push_back(pos[2 * b + 1]);
+        chain[b] = cb[b] = static_cast<int64_t>(b);
+    }
+    s.put("bodies/position", pos, {nb, 2});
+    s.put("circles/body", cb, {nb});
+    s.put("circles/offset", std::vector<double>(2 * nb, 0.0), {nb, 2});
+    s.put("circles/radius", std::vector<double>(nb, 5e-5), {nb});
+    s.put("membrane/body", chain, {nb});
+    Message in(lbm_input());
+    map.to_lattice(s, in);
+    const auto& kind = in.u8("node_kind");
+    size_t mismatches = 0, outside = 0;
+    for (size_t j = 0; j < g.ny; ++j)
+        for (size_t i = 0; i < g.nx; ++i) {
+            bool zone = kind[j * g.nx + i] == static_cast<uint8_t>(NodeKind::SolidZone);
+            outside += zone;
+            mismatches += zone == point_in_polygon(g.node_x(i), g.node_y(j), px, py);
+        }
+    CHECK(mismatches == 0);
+    CHECK(outside > 0);
+    CHECK(outside < g.nodes());
 }
