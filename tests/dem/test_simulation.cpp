@@ -118,3 +118,48 @@ TEST_CASE("servo box compresses a loose pack to the target stress") {
     for (const auto& w : sim.walls())
         CHECK(measured_stress(w, sim.walls()) == Approx(target).epsilon(0.02));
 }
+
+TEST_CASE("membrane constraint pushes an outward-moving membrane grain inward with F_N") {
+    Parameters p;
+    p.membrane_force = 1e-8;
+    Simulation sim(p);
+    const double r = 50e-6, s = 1e-3;
+    // Four separated disks on a square, listed clockwise (stored counter-clockwise).
+    const Vec2 c[4] = {{0, 0}, {0, s}, {s, s}, {s, 0}};
+    for (const auto& x : c)
+        sim.add_body({{x, r}}, 2620);
+    sim.set_membrane({0, 1, 2, 3});
+    REQUIRE(sim.membrane_chain().front() == 3);
+    // Body 0 at the bottom-left corner moves outward (down-left); its neighbours are 1 and 3, so
+    // the outward normal is along (-1, -1)/sqrt(2).
+    sim.mutable_bodies().velocity[0] = {-1e-6, -1e-6};
+    const Vec2 v0 = sim.bodies().velocity[0];
+    sim.step();
+    const Vec2 dv = sim.bodies().velocity[0] - v0;
+    const double expected = p.membrane_force * sim.dt() / sim.bodies().mass[0];
+    CHECK(dv.x() == Approx(expected / std::sqrt(2.0)).epsilon(1e-9));
+    CHECK(dv.y() == Approx(expected / std::sqrt(2.0)).epsilon(1e-9));
+    // A grain moving inward feels nothing.
+    CHECK(sim.bodies().velocity[2] == Vec2(0, 0));
+}
+
+TEST_CASE("a bonded pair resists separation and the bond breaks past its strength") {
+    Parameters p;
+    p.bond.normal_stiffness_per_area = 1e3;
+    p.bond.tensile_strength = 1e-3; // Pa, weak on purpose
+    p.dt = 1e-4;
+    Simulation sim(p);
+    const double r = 50e-6;
+    sim.add_body({{{0, 0}, r}}, 2620);
+    sim.add_body({{{2 * r, 0}, r}}, 2620);
+    sim.add_bond(0, 1);
+    int broke = 0;
+    sim.on_bond_break([&](const std::string&) { ++broke; });
+    sim.mutable_bodies().velocity[0] = {-1e-4, 0};
+    sim.mutable_bodies().velocity[1] = {1e-4, 0};
+    sim.advance(50);
+    CHECK(sim.bodies().velocity[1].x() < 1e-4); // pulled back
+    sim.advance(5000);
+    CHECK(broke == 1);
+    CHECK(sim.broken_bond_count() == 1);
+}

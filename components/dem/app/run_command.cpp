@@ -6,6 +6,8 @@
 #include "common/run_directory.hpp"
 #include "io/snapshot.hpp"
 #include "walls/push_plate.hpp"
+#include "coupling/coupled_mode.hpp"
+#include "exchange/endpoint.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -71,6 +73,7 @@ int run_command(int argc, char** argv) {
                        "[config.ini...] [--key=value...]. SI units; 2D stresses in N/m; the "
                        "out-of-plane thickness dem.thickness defaults to 1 m as in PFC2D.");
     declare_options(opts);
+    exchange::declare_coupling_options(opts);
     opts.text("run.mode", "generate", "generate a sample, or shear it with the push plate",
               {"generate", "shear"});
     opts.text("run.input", "", "shear: sample snapshot (sample.h5 of a generate run); empty: "
@@ -157,11 +160,13 @@ int run_command(int argc, char** argv) {
     }
 
     // --- shear ---
-    Simulation sim = !restart.empty() ? io::read_snapshot(restart)
+    const std::string couple_restart = opts.get_text("couple.restart");
+    Simulation sim = !couple_restart.empty() ? io::read_snapshot(couple_restart)
+                     : !restart.empty() ? io::read_snapshot(restart)
                      : !opts.get_text("run.input").empty()
                          ? io::read_snapshot(opts.get_text("run.input"))
                          : generate();
-    if (restart.empty()) {
+    if (restart.empty() && couple_restart.empty()) {
         // Keys set by hand override the sample's stored timestep and damping.
         Parameters p = sim.parameters();
         if (opts.source("dem.dt") != "default" || p.dt == 0)
@@ -201,7 +206,46 @@ int run_command(int argc, char** argv) {
     Progress prog("shear", double(total), "steps", &dir.log());
     const double t0 = wall_seconds();
     const int64_t first = sim.step_count();
-    for (int64_t k = 1; k <= total; ++k) {
+    auto write_row = [&] {
+        const double disp = sim.walls()[size_t(plate)].a.y() - y_plate0;
+        series_csv << sim.step_count() << "," << sim.time() << "," << disp << ","
+                   << disp / d_mean << "," << plate_stress(sim, plate) << ","
+                   << sim.energy().kinetic << "," << sim.contacts().size() << ","
+                   << sim.max_speed() << "," << sim.broken_bond_count() << "\n";
+    };
+    auto write_snapshot = [&] {
+        char name[64];
+        std::snprintf(name, sizeof name, "snapshot_%09lld.h5", (long long)sim.step_count());
+        sim.advance(0);
+        io::write_snapshot(sim, dir.file(name));
+        xdmf.add(sim, name);
+        dir.write_text("timeseries.csv", series_csv.str());
+    };
+    if (!opts.get_text("couple.prefix").empty()) {
+        // Coupled: mush-couple sets the pace (n_sub DEM steps per coupling step) and supplies
+        // the liquid's force on every body; outputs as in a standalone shear, in coupling steps.
+        const long n_sub = opts.get_integer("couple.substeps");
+        const long rows = std::max<long>(1, long(row_every / n_sub));
+        const long snaps = std::max<long>(1, long(snap_every / n_sub));
+        CoupledModeHooks hooks;
+        hooks.after_step = [&](long k) {
+            if (k % rows == 0)
+                write_row();
+            if (k % snaps == 0)
+                write_snapshot();
+        };
+        hooks.checkpoint = [&](long k) {
+            io::write_snapshot(sim, exchange::checkpoint_path(opts.get_text("couple.checkpoint_dir"), k));
+        };
+        const long done = run_coupled(sim, opts.get_text("couple.prefix"),
+                                      opts.get_real("couple.timeout_s"), n_sub, hooks,
+                                      opts.get_real("couple.startup_timeout_s"));
+        total = sim.step_count() - first;
+        summary.set("coupling_steps", done);
+        write_row();
+        write_snapshot();
+    }
+    for (int64_t k = 1; opts.get_text("couple.prefix").empty() && k <= total; ++k) {
         sim.step();
         if (k % row_every == 0 || k == total) {
             const double disp = sim.walls()[size_t(plate)].a.y() - y_plate0;

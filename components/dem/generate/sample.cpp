@@ -54,7 +54,7 @@ double mean_grain_contact_force(const Simulation& sim) {
     return n ? sum / n : 0.0;
 }
 
-Simulation generate_sample(const SampleSpec& s, GenerationReport& rep,
+Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
                            const std::function<void(const Simulation&, int64_t, int64_t)>& progress) {
     std::mt19937_64 rng(s.seed);
     std::uniform_real_distribution<double> U(0, 1);
@@ -187,6 +187,12 @@ Simulation generate_sample(const SampleSpec& s, GenerationReport& rep,
     }
     rep.box_width = (sim.walls()[1].center() - sim.walls()[3].center()).x();
     rep.box_height = (sim.walls()[2].center() - sim.walls()[0].center()).y();
+    return sim;
+}
+
+void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) {
+    std::mt19937_64 rng(s.seed + 1);
+    std::uniform_real_distribution<double> U(0, 1);
 
     // --- membrane: the grains touching (or within a small gap of) a wall, ordered around ---
     const auto& C = sim.circles();
@@ -303,6 +309,12 @@ Simulation generate_sample(const SampleSpec& s, GenerationReport& rep,
     rep.box_packing_fraction = solid / (rep.box_width * rep.box_height);
     rep.grains = int(B.size());
     rep.circles = int(C.size());
+}
+
+Simulation generate_sample(const SampleSpec& s, GenerationReport& rep,
+                           const std::function<void(const Simulation&, int64_t, int64_t)>& progress) {
+    Simulation sim = compress_sample(s, rep, progress);
+    finish_sample(sim, s, rep);
     return sim;
 }
 

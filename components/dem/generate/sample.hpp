@@ -62,6 +62,12 @@ struct GenerationReport {
 Simulation generate_sample(const SampleSpec& spec, GenerationReport& report,
                            const std::function<void(const Simulation&, int64_t, int64_t)>& progress = {});
 
+// The two stages of generate_sample: placement + servo compression + settling (walls kept, the
+// generation contact laws in force), then membrane, shear-stage parameters, F_0 and packing.
+Simulation compress_sample(const SampleSpec& spec, GenerationReport& report,
+                           const std::function<void(const Simulation&, int64_t, int64_t)>& progress = {});
+void finish_sample(Simulation& sim, const SampleSpec& spec, GenerationReport& report);
+
 // F_0 = mean contact force magnitude between grains (no membrane circle), N.
 double mean_grain_contact_force(const Simulation& sim);
 

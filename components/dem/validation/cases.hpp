@@ -10,5 +10,7 @@ mush::validation::Case oblique_impact();
 mush::validation::Case rolling_decay();
 mush::validation::Case clump_mass();
 mush::validation::Case energy();
+mush::validation::Case critical_state();
+void add_generation_cases(mush::validation::Registry& r); // dem.generation.A-D
 
 } // namespace mush::dem::cases

@@ -11,6 +11,8 @@ void register_validation(mush::validation::Registry& r) {
     r.add(cases::rolling_decay());
     r.add(cases::clump_mass());
     r.add(cases::energy());
+    cases::add_generation_cases(r);
+    r.add(cases::critical_state());
 }
 
 } // namespace mush::dem

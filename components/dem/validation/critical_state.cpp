@@ -1,0 +1,131 @@
+// dem.critical_state: a dense and a loose pack of ~800 two-circle grains, sheared biaxially
+// (top and bottom walls at a constant strain rate, side walls servo-held at the confining
+// stress) to 50% axial strain. Both must reach the same stress ratio M = q/p' and void ratio
+// (averaged over 40-50% strain) within 5%.
+// Conventions: 2D stresses from the walls (N/m), p' = (s1 + s2)/2, q = (s1 - s2)/2, so
+// M = q/p' = sin(phi_mob); the full deviator s1 - s2 gives twice that (reported too).
+#include "generate/sample.hpp"
+#include "validation/cases.hpp"
+#include "walls/servo.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace mush::dem::cases {
+
+using mush::validation::CaseResult;
+using mush::validation::Metric;
+
+namespace {
+struct CriticalState {
+    double M = 0, e = 0, e0 = 0, peak_M = 0;
+    int grains = 0;
+};
+
+double solid_area(const Simulation& sim) {
+    // Union area of every clump minus the lens of every touching circle pair.
+    double a = 0;
+    const auto& B = sim.bodies();
+    const auto& C = sim.circles();
+    for (size_t b = 0; b < B.size(); ++b) {
+        std::vector<CircleShape> shape;
+        for (int32_t c = B.circle_begin[b]; c < B.circle_begin[b + 1]; ++c)
+            shape.push_back({C.offset[size_t(c)], C.radius[size_t(c)]});
+        a += union_moments(shape).area;
+    }
+    for (const auto& c : sim.contacts())
+        if (c.circle_i >= 0 && c.overlap > 0)
+            a -= lens_moments({C.position[size_t(c.circle_i)], C.radius[size_t(c.circle_i)]},
+                              {C.position[size_t(c.circle_j)], C.radius[size_t(c.circle_j)]})
+                     .area;
+    return a;
+}
+
+CriticalState shear(double friction_generation, double rolling_generation) {
+    SampleSpec s;
+    s.width = s.height = 10e-3;
+    s.mean_diameter = 120e-6;
+    s.min_diameter = 90e-6;
+    s.max_diameter = 160e-6;
+    s.density = 2625;
+    s.target_packing = 0.85;
+    s.scale = 0.33;
+    s.friction_generation = friction_generation;
+    s.rolling_generation = rolling_generation;
+    s.max_steps = 30000;
+    s.seed = 5;
+    GenerationReport rep;
+    Simulation sim = compress_sample(s, rep);
+    // Shearing: same stiffness as the generation, friction 0.5, moderate rolling resistance.
+    Parameters p = sim.parameters();
+    p.contact.friction = 0.5;
+    p.contact.rolling = 0.1;
+    p.contact.wall_friction = 0;
+    sim.set_parameters(p);
+    auto& W = sim.walls();
+    const double H0 = (W[2].center() - W[0].center()).y();
+    const double rate = 0.6; // 1/s axial strain rate: inertial number ~ 1e-2
+    for (int k : {0, 2}) {
+        W[size_t(k)].mode = WallMode::Prescribed;
+        W[size_t(k)].velocity = 0.5 * rate * H0 * W[size_t(k)].inward_normal;
+    }
+    const double solid0 = solid_area(sim);
+    auto box_area = [&] {
+        return (W[1].center() - W[3].center()).x() * (W[2].center() - W[0].center()).y();
+    };
+    CriticalState cs;
+    cs.grains = int(sim.bodies().size());
+    cs.e0 = box_area() / solid0 - 1;
+    double sumM = 0, sume = 0;
+    int n = 0;
+    while (true) {
+        sim.advance(500);
+        const double strain = 1 - (W[2].center() - W[0].center()).y() / H0;
+        const double s1 = 0.5 * (measured_stress(W[0], W) + measured_stress(W[2], W));
+        const double s3 = 0.5 * (measured_stress(W[1], W) + measured_stress(W[3], W));
+        const double M = (s1 - s3) / (s1 + s3);
+        cs.peak_M = std::max(cs.peak_M, M);
+        if (strain > 0.40) {
+            sumM += M;
+            sume += box_area() / solid_area(sim) - 1;
+            ++n;
+        }
+        if (strain >= 0.50)
+            break;
+    }
+    cs.M = sumM / n;
+    cs.e = sume / n;
+    return cs;
+}
+} // namespace
+
+mush::validation::Case critical_state() {
+    return {"dem.critical_state",
+            "dense and loose packs sheared biaxially reach one stress ratio and void ratio",
+            [] {
+                const CriticalState dense = shear(0.0, 0.0), loose = shear(0.5, 0.0);
+                CaseResult res;
+                res.metrics.push_back(
+                    Metric::within("M loose / M dense", loose.M / dense.M, 1.0, 0.05));
+                res.metrics.push_back(
+                    Metric::within("e loose / e dense", loose.e / dense.e, 1.0, 0.05));
+                res.metrics.push_back(Metric::at_least("e0 loose - e0 dense (packs differ)",
+                                                       loose.e0 - dense.e0, 0.01));
+                char line[400];
+                std::snprintf(line, sizeof line,
+                              "dense: %d grains, e0 %.4f, peak M %.4f, critical M %.4f, e %.4f; "
+                              "loose: e0 %.4f, peak M %.4f, critical M %.4f, e %.4f",
+                              dense.grains, dense.e0, dense.peak_M, dense.M, dense.e, loose.e0,
+                              loose.peak_M, loose.M, loose.e);
+                res.notes.push_back(line);
+                std::snprintf(line, sizeof line,
+                              "M = q/p' with q = (s1 - s2)/2 (= sin phi); with q = s1 - s2 it is "
+                              "%.4f. Paper's regression q = 0.428 p' uses measurement circles "
+                              "ahead of the plate.",
+                              2 * 0.5 * (dense.M + loose.M));
+                res.notes.push_back(line);
+                return res;
+            }};
+}
+
+} // namespace mush::dem::cases
