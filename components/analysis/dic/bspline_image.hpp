@@ -35,6 +35,19 @@ class BSplineImage {
             acc += wy[m] * (wx[0] * c[0] + wx[1] * c[1] + wx[2] * c[2] + wx[3] * c[3]);
         return acc;
     }
+    // Value at (cx + rx, cy + ry) for an integer base (cx, cy) and a small float offset: keeps
+    // sub-pixel resolution without double arithmetic in the hot loop.
+    float value_relative(int cx, int cy, float rx, float ry) const {
+        const float fx = std::floor(rx), fy = std::floor(ry);
+        float wx[4], wy[4];
+        weights(rx - fx, wx);
+        weights(ry - fy, wy);
+        const float* c = coef(cx + static_cast<int>(fx) - 1, cy + static_cast<int>(fy) - 1);
+        float acc = 0;
+        for (int m = 0; m < 4; ++m, c += stride_)
+            acc += wy[m] * (wx[0] * c[0] + wx[1] * c[1] + wx[2] * c[2] + wx[3] * c[3]);
+        return acc;
+    }
     // Value and gradient (d/dx, d/dy) at (x, y).
     void value_gradient(float x, float y, float& v, float& gx, float& gy) const;
 

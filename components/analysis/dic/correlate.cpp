@@ -47,11 +47,16 @@ DicField correlate(const Image& ref, const Image& def, const DicSettings& s, Dic
         return correlate(gaussian_blur(ref, s.prefilter_sigma_px),
                          gaussian_blur(def, s.prefilter_sigma_px), plain, stats);
     }
-    BSplineImage refs(ref), defs(def);
+    Image gx, gy;
+    {
+        const BSplineImage refs(ref);
+        reference_gradients(refs, gx, gy);
+    }
+    const BSplineImage defs(def);
     const int nthreads = omp_get_max_threads();
     std::vector<std::unique_ptr<SubsetCorrelator>> corr(nthreads);
     for (auto& c : corr)
-        c = std::make_unique<SubsetCorrelator>(ref, refs, def, defs, s);
+        c = std::make_unique<SubsetCorrelator>(ref, gx, gy, def, defs, s);
 
     const size_t n = f.size();
     std::vector<uint8_t> state(n, 0); // 0 unsolved, 1 valid, 2 rejected, 3 queued

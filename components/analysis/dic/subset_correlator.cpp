@@ -6,14 +6,26 @@
 
 namespace mush::analysis {
 
-SubsetCorrelator::SubsetCorrelator(const Image& ref, const BSplineImage& ref_spline,
+void reference_gradients(const BSplineImage& sp, Image& gx, Image& gy) {
+    gx = Image(sp.width(), sp.height());
+    gy = Image(sp.width(), sp.height());
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < sp.height(); ++y)
+        for (int x = 0; x < sp.width(); ++x) {
+            float v;
+            sp.value_gradient(static_cast<float>(x), static_cast<float>(y), v, gx.at(x, y),
+                              gy.at(x, y));
+        }
+}
+
+SubsetCorrelator::SubsetCorrelator(const Image& ref, const Image& ref_gx, const Image& ref_gy,
                                    const Image& def, const BSplineImage& def_spline,
                                    const DicSettings& s)
-    : ref_(ref), refs_(ref_spline), def_(def), defs_(def_spline), s_(s), half_(s.subset / 2) {
+    : ref_(ref), gx_(ref_gx), gy_(ref_gy), def_(def), defs_(def_spline), s_(s),
+      half_(s.subset / 2) {
     const size_t n = static_cast<size_t>(s.subset) * s.subset;
     f_.resize(n);
     J_.resize(6 * n);
-    g_.resize(n);
 }
 
 bool SubsetCorrelator::prepare_reference(int x0, int y0) {
@@ -34,15 +46,16 @@ bool SubsetCorrelator::prepare_reference(int x0, int y0) {
         }
     mean /= static_cast<double>(f_.size());
     double ss = 0;
-    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    double Hs[21] = {};
+    std::fill(sumJ_, sumJ_ + 6, 0.0);
     i = 0;
-    for (int dy = -M; dy <= M; ++dy)
+    for (int dy = -M; dy <= M; ++dy) {
+        float Hr[21] = {};
+        float Jr[6] = {};
         for (int dx = -M; dx <= M; ++dx, ++i) {
             f_[i] = static_cast<float>(f_[i] - mean);
             ss += double(f_[i]) * f_[i];
-            float v, gx, gy;
-            refs_.value_gradient(static_cast<float>(x0 + dx), static_cast<float>(y0 + dy), v, gx,
-                                 gy);
+            const float gx = gx_.at(x0 + dx, y0 + dy), gy = gy_.at(x0 + dx, y0 + dy);
             float* J = &J_[6 * i];
             J[0] = gx;
             J[1] = gx * dx;
@@ -50,9 +63,26 @@ bool SubsetCorrelator::prepare_reference(int x0, int y0) {
             J[3] = gy;
             J[4] = gy * dx;
             J[5] = gy * dy;
-            Eigen::Map<const Eigen::Matrix<float, 6, 1>> j(J);
-            H.noalias() += (j.cast<double>() * j.cast<double>().transpose());
+            for (int a = 0, t = 0; a < 6; ++a) {
+                Jr[a] += J[a];
+                for (int b = a; b < 6; ++b, ++t)
+                    Hr[t] += J[a] * J[b];
+            }
         }
+        for (int t = 0; t < 21; ++t)
+            Hs[t] += Hr[t];
+        for (int a = 0; a < 6; ++a)
+            sumJ_[a] += Jr[a];
+    }
+    Eigen::Matrix<double, 6, 6> H;
+    for (int a = 0, t = 0; a < 6; ++a)
+        for (int b = a; b < 6; ++b, ++t)
+            H(a, b) = H(b, a) = Hs[t];
+    // sum_i J_i f_i, needed by the one-pass residual below.
+    std::fill(sumJf_, sumJf_ + 6, 0.0);
+    for (size_t k = 0; k < f_.size(); ++k)
+        for (int a = 0; a < 6; ++a)
+            sumJf_[a] += double(J_[6 * k + a]) * f_[k];
     fnorm_ = std::sqrt(ss);
     if (fnorm_ < 1e-6 * f_.size())
         return false; // no grey-level texture: nothing to correlate
@@ -86,44 +116,49 @@ SubsetResult SubsetCorrelator::refine(int x0, int y0, const Warp& guess) {
                     return r;
                 }
             }
-        double gsum = 0;
+        // One pass over the subset gathers everything the ZNSSD step needs:
+        //   b = sum J (f - s (g - gm)) = sum J f - s (sum J g - gm sum J),  s = |f| / |g - gm|.
+        double sg = 0, sgg = 0, sfg = 0, sJg[6] = {0, 0, 0, 0, 0, 0};
         size_t i = 0;
         for (int dy = -M; dy <= M; ++dy) {
             // Along a subset row the warped position advances by a constant vector. Positions
-            // stay in double: a float has only 2e-4 px resolution at x = 2000 px.
-            const double xw = x0 + (-M) * (1 + p.ux) + p.uy * dy + p.u;
-            const double yw = y0 + dy + p.v + p.vx * -M + p.vy * dy;
-            const double ax = 1 + p.ux, ay = p.vx;
-            float* g = &g_[i];
-            float rowsum = 0;
+            // are kept relative to the (integer) subset centre: float has 1e-5 px resolution
+            // there, but only 2e-4 px at x = 2000 px.
+            const float rx0 = static_cast<float>((-M) * (1 + p.ux) + p.uy * dy + p.u);
+            const float ry0 = static_cast<float>(dy + p.v + p.vx * -M + p.vy * dy);
+            const float ax = static_cast<float>(1 + p.ux), ay = static_cast<float>(p.vx);
+            float rg = 0, rgg = 0, rfg = 0, rJg[6] = {0, 0, 0, 0, 0, 0};
+            const float* fr = &f_[i];
+            const float* Jr = &J_[6 * i];
             for (int k = 0; k < N; ++k) {
-                g[k] = defs_.value(xw + ax * k, yw + ay * k);
-                rowsum += g[k];
+                const float g = defs_.value_relative(x0, y0, rx0 + ax * k, ry0 + ay * k);
+                rg += g;
+                rgg += g * g;
+                rfg += fr[k] * g;
+                const float* J = Jr + 6 * k;
+                for (int q = 0; q < 6; ++q)
+                    rJg[q] += J[q] * g;
             }
-            gsum += rowsum;
+            sg += rg;
+            sgg += rgg;
+            sfg += rfg;
+            for (int q = 0; q < 6; ++q)
+                sJg[q] += rJg[q];
             i += N;
         }
-        const double gmean = gsum / static_cast<double>(n);
-        double gss = 0;
-        for (size_t k = 0; k < n; ++k) {
-            g_[k] = static_cast<float>(g_[k] - gmean);
-            gss += double(g_[k]) * g_[k];
-        }
-        const double gnorm = std::sqrt(gss);
+        const double gmean = sg / static_cast<double>(n);
+        const double gss = sgg - sg * gmean;
+        const double gnorm = std::sqrt(std::max(0.0, gss));
         if (gnorm < 1e-6 * n) {
             r.warp = p;
             return r;
         }
-        const float scale = static_cast<float>(fnorm_ / gnorm);
-        double b[6] = {0, 0, 0, 0, 0, 0};
-        double znssd = 0;
-        for (size_t k = 0; k < n; ++k) {
-            const float res = f_[k] - scale * g_[k];
-            znssd += double(res) * res;
-            const float* J = &J_[6 * k];
-            for (int q = 0; q < 6; ++q)
-                b[q] += J[q] * res;
-        }
+        const double scale = fnorm_ / gnorm;
+        double b[6];
+        for (int q = 0; q < 6; ++q)
+            b[q] = sumJf_[q] - scale * (sJg[q] - gmean * sumJ_[q]);
+        // ZNSSD = sum (f - s (g - gm))^2 = |f|^2 - 2 s sum f g + s^2 |g - gm|^2 (sum f = 0)
+        const double znssd = fnorm_ * fnorm_ - 2 * scale * sfg + scale * scale * gss;
         zncc = 1.0 - 0.5 * znssd / (fnorm_ * fnorm_);
         double d[6];
         for (int q = 0; q < 6; ++q) {

@@ -19,10 +19,15 @@ struct SubsetResult {
     bool converged = false;
 };
 
+// d/dx and d/dy of the image's cubic B-spline at every pixel.
+void reference_gradients(const BSplineImage& spline, Image& gx, Image& gy);
+
 class SubsetCorrelator {
   public:
-    // The images must outlive the correlator. ref_spline interpolates `ref` (for gradients).
-    SubsetCorrelator(const Image& ref, const BSplineImage& ref_spline, const Image& def,
+    // The images must outlive the correlator. ref_gx, ref_gy: gradient of the reference's
+    // B-spline at the pixels (reference_gradients()), computed once per image because subsets
+    // overlap many times over.
+    SubsetCorrelator(const Image& ref, const Image& ref_gx, const Image& ref_gy, const Image& def,
                      const BSplineImage& def_spline, const DicSettings& s);
 
     // Refines `guess` at the reference point (x0, y0) (integer pixel). Not thread-safe: use one
@@ -36,7 +41,8 @@ class SubsetCorrelator {
   private:
     bool prepare_reference(int x0, int y0);
     const Image& ref_;
-    const BSplineImage& refs_;
+    const Image& gx_;
+    const Image& gy_;
     const Image& def_;
     const BSplineImage& defs_;
     DicSettings s_;
@@ -45,8 +51,8 @@ class SubsetCorrelator {
     bool ref_ok_ = false;
     std::vector<float> f_;     // zero-mean reference grey values
     std::vector<float> J_;     // 6 steepest-descent images per pixel
-    std::vector<float> g_;     // warped deformed grey values
     double fnorm_ = 0;
+    double sumJ_[6] = {}, sumJf_[6] = {};
     double Hinv_[36] = {};
 };
 
