@@ -7,10 +7,12 @@
 // from the covered cell area). Inlet: a moving bounce-back column carrying the parabola (velocity
 // inlet); outlet: open edge at rho0 (non-equilibrium extrapolation); channel walls: bounce-back edges. Forces from the momentum
 // exchange (bounce-back) and the PSM solid term.
+#include "common/error.hpp"
 #include "common/run_directory.hpp"
 #include "lbm/geometry/disk.hpp"
 #include "validation/cases.hpp"
 
+#include <cstdlib>
 #include <sstream>
 
 namespace mush::lbm::validation_cases {
@@ -115,7 +117,8 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice) {
     const double t0 = mush::wall_seconds();
     double previous_cd = 0;
     const long chunk = 500;
-    for (int k = 0; k < 80; ++k) {
+    const int max_chunks = static_cast<int>(80 * nodes_per_diameter / 20 * 0.1 / u_max_lattice);
+    for (int k = 0; k < max_chunks; ++k) {
         s.run(chunk);
         c.steps += chunk;
         const auto f = body_force();
@@ -136,8 +139,15 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice) {
 mush::validation::Case cylinder_2d1() {
     return {"lbm.cylinder_2d1", "Schaefer-Turek 2D-1 (Re 20): drag, lift, pressure difference", [] {
                 using mush::validation::Metric;
-                const size_t nd = 20;
-                const double u_lattice = 0.1;
+                // D = 20 nodes and u_max = 0.05 keep the case under 60 s on 2 cores; resolution
+                // studies: MUSH_LBM_CYLINDER_D=40 MUSH_LBM_CYLINDER_U=0.05 mush validate ...
+                const char* env_d = std::getenv("MUSH_LBM_CYLINDER_D");
+                const char* env_u = std::getenv("MUSH_LBM_CYLINDER_U");
+                const size_t nd = env_d ? std::strtoul(env_d, nullptr, 10) : 20;
+                const double u_lattice = env_u ? std::strtod(env_u, nullptr) : 0.05;
+                if (nd < 4 || nd % 10 != 0 || !(u_lattice > 0 && u_lattice < 0.3))
+                    throw InputError("MUSH_LBM_CYLINDER_D must be a multiple of 10 (>= 10) and "
+                                     "MUSH_LBM_CYLINDER_U in (0, 0.3)");
                 mush::validation::CaseResult res;
                 for (bool psm : {false, true}) {
                     const Coefficients c = run(nd, psm, u_lattice);
