@@ -44,4 +44,40 @@ double circle_rectangle_area(double cx, double cy, double r, double x0, double x
     return std::max(0.0, a);
 }
 
+void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
+                       const std::vector<double>& ys, std::vector<double>& out) {
+    const size_t nx = xs.size() - 1, ny = ys.size() - 1;
+    out.assign(nx * ny, 0.0);
+    // Per column line: x (relative, clamped) and g(x). Per row line: y, its chord half-width
+    // xc and g(-xc), g(xc). G(x, y) is then arithmetic only (see G above).
+    std::vector<double> X(nx + 1), gX(nx + 1), Y(ny + 1), XC(ny + 1), gm(ny + 1), gp(ny + 1);
+    for (size_t k = 0; k <= nx; ++k) {
+        X[k] = std::clamp(xs[k] - cx, -r, r);
+        gX[k] = g(X[k], r);
+    }
+    for (size_t l = 0; l <= ny; ++l) {
+        Y[l] = ys[l] - cy;
+        double a = std::fabs(Y[l]);
+        XC[l] = a >= r ? 0.0 : std::sqrt(r * r - a * a);
+        gm[l] = g(-XC[l], r);
+        gp[l] = g(XC[l], r);
+    }
+    auto Gt = [&](size_t k, size_t l) {
+        double x = X[k], y = Y[l], s = y >= 0 ? 1.0 : -1.0;
+        if (std::fabs(y) >= r)
+            return s * gX[k];
+        double xc = XC[l];
+        if (x <= -xc)
+            return s * gX[k];
+        if (x <= xc)
+            return s * gm[l] + y * (x + xc);
+        return s * gm[l] + y * 2.0 * xc + s * (gX[k] - gp[l]);
+    };
+    for (size_t j = 0; j < ny; ++j)
+        for (size_t i = 0; i < nx; ++i) {
+            double a = (Gt(i + 1, j + 1) - Gt(i, j + 1)) - (Gt(i + 1, j) - Gt(i, j));
+            out[j * nx + i] = std::max(0.0, a);
+        }
+}
+
 } // namespace mush::coupler

@@ -1,9 +1,17 @@
 #pragma once
-// Exact area of a disc inside an axis-aligned rectangle, in closed form (no sampling error).
+// Exact area of a disc inside axis-aligned rectangles, in closed form (no sampling error).
+#include <vector>
+
 namespace mush::coupler {
 
 // Area of the disc of radius r centred at (cx, cy) inside [x0, x1] x [y0, y1].
 double circle_rectangle_area(double cx, double cy, double r, double x0, double x1, double y0,
                              double y1);
+
+// The areas of one disc inside every cell of a grid block: columns bounded by xs[0..nx],
+// rows by ys[0..ny]. The transcendental parts are computed once per grid line, not per cell,
+// so a block costs O(nx + ny) square roots and arcsines. out[j * nx + i] for cell (i, j).
+void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
+                       const std::vector<double>& ys, std::vector<double>& out);
 
 } // namespace mush::coupler

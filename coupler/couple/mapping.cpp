@@ -76,22 +76,35 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                            : 0;
         first[c + 1] = first[c] + cells;
     }
-    std::vector<Share> raw(first[nc]);
-#pragma omp parallel for schedule(dynamic, 64)
-    for (size_t c = 0; c < nc; ++c) {
-        const Box& bx = boxes[c];
-        size_t k = first[c];
-        for (long j = bx.j0; j <= bx.j1; ++j)
-            for (long i = bx.i0; i <= bx.i1; ++i) {
-                double x = g_.node_x(static_cast<size_t>(i)), y = g_.node_y(static_cast<size_t>(j));
-                double a = circle_rectangle_area(bx.cx, bx.cy, bx.r, x - half, x + half,
-                                                 y - half, y + half);
-                raw[k++] = {static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
-                                                  static_cast<size_t>(i)),
-                            bx.body, a};
-            }
+    std::vector<Share>& raw = raw_; // kept between steps: no fresh pages to fault in
+    raw.resize(first[nc]);
+#pragma omp parallel
+    {
+        std::vector<double> xs, ys, areas;
+#pragma omp for schedule(dynamic, 64)
+        for (size_t c = 0; c < nc; ++c) {
+            const Box& bx = boxes[c];
+            if (bx.i1 < bx.i0 || bx.j1 < bx.j0)
+                continue;
+            xs.clear();
+            ys.clear();
+            for (long i = bx.i0; i <= bx.i1 + 1; ++i)
+                xs.push_back(g_.node_x(static_cast<size_t>(i)) - half);
+            for (long j = bx.j0; j <= bx.j1 + 1; ++j)
+                ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
+            circle_grid_areas(bx.cx, bx.cy, bx.r, xs, ys, areas);
+            size_t k = first[c], w = xs.size() - 1;
+            for (long j = bx.j0; j <= bx.j1; ++j)
+                for (long i = bx.i0; i <= bx.i1; ++i)
+                    raw[k++] = {static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
+                                                      static_cast<size_t>(i)),
+                                bx.body,
+                                areas[static_cast<size_t>(j - bx.j0) * w +
+                                      static_cast<size_t>(i - bx.i0)]};
+        }
     }
-    std::vector<size_t> per_node(nn + 1, 0);
+    std::vector<size_t>& per_node = per_node_;
+    per_node.assign(nn + 1, 0);
     for (const auto& sh : raw)
         if (sh.area > 0)
             ++per_node[sh.node + 1];

@@ -43,6 +43,8 @@ class Mapping {
     LatticeGeometry g_;
     MappingOptions o_;
     std::vector<Share> shares_;          // sorted by node
+    std::vector<Share> raw_;             // per-circle candidate cells (scratch)
+    std::vector<size_t> per_node_;       // counting-sort offsets (scratch)
     std::vector<double> node_area_;      // total solid area per node (before clipping)
     std::vector<uint8_t> kind_;          // node kinds of the last to_lattice
     std::vector<double> body_x_, body_y_;

@@ -30,6 +30,20 @@ TEST_CASE("circle-rectangle area is exact against fine quadrature and limits") {
     }
 }
 
+TEST_CASE("grid areas of a disc equal the per-cell closed form") {
+    std::vector<double> xs{-0.31, -0.1, 0.07, 0.2, 0.55, 0.9}, ys{-0.8, -0.45, 0.0, 0.3, 0.61};
+    std::vector<double> out;
+    circle_grid_areas(0.12, -0.05, 0.6, xs, ys, out);
+    double total = 0;
+    for (size_t j = 0; j + 1 < ys.size(); ++j)
+        for (size_t i = 0; i + 1 < xs.size(); ++i) {
+            double want = circle_rectangle_area(0.12, -0.05, 0.6, xs[i], xs[i + 1], ys[j], ys[j + 1]);
+            CHECK(out[j * (xs.size() - 1) + i] == Approx(want).margin(1e-15));
+            total += want;
+        }
+    CHECK(total > 0.5);
+}
+
 TEST_CASE("mapping: solid fraction integrates to the hydrodynamic area; forces are conserved") {
     LatticeGeometry g{40, 30, 1e-4, 0.0, 0.0};
     Mapping map(g, MappingOptions{0.8, false, true});
