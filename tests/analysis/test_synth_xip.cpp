@@ -177,3 +177,53 @@ TEST_CASE("Eq. 11 profile and e_norm") {
     CHECK(dv.coordinate_px.size() > 100);
     CHECK(dv.mean[10] == Approx(0.01).epsilon(1e-6)); // dv/dy = +0.01
 }
+
+#include "xip/xip.hpp"
+
+TEST_CASE("XIP thickness criteria (a), (b), (c) recover a thicker sample") {
+    ImagingGeometry geo;
+    geo.width = geo.height = 400;
+    const double d = 30, r = d / 2 * geo.pixel_size_m, W = geo.width * geo.pixel_size_m;
+    GrainState g = random_disks(W, W, r, 0.2, 0.45, 5);
+    SampleModel sm;
+    const Image I0 = transmitted_intensity(solid_path_length(g, geo, sm), sm);
+    Image thick(geo.width, geo.height, static_cast<float>(sm.thickness_m * 1.05));
+    const Image In = transmitted_intensity(solid_path_length(g, geo, sm, &thick), sm, &thick);
+    XipSettings xs;
+    xs.grain_size_px = d;
+    const XipReference ref = xip_reference(I0, xs);
+    // With r_S = 1 the rolling-ball maximum falls ~1% short of the grain level inside liquid
+    // pockets wider than the ball (45% solid here), so Eq. 4a reads ~3% thin (docs/imaging.md).
+    CHECK(ref.L_alloy == Approx(sm.thickness_m).epsilon(0.05));
+    auto check_frame = [&](const Image* disp, double plate, ThicknessCriterion want,
+                           double liquid_tolerance) {
+        XipSettings s2 = xs;
+        s2.liquid_tolerance = liquid_tolerance;
+        const XipFrame f = xip_frame(ref, In, s2, disp, plate);
+        REQUIRE(!f.points.empty());
+        size_t n_want = 0;
+        for (const auto& p : f.points)
+            n_want += p.criterion == want;
+        CHECK(n_want == f.points.size());
+        // Eq. 5 / 6 give L^n relative to the measured L^0: compare the ratio.
+        CHECK(f.thickness.at(200, 200) / ref.L_alloy == Approx(1.05).epsilon(0.01));
+        double g_mean = 0;
+        size_t n = 0;
+        for (size_t k = 0; k < f.g_rev.size(); ++k)
+            if (std::isfinite(f.eps_vol.pixels[k])) {
+                g_mean += f.eps_vol.pixels[k];
+                ++n;
+            }
+        // Grains did not move: no volumetric strain, up to the L_alloy^0 bias above.
+        CHECK(std::fabs(g_mean / n) < 0.035);
+    };
+    // (b): no displacement information, liquid pockets everywhere at 45% solid
+    check_frame(nullptr, 0, ThicknessCriterion::LiquidInterstice, xs.liquid_tolerance);
+    // (a): grains moved less than 5% of the plate displacement
+    Image still(geo.width, geo.height, 0.1f);
+    check_frame(&still, 1e-3, ThicknessCriterion::SmallDisplacement, xs.liquid_tolerance);
+    // (c): grains moved with the plate (> 95%), plate beyond 0.25 mm -> Eq. 6 on I_S,max
+    Image moved(geo.width, geo.height, static_cast<float>(0.3e-3 / geo.pixel_size_m));
+    // (no pixel counted as liquid, as in a compacted zone, so (b) cannot apply)
+    check_frame(&moved, 0.3e-3, ThicknessCriterion::Compacted, -1.0);
+}
