@@ -12,6 +12,8 @@ add_library(mush_dem
   measure/measurement_circle.cpp
   io/snapshot.cpp
   walls/push_plate.cpp
+  membrane/membrane_constraint.cpp
+  integrate/central_difference.cpp
 )
 target_include_directories(mush_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mush_dem PUBLIC mush_exchange Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl)

@@ -3,6 +3,8 @@
 #include "common/error.hpp"
 #include "contact/normal_elastic_plastic.hpp"
 #include "contact/normal_linear.hpp"
+#include "integrate/central_difference.hpp"
+#include "membrane/membrane_constraint.hpp"
 #include "walls/servo.hpp"
 
 #include <algorithm>
@@ -465,56 +467,14 @@ void Simulation::compute_forces() {
         torque_[size_t(b)] = tq;
     }
 
-    // --- membrane constraint (Fig. 1h-i): inward F_N on a membrane grain moving outward ---
-    const size_t nm = membrane_.size();
-    if (nm >= 3 && params_.membrane_force > 0)
-        for (size_t k = 0; k < nm; ++k) {
-            const auto b = size_t(membrane_[k]);
-            const Vec2& prev = bodies_.position[size_t(membrane_[(k + nm - 1) % nm])];
-            const Vec2& next = bodies_.position[size_t(membrane_[(k + 1) % nm])];
-            const Vec2 tangent = next - prev;
-            const double len = tangent.norm();
-            if (len <= 0)
-                continue;
-            const Vec2 outward{tangent.y() / len, -tangent.x() / len}; // CCW chain
-            if (bodies_.velocity[b].dot(outward) > 0)
-                force_[b] -= params_.membrane_force * outward;
-        }
+    // --- membrane constraint (Fig. 1h-i) ---
+    apply_membrane_constraint(membrane_, bodies_, params_.membrane_force, force_);
     energy_.elastic = elastic;
 }
 
 void Simulation::integrate() {
     const double dt = this->dt();
-    const double alpha = params_.local_damping;
-    const auto nb = int64_t(bodies_.size());
-    double kinetic = 0;
-#pragma omp parallel for schedule(static) reduction(+ : kinetic) if (nb >= kParallelMin)
-    for (int64_t bi = 0; bi < nb; ++bi) {
-        const auto b = size_t(bi);
-        Vec2 f = force_[b];
-        double tq = torque_[b];
-        Vec2& v = bodies_.velocity[b];
-        double& w = bodies_.angular_velocity[b];
-        if (alpha > 0) {
-            // PFC local damping: each component loses alpha |F| against the current motion.
-            for (int a = 0; a < 2; ++a)
-                if (v[a] != 0)
-                    f[a] -= alpha * std::fabs(f[a]) * (v[a] > 0 ? 1 : -1);
-            if (w != 0)
-                tq -= alpha * std::fabs(tq) * (w > 0 ? 1 : -1);
-        }
-        const Vec2 v_old = v;
-        const double w_old = w;
-        v += f * (dt / bodies_.mass[b]);
-        w += tq * (dt / bodies_.inertia[b]);
-        bodies_.position[b] += v * dt;
-        bodies_.angle[b] += w * dt;
-        const Vec2 v_mid = 0.5 * (v_old + v);
-        const double w_mid = 0.5 * (w_old + w);
-        kinetic += 0.5 * bodies_.mass[b] * v_mid.squaredNorm() +
-                   0.5 * bodies_.inertia[b] * w_mid * w_mid;
-    }
-    energy_.kinetic = kinetic;
+    energy_.kinetic = central_difference_step(bodies_, force_, torque_, dt, params_.local_damping);
     for (auto& wall : walls_) {
         wall.a += wall.velocity * dt;
         wall.b += wall.velocity * dt;

@@ -4,10 +4,10 @@ mush_add_catch_test(test_dem_contact_laws test_contact_laws.cpp LIBS mush_dem LA
 mush_add_catch_test(test_dem_simulation test_simulation.cpp LIBS mush_dem LABELS dem TIMEOUT 120)
 
 set(MUSH_DEM_VALIDATION_CASES dem.normal_impact dem.plastic_cycle dem.oblique_impact
-    dem.rolling_decay dem.clump_mass dem.energy dem.generation.C dem.generation.D)
-# dem.generation.A, dem.generation.B and dem.critical_state are in the registry
-# (`mush-dem validate dem.generation`, `... dem.critical_state`) but not here: they still miss
-# their references (docs/dem.md, "Still short").
+    dem.rolling_decay dem.clump_mass dem.energy dem.generation.C dem.generation.D
+    dem.critical_state)
+# dem.generation.A and dem.generation.B are in the registry (`mush-dem validate dem.generation`)
+# but not here: their packing fractions still miss Table 3 (docs/dem.md, "Still short").
 # Validation cases run through the project's `mush validate` driver when it exists (decided at the
 # end of configuration, since workflows/ is added after the components), else through mush-dem.
 function(mush_dem_register_validation_tests)

@@ -1,13 +1,16 @@
 // dem.critical_state: a dense and a loose pack of ~800 two-circle grains, sheared biaxially
 // (top and bottom walls at a constant strain rate, side walls servo-held at the confining
 // stress) to 50% axial strain. Both must reach the same stress ratio M = q/p' and void ratio
-// (averaged over 40-50% strain) within 5%.
+// (averaged over 30-50% strain; e of the whole sample, area between the walls over solid area
+// minus overlaps; a central measurement circle's e is reported too) within 5%.
 // Conventions: 2D stresses from the walls (N/m), p' = (s1 + s2)/2, q = (s1 - s2)/2, so
 // M = q/p' = sin(phi_mob); the full deviator s1 - s2 gives twice that (reported too).
 #include "generate/sample.hpp"
+#include "measure/measurement_circle.hpp"
 #include "validation/cases.hpp"
 #include "walls/servo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,7 +21,7 @@ using mush::validation::Metric;
 
 namespace {
 struct CriticalState {
-    double M = 0, e = 0, e0 = 0, peak_M = 0;
+    double M = 0, e = 0, e0 = 0, peak_M = 0, e_circle = 0;
     int grains = 0;
 };
 
@@ -65,7 +68,12 @@ CriticalState shear(double friction_generation, double rolling_generation) {
     auto& W = sim.walls();
     const double H0 = (W[2].center() - W[0].center()).y();
     const double rate = 0.6; // 1/s axial strain rate: inertial number ~ 1e-2
+    const double W0 = (W[1].center() - W[3].center()).x();
     for (int k : {0, 2}) {
+        // Platens long enough for the sample to widen to 3x without grains passing their ends.
+        const Vec2 mid = W[size_t(k)].center(), u = (W[size_t(k)].b - W[size_t(k)].a).normalized();
+        W[size_t(k)].a = mid - 2.5 * W0 * u;
+        W[size_t(k)].b = mid + 2.5 * W0 * u;
         W[size_t(k)].mode = WallMode::Prescribed;
         W[size_t(k)].velocity = 0.5 * rate * H0 * W[size_t(k)].inward_normal;
     }
@@ -85,8 +93,16 @@ CriticalState shear(double friction_generation, double rolling_generation) {
         const double s3 = 0.5 * (measured_stress(W[1], W) + measured_stress(W[3], W));
         const double M = (s1 - s3) / (s1 + s3);
         cs.peak_M = std::max(cs.peak_M, M);
-        if (strain > 0.40) {
+        if (strain > 0.30) {
             sumM += M;
+            // Void ratio where the shear bands cross: a measurement circle at the centre of the
+            // sample (0.3 of its width), whose packing fraction is exact (cut circles, overlaps).
+            const Measurer meas(sim);
+            const Vec2 centre{0.5 * (W[1].center().x() + W[3].center().x()),
+                              0.5 * (W[0].center().y() + W[2].center().y())};
+            const double R = 0.35 * std::min((W[1].center() - W[3].center()).x(),
+                                             (W[2].center() - W[0].center()).y());
+            cs.e_circle += meas.measure(centre, R).void_ratio;
             sume += box_area() / solid_area(sim) - 1;
             ++n;
         }
@@ -95,6 +111,7 @@ CriticalState shear(double friction_generation, double rolling_generation) {
     }
     cs.M = sumM / n;
     cs.e = sume / n;
+    cs.e_circle /= n;
     return cs;
 }
 } // namespace
@@ -111,12 +128,13 @@ mush::validation::Case critical_state() {
                     Metric::within("e loose / e dense", loose.e / dense.e, 1.0, 0.05));
                 res.metrics.push_back(Metric::at_least("e0 loose - e0 dense (packs differ)",
                                                        loose.e0 - dense.e0, 0.01));
-                char line[400];
+                char line[600];
                 std::snprintf(line, sizeof line,
-                              "dense: %d grains, e0 %.4f, peak M %.4f, critical M %.4f, e %.4f; "
-                              "loose: e0 %.4f, peak M %.4f, critical M %.4f, e %.4f",
-                              dense.grains, dense.e0, dense.peak_M, dense.M, dense.e, loose.e0,
-                              loose.peak_M, loose.M, loose.e);
+                              "dense: %d grains, e0 %.4f, peak M %.4f, critical M %.4f, e %.4f "
+                              "(central circle %.4f); loose: e0 %.4f, peak M %.4f, critical M %.4f, "
+                              "e %.4f (central circle %.4f)",
+                              dense.grains, dense.e0, dense.peak_M, dense.M, dense.e, dense.e_circle,
+                              loose.e0, loose.peak_M, loose.M, loose.e, loose.e_circle);
                 res.notes.push_back(line);
                 std::snprintf(line, sizeof line,
                               "M = q/p' with q = (s1 - s2)/2 (= sin phi); with q = s1 - s2 it is "

@@ -1,0 +1,14 @@
+#pragma once
+// The membrane constraint force of the paper (Fig. 1h-i): a membrane grain that moves outward
+// receives F_N (0.25 F_y) pointing inward, normal to the line through its two chain neighbours.
+// The chain is counter-clockwise, so the outward normal is the tangent turned clockwise.
+#include "body/bodies.hpp"
+
+#include <vector>
+
+namespace mush::dem {
+
+void apply_membrane_constraint(const std::vector<int32_t>& chain_ccw, const Bodies& bodies,
+                               double force_N, std::vector<Vec2>& body_force);
+
+} // namespace mush::dem
