@@ -48,6 +48,10 @@ class BSplineImage {
             acc += wy[m] * (wx[0] * c[0] + wx[1] * c[1] + wx[2] * c[2] + wx[3] * c[3]);
         return acc;
     }
+    // Values along a line of n samples at (cx + rx0 + ax k, cy + ry0 + ay k), k = 0..n-1, into
+    // out[]. Split in a vectorisable weight stage and a gather stage (`scratch` >= 10 n floats).
+    void values_along_line(int cx, int cy, float rx0, float ry0, float ax, float ay, int n,
+                           float* out, float* scratch) const;
     // Value and gradient (d/dx, d/dy) at (x, y).
     void value_gradient(float x, float y, float& v, float& gx, float& gy) const;
 

@@ -26,6 +26,8 @@ SubsetCorrelator::SubsetCorrelator(const Image& ref, const Image& ref_gx, const 
     const size_t n = static_cast<size_t>(s.subset) * s.subset;
     f_.resize(n);
     J_.resize(6 * n);
+    line_.resize(s.subset);
+    scratch_.resize(10 * static_cast<size_t>(s.subset));
 }
 
 bool SubsetCorrelator::prepare_reference(int x0, int y0) {
@@ -130,8 +132,10 @@ SubsetResult SubsetCorrelator::refine(int x0, int y0, const Warp& guess) {
             float rg = 0, rgg = 0, rfg = 0, rJg[6] = {0, 0, 0, 0, 0, 0};
             const float* fr = &f_[i];
             const float* Jr = &J_[6 * i];
+            float* line = line_.data();
+            defs_.values_along_line(x0, y0, rx0, ry0, ax, ay, N, line, scratch_.data());
             for (int k = 0; k < N; ++k) {
-                const float g = defs_.value_relative(x0, y0, rx0 + ax * k, ry0 + ay * k);
+                const float g = line[k];
                 rg += g;
                 rgg += g * g;
                 rfg += fr[k] * g;

@@ -51,6 +51,7 @@ class SubsetCorrelator {
     bool ref_ok_ = false;
     std::vector<float> f_;     // zero-mean reference grey values
     std::vector<float> J_;     // 6 steepest-descent images per pixel
+    std::vector<float> line_, scratch_; // one warped subset row and its interpolation weights
     double fnorm_ = 0;
     double sumJ_[6] = {}, sumJf_[6] = {};
     double Hinv_[36] = {};
