@@ -48,6 +48,7 @@ add_executable(mush-analyze
   cli/dic_command.cpp
   cli/main.cpp
   cli/plot.cpp
+  cli/profile_command.cpp
   cli/subcommand.cpp
   cli/synth_command.cpp
   cli/validate_command.cpp

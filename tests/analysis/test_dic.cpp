@@ -155,3 +155,32 @@ TEST_CASE("paper sizes from the grain size match Table 2") {
     CHECK(paper_step_px(44) == 35);
     CHECK(paper_ball_radius_px(52) == 82);
 }
+
+#include <filesystem>
+#include <unistd.h>
+
+TEST_CASE("DIC CSV round-trips through read_dic_csv") {
+    DicField f;
+    f.x0 = 18;
+    f.y0 = 20;
+    f.step = 25;
+    f.step_y = 10;
+    f.resize(4, 3);
+    for (size_t k = 0; k < f.size(); ++k) {
+        f.u[k] = 0.1 * k;
+        f.v[k] = k == 5 ? NAN : -0.2 * k;
+        f.exx[k] = f.eyy[k] = f.exy[k] = 1e-4 * k;
+        f.quality[k] = 0.99;
+    }
+    const auto p = std::filesystem::temp_directory_path() /
+                   ("mush-dic-" + std::to_string(getpid()) + ".csv");
+    write_dic_csv(p, f);
+    const DicField b = read_dic_csv(p);
+    CHECK(b.nx == 4);
+    CHECK(b.ny == 3);
+    CHECK(b.step_y == 10);
+    CHECK(b.y(2) == 40);
+    CHECK(b.u[7] == Approx(0.7));
+    CHECK(std::isnan(b.v[5]));
+    std::filesystem::remove(p);
+}

@@ -1,6 +1,12 @@
 #include "dic/dic_field.hpp"
 
+#include "common/error.hpp"
 #include "common/run_directory.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include <cmath>
 #include <cstdio>
@@ -24,6 +30,68 @@ std::string dic_csv(const DicField& f) {
 
 void write_dic_csv(const std::filesystem::path& path, const DicField& f) {
     write_file_atomic(path, dic_csv(f));
+}
+
+DicField read_dic_csv(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in)
+        throw InputError("cannot read DIC CSV '" + path.string() + "'");
+    std::string line;
+    std::getline(in, line);
+    if (line.rfind("x,y,u,v,exx,eyy,exy,quality", 0) != 0)
+        throw InputError("'" + path.string() + "': header '" + line +
+                         "', expected x,y,u,v,exx,eyy,exy,quality");
+    struct Row {
+        int x, y;
+        double v[6];
+    };
+    std::vector<Row> rows;
+    int ln = 1;
+    while (std::getline(in, line)) {
+        ++ln;
+        if (line.empty())
+            continue;
+        std::stringstream ss(line);
+        std::string cell;
+        std::vector<double> v;
+        while (std::getline(ss, cell, ','))
+            v.push_back(std::strtod(cell.c_str(), nullptr)); // "nan" parses to NaN
+        if (v.size() != 8)
+            throw InputError("'" + path.string() + "' line " + std::to_string(ln) + ": " +
+                             std::to_string(v.size()) + " columns, expected 8");
+        rows.push_back({static_cast<int>(v[0]), static_cast<int>(v[1]),
+                        {v[2], v[3], v[4], v[5], v[6], v[7]}});
+    }
+    if (rows.empty())
+        throw InputError("'" + path.string() + "' holds no DIC points");
+    std::vector<int> xs, ys;
+    for (const auto& r : rows) {
+        xs.push_back(r.x);
+        ys.push_back(r.y);
+    }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    std::sort(ys.begin(), ys.end());
+    ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+    DicField f;
+    f.x0 = xs.front();
+    f.y0 = ys.front();
+    f.step = xs.size() > 1 ? xs[1] - xs[0] : 1;
+    f.step_y = ys.size() > 1 ? ys[1] - ys[0] : f.step;
+    f.resize(static_cast<int>(xs.size()), static_cast<int>(ys.size()));
+    for (const auto& r : rows) {
+        if ((r.x - f.x0) % f.step || (r.y - f.y0) % f.step_y)
+            throw InputError("'" + path.string() + "': point (" + std::to_string(r.x) + ", " +
+                             std::to_string(r.y) + ") is off the regular grid");
+        const size_t k = f.index((r.x - f.x0) / f.step, (r.y - f.y0) / f.step_y);
+        f.u[k] = r.v[0];
+        f.v[k] = r.v[1];
+        f.exx[k] = r.v[2];
+        f.eyy[k] = r.v[3];
+        f.exy[k] = r.v[4];
+        f.quality[k] = r.v[5];
+    }
+    return f;
 }
 
 std::vector<double> column_mean_u(const DicField& f) {

@@ -53,6 +53,10 @@ struct DicField {
 void write_dic_csv(const std::filesystem::path& path, const DicField& f);
 std::string dic_csv(const DicField& f);
 
+// Reads a CSV written by write_dic_csv (header x,y,u,v,exx,eyy,exy,quality; a regular grid).
+// InputError names the file and line when the header, a number or the grid is wrong.
+DicField read_dic_csv(const std::filesystem::path& path);
+
 // Mean of u over the valid points of each grid column (the DIC Challenge's column average).
 std::vector<double> column_mean_u(const DicField& f);
 
