@@ -126,6 +126,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         double dt = wall_seconds() - t0, dw = c.waited_s() - w0;
         t.waiting_s += dw;
         t.exchange_s += dt - dw;
+        (&from == &dem ? t.dem_s : t.lbm_s) += dw;
     };
     auto timed_publish = [&](Channel& c, const Message& m, ChildProcess& to, ChildProcess& other) {
         double w0 = c.waited_s(), t0 = wall_seconds();
@@ -182,7 +183,10 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     const double t_loop = wall_seconds();
     t.waiting_s = t.exchange_s = t.mapping_s = 0;
     Progress progress("coupled", static_cast<double>(cfg.steps - first + 1), "steps", &rd.log());
+    std::ostringstream timings;
+    timings << "# per coupling step, s: step mapping exchange lbm dem\n";
     for (step = first; step <= cfg.steps; ++step) {
+        const CoupledRunTimings before = t;
         // A checkpoint of the state after step k is asked for with the messages of step k + 1
         // and is consistent once both components have answered them.
         long prev = step - 1;
@@ -215,6 +219,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
             rd.write_json("checkpoints/latest.json", rec);
             // The series up to the checkpoint goes with it, so a resumed run continues it.
             rd.write_text("coupling.dat", series.str());
+    rd.write_text("timings.dat", timings.str());
         }
 
         const auto& frac = lbm_in.f64("solid_fraction");
@@ -231,6 +236,9 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         }
         series << step << " " << state.time_s << " " << fs / frac.size() << " " << fx << " " << fy
                << " " << ps / p.size() << "\n";
+        timings << step << " " << t.mapping_s - before.mapping_s << " "
+                << t.exchange_s - before.exchange_s << " " << t.lbm_s - before.lbm_s << " "
+                << t.dem_s - before.dem_s << "\n";
         progress.update(static_cast<double>(step - first + 1));
     }
     progress.finish();
@@ -248,6 +256,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
 
     t.total_s = wall_seconds() - t_loop;
     rd.write_text("coupling.dat", series.str());
+    rd.write_text("timings.dat", timings.str());
     std::string why;
     if (!draw_plot(rd.path(), "coupling",
                    gnuplot_preamble("coupling") +
@@ -271,6 +280,8 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     summary.wall_time("mapping", t.mapping_s);
     summary.wall_time("exchange", t.exchange_s);
     summary.wall_time("waiting_for_solvers", t.waiting_s);
+    summary.wall_time("dem", t.dem_s);
+    summary.wall_time("lbm", t.lbm_s);
     summary.set("coupling_overhead_fraction", (t.mapping_s + t.exchange_s) / t.total_s);
     return t;
 }

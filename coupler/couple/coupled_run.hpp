@@ -41,6 +41,7 @@ long latest_checkpoint(const std::filesystem::path& run_dir);
 // Seconds spent in the coupled loop (start-up, e.g. the DEM's sample generation, excluded).
 struct CoupledRunTimings {
     double mapping_s = 0, exchange_s = 0, waiting_s = 0, total_s = 0;
+    double dem_s = 0, lbm_s = 0; // the waiting, split by the solver waited for
 };
 
 // Runs the whole coupled simulation; throws RuntimeFailure naming the failed component, how it

@@ -44,18 +44,25 @@ SplitConfig split_config(const std::vector<std::string>& files, const std::vecto
         if (!in)
             throw InputError("cannot read configuration file '" + f + "'");
         std::string line, role;
+        bool skipping = false;
         std::map<std::string, std::ostringstream> parts;
         std::ostringstream own;
         while (std::getline(in, line)) {
             std::string t = trim(line);
             std::string local;
             if (!t.empty() && t.front() == '[' && t.back() == ']') {
+                // [workflow] is the mush driver's (kind, description): not the coupler's.
+                skipping = trim(t.substr(1, t.size() - 2)) == "workflow";
+                if (skipping)
+                    continue;
                 role = role_of(trim(t.substr(1, t.size() - 2)), roles, &local);
                 if (!role.empty()) {
                     parts[role] << "[" << local << "]\n";
                     continue;
                 }
             }
+            if (skipping)
+                continue;
             (role.empty() ? own : parts[role]) << line << "\n";
         }
         for (auto& [r, text] : parts)

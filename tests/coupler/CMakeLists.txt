@@ -9,3 +9,6 @@ mush_add_catch_test(test_coupler_processes test_coupler_processes.cpp LIBS mush_
 add_dependencies(test_coupler_processes peer-dem peer-lbm mush-couple)
 mush_add_catch_test(test_coupled_momentum test_coupled_momentum.cpp LIBS mush_exchange LABELS validation)
 add_dependencies(test_coupled_momentum peer-dem mush-lbm mush-couple)
+mush_add_catch_test(test_faults_real test_faults_real.cpp LIBS mush_exchange LABELS faults)
+target_compile_definitions(test_faults_real PRIVATE MUSH_SOURCE_DIR_FOR_TESTS="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_faults_real mush-dem mush-lbm mush-couple)
