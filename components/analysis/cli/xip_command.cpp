@@ -7,15 +7,29 @@
 #include "common/h5io.hpp"
 #include "common/run_directory.hpp"
 #include "common/xdmf.hpp"
+#include "dic/sequence.hpp"
 #include "image/hdf5_stack.hpp"
 #include "normalize/normalize.hpp"
 #include "xip/xip.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace mush::analysis::cli {
 namespace {
+
+// Per-pixel displacement magnitude (px) from a DIC grid (bilinear; NaN outside the grid).
+Image displacement_magnitude(const DicField& f, int w, int h) {
+    std::vector<double> mag(f.size());
+    for (size_t k = 0; k < f.size(); ++k)
+        mag[k] = std::hypot(f.u[k], f.v[k]);
+    Image im(w, h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            im.at(i, j) = static_cast<float>(sample_grid(f, mag, i, j));
+    return im;
+}
 
 Region parse_region(const std::string& s) {
     Region r;
@@ -51,6 +65,8 @@ int run_xip(int argc, char** argv) {
     o.real("pixel_size", 0, "m", "pixel size; 0: from the stack (else 2.5e-6)", 0);
     o.real("plate_displacement", 0, "m", "push-plate displacement per frame (criteria a, c)", 0);
     o.integer("exclude_top_rows", 0, "px", "rows outside the sample", 0);
+    o.text("dic", "", "run directory of `mush-analyze dic --stack` on the same stack: its "
+                      "dic_NNNN.csv give the grain displacement for criteria (a) and (c)");
     o.text("out", "xip_run", "run directory");
     if (!parse_options(o, rest))
         return 0;
@@ -126,7 +142,19 @@ int run_xip(int argc, char** argv) {
         add_grid(0, "frame_0000", {"solid_ratio", "g_rev", "I_L", "I_S"});
         for (size_t k = 1; k < st.size(); ++k) {
             const double plate = o.get_real("plate_displacement") * double(k);
-            const XipFrame fr = xip_frame(ref, st.frames[k], s, nullptr, plate);
+            Image disp;
+            bool have_disp = false;
+            if (!o.get_text("dic").empty()) {
+                char csv[32];
+                std::snprintf(csv, sizeof csv, "dic_%04zu.csv", k);
+                const auto path = std::filesystem::path(o.get_text("dic")) / csv;
+                if (!std::filesystem::exists(path))
+                    throw InputError("--dic: '" + path.string() + "' missing for frame " +
+                                     std::to_string(k));
+                disp = displacement_magnitude(read_dic_csv(path), st.width(), st.height());
+                have_disp = true;
+            }
+            const XipFrame fr = xip_frame(ref, st.frames[k], s, have_disp ? &disp : nullptr, plate);
             char name[32];
             std::snprintf(name, sizeof name, "frame_%04zu", k);
             h5::Handle g = h5::open_or_create_group(f, name);
