@@ -55,6 +55,8 @@ void declare_options(mush::Options& o) {
            true);
     o.real("generate.servo_max_speed", 0.02, "m/s", "servo wall speed limit", 0, 1e3, true);
     o.integer("generate.max_steps", 400000, "1", "generation step limit", 1);
+    o.integer("generate.relax_steps", 0, "1", "steps of a second settle after the membrane is "
+                                            "installed and the walls deleted (0: none)", 0);
     o.integer("generate.measurement_circles", 5000, "1", "random measurement circles for f", 0);
     o.real("generate.measurement_diameter", 20, "1", "measurement circle diameter / mean d", 0,
            1000, true);
@@ -134,6 +136,7 @@ SampleSpec sample_spec(const mush::Options& o) {
     s.dt_safety = o.get_real("generate.dt_safety");
     s.servo_max_speed = o.get_real("generate.servo_max_speed");
     s.max_steps = o.get_integer("generate.max_steps");
+    s.relax_steps = o.get_integer("generate.relax_steps");
     s.measurement_circles = int(o.get_integer("generate.measurement_circles"));
     s.measurement_diameter = o.get_real("generate.measurement_diameter");
     s.shear = shear_parameters(o);

@@ -271,6 +271,42 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
     for (auto& bd : sim.mutable_bonds())
         bd.normal_force = bd.shear_force = bd.moment = 0;
     sim.restore(0.0, 0, {}, {});
+    if (s.relax_steps > 0) {
+        // Optional: settle again with the walls gone and the membrane holding the pack (the
+        // order the paper describes), at the shear-stage stiffness with generation damping and
+        // a critical-timestep step; then F_0, U_0, U_y and F_N are taken from the relaxed pack.
+        Parameters relax = shear;
+        relax.contact.plastic = false;
+        relax.local_damping = s.damping_generation;
+        relax.dt = 0;
+        relax.dt_safety = s.dt_safety;
+        sim.set_parameters(relax);
+        int64_t k = 0;
+        for (; k < s.relax_steps; k += 200) {
+            sim.advance(200);
+            if (sim.max_speed() < s.settle_speed)
+                break;
+        }
+        rep.relax_steps = k;
+        Parameters probe = shear;
+        probe.contact.plastic = false;
+        probe.dt = 1e-30;
+        sim.set_parameters(probe);
+        sim.step();
+        rep.F0 = mean_grain_contact_force(sim);
+        rep.U0 = rep.F0 / shear.contact.kn_elastic;
+        rep.Uy = rep.U0 + s.yield_overlap_increment;
+        rep.Fy = shear.contact.kn_elastic * rep.Uy;
+        rep.FN = s.membrane_force_fraction * rep.Fy;
+        shear.contact.yield_overlap = rep.Uy;
+        shear.membrane_force = rep.FN;
+        sim.set_parameters(shear);
+        for (auto& v : sim.mutable_bodies().velocity)
+            v = {0, 0};
+        for (auto& w : sim.mutable_bodies().angular_velocity)
+            w = 0;
+        sim.restore(0.0, 0, {}, {});
+    }
     sim.advance(0); // circle positions and the neighbour list of the final state
     {
         // Contacts for the measurements: one more evaluation at a negligible step.

@@ -39,6 +39,7 @@ struct SampleSpec {
     double yield_overlap_increment = 4e-7;  // m, U_y = U_0 + dU_y
     double membrane_force_fraction = 0.25;  // F_N = fraction * F_y
     double membrane_gap = 0.1;              // grains within this many mean diameters of a wall
+    int64_t relax_steps = 0;                // >0: settle again after the membrane is installed
     int measurement_circles = 5000;
     double measurement_diameter = 20;       // in mean diameters
 };
@@ -52,6 +53,7 @@ struct GenerationReport {
     double max_speed = 0;                   // m/s at the end of settling
     bool settled = false;
     int64_t steps = 0;
+    int64_t relax_steps = 0;                // steps of the optional post-membrane settle
     double F0 = 0, U0 = 0, Uy = 0, Fy = 0, FN = 0;
     double packing_fraction = 0, packing_fraction_std = 0; // over the measurement circles
     double box_packing_fraction = 0;        // solid area / box area
