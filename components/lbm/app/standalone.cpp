@@ -44,6 +44,8 @@ Options declare() {
               0, 1e3, true)
         .text("lbm.collision", "trt", "collision operator", {"bgk", "trt"})
         .real("lbm.trt_magic", 3.0 / 16.0, "1", "TRT magic parameter Lambda", 0, 10, true)
+        .flag("lbm.incompressible", false,
+              "He & Luo incompressible equilibrium (stress independent of the density level)")
         .text("lbm.psm_weighting", "noble-torczynski", "PSM weighting B(eps, tau)",
               {"noble-torczynski", "eps"})
         .text("lbm.solid_operator", "original", "PSM solid collision operator",
@@ -93,6 +95,7 @@ SolverParameters parameters(const Options& o, Log& log) {
     p.thickness = o.get_real("lbm.thickness");
     p.collision = parse_collision(o.get_text("lbm.collision"));
     p.trt_magic = o.get_real("lbm.trt_magic");
+    p.incompressible = o.get_flag("lbm.incompressible");
     p.psm_weighting = parse_psm_weighting(o.get_text("lbm.psm_weighting"));
     p.solid_operator = parse_solid_operator(o.get_text("lbm.solid_operator"));
     p.edges = {parse_edge(o.get_text("lbm.edge_west")), parse_edge(o.get_text("lbm.edge_east")),

@@ -29,6 +29,16 @@ inline void equilibrium(double rho, double ux, double uy, double feq[q]) {
 
 // The same equilibrium minus the weights, h_i^eq = f_i^eq - w_i, from the density deviation
 // drho = rho - 1. The lattice stores h = f - w (see lattice.hpp).
+// `rho_u` is the density that multiplies the velocity terms: rho for the standard (compressible)
+// equilibrium, 1 (= rho0) for He & Luo's (1997) incompressible one.
+inline void equilibrium_deviation(double drho, double rho_u, double ux, double uy, double heq[q]) {
+    const double usq = 1.5 * (ux * ux + uy * uy);
+#pragma GCC unroll 9
+    for (int i = 0; i < q; ++i) {
+        const double cu = 3.0 * (cx[i] * ux + cy[i] * uy);
+        heq[i] = w[i] * (drho + rho_u * (cu + 0.5 * cu * cu - usq));
+    }
+}
 inline void equilibrium_deviation(double drho, double ux, double uy, double heq[q]) {
     const double rho = 1.0 + drho;
     const double usq = 1.5 * (ux * ux + uy * uy);

@@ -17,7 +17,7 @@ inline namespace MUSH_LBM_ISA {
 
 
 // Nodes p in [p0, p1) (padded indices); m = p + interior_shift is the row-major interior index.
-template <class Collision, bool kPsm, bool kForce, SolidOperator kOp>
+template <class Collision, bool kPsm, bool kForce, SolidOperator kOp, bool kIncompressible>
 void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, size_t p1,
                         long interior_shift) {
     using d2q9::q;
@@ -58,19 +58,21 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
         const double rho = 1.0 + drho;
         const double jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8];
         const double jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8];
-        const double inv_rho = 1.0 / rho;
+        // He & Luo's incompressible model: momentum and stress carry rho0 (= 1), not rho
+        const double rho_u = kIncompressible ? 1.0 : rho;
+        const double inv_rho = kIncompressible ? 1.0 : 1.0 / rho;
         double b = 0.0;
         if constexpr (kPsm)
             b = weight_b[p];
         double fx = 0.0, fy = 0.0;
         if constexpr (kForce) {
-            fx = (1.0 - b) * rho * gx;
-            fy = (1.0 - b) * rho * gy;
+            fx = (1.0 - b) * rho_u * gx;
+            fy = (1.0 - b) * rho_u * gy;
         }
         const double ux = (jx + 0.5 * fx) * inv_rho;
         const double uy = (jy + 0.5 * fy) * inv_rho;
         double feq[q], delta[q];
-        d2q9::equilibrium_deviation(drho, ux, uy, feq);
+        d2q9::equilibrium_deviation(drho, rho_u, ux, uy, feq);
         c.relax(f, feq, delta);
         if constexpr (kPsm) {
             #pragma GCC unroll 9
@@ -84,7 +86,7 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
         }
         if constexpr (kPsm) {
             double feq_s[q], omega_s[q];
-            d2q9::equilibrium_deviation(drho, solid_ux[p], solid_uy[p], feq_s);
+            d2q9::equilibrium_deviation(drho, rho_u, solid_ux[p], solid_uy[p], feq_s);
             solid_operator<kOp>(f, feq, feq_s, omega, omega_s);
             double px = 0.0, py = 0.0;
             #pragma GCC unroll 9

@@ -196,7 +196,8 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
         }
         const double rho = count ? sum / count : 1.0;
         double heq[d2q9::q];
-        d2q9::equilibrium_deviation(rho - 1.0, us_x_[i], us_y_[i], heq);
+        d2q9::equilibrium_deviation(rho - 1.0, p_.incompressible ? 1.0 : rho, us_x_[i], us_y_[i],
+                                    heq);
         for (int k = 0; k < d2q9::q; ++k)
             lat_.f[k][lat_.at(x, y)] = heq[k];
     }
@@ -225,7 +226,7 @@ void Solver::initialise(std::span<const double> density, std::span<const double>
         const double ux = velocity[2 * i] / vs, uy = velocity[2 * i + 1] / vs;
         vmax = std::max(vmax, std::hypot(velocity[2 * i], velocity[2 * i + 1]));
         double heq[d2q9::q];
-        d2q9::equilibrium_deviation((density[i] - p_.rho0) / p_.rho0, ux, uy, heq);
+        d2q9::equilibrium_deviation(rho - 1.0, p_.incompressible ? 1.0 : rho, ux, uy, heq);
         const size_t p = lat_.at(static_cast<long>(i % p_.nx), static_cast<long>(i / p_.nx));
         for (int k = 0; k < d2q9::q; ++k)
             lat_.f[k][p] = lat_.f_new[k][p] = heq[k];
@@ -346,16 +347,16 @@ void Solver::prepare() {
     if (p_.edges[0] == Edge::Periodic)
         copy_periodic_x(lat_);
     if (p_.edges[0] == Edge::Outflow)
-        fill_outlet(lat_, Side::West);
+        fill_outlet(lat_, Side::West, p_.incompressible);
     if (p_.edges[1] == Edge::Outflow)
-        fill_outlet(lat_, Side::East);
+        fill_outlet(lat_, Side::East, p_.incompressible);
     if (p_.edges[2] == Edge::Periodic)
         copy_periodic_y(lat_);
     if (p_.edges[2] == Edge::Outflow)
-        fill_outlet(lat_, Side::South);
+        fill_outlet(lat_, Side::South, p_.incompressible);
     if (p_.edges[3] == Edge::Outflow)
-        fill_outlet(lat_, Side::North);
-    apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true);
+        fill_outlet(lat_, Side::North, p_.incompressible);
+    apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true, p_.incompressible);
 }
 
 void Solver::sweep() {
@@ -383,6 +384,7 @@ void Solver::sweep() {
     st.trt_magic = p_.trt_magic;
     st.solid_operator = p_.solid_operator;
     st.force = gx_ != 0.0 || gy_ != 0.0;
+    st.incompressible = p_.incompressible;
     // Small lattices step in well under a millisecond: there a thread team costs more than it
     // gains (and stalls when a core is shared), so they run on one thread.
     st.parallel = active_count_ > kParallelThreshold;
@@ -434,8 +436,9 @@ void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
             const double b = weight_b_[m];
             const double r = 1.0 + dr;
             drho[m] = dr;
-            ux[m] = (jx + 0.5 * (1.0 - b) * r * gx_) / r;
-            uy[m] = (jy + 0.5 * (1.0 - b) * r * gy_) / r;
+            const double ru = p_.incompressible ? 1.0 : r;
+            ux[m] = (jx + 0.5 * (1.0 - b) * ru * gx_) / ru;
+            uy[m] = (jy + 0.5 * (1.0 - b) * ru * gy_) / ru;
         }
 }
 

@@ -47,6 +47,10 @@ struct SolverParameters {
     // What lies beyond the west, east, south, north edges.
     std::array<Edge, 4> edges = {Edge::Wall, Edge::Wall, Edge::Wall, Edge::Wall};
     std::array<double, 2> body_acceleration = {0, 0}; // m/s^2, acts on the liquid (Guo)
+    // He & Luo (1997) incompressible equilibrium: momentum rho0 u instead of rho u, so that the
+    // viscous stress does not grow with the density (pressure) level; for channel flows with an
+    // open outlet at lattice Mach > ~0.05.
+    bool incompressible = false;
     double max_density_deviation = 0.5; // |rho/rho0 - 1| above this stops the run (runaway)
     // Receives warnings (lattice Mach > 0.1). Default: stderr.
     std::function<void(const std::string&)> warn;

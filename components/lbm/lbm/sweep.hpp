@@ -38,6 +38,7 @@ struct SweepSetup {
     double tau = 1.0, trt_magic = 3.0 / 16.0;
     SolidOperator solid_operator = SolidOperator::Original;
     bool force = false;
+    bool incompressible = false; // He & Luo equilibrium
     bool parallel = true; // use the OpenMP team
 };
 

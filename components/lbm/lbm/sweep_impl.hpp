@@ -7,7 +7,7 @@
 namespace mush::lbm {
 
 namespace {
-template <class C>
+template <class C, bool kInc>
 void sweep_with(const C& col, const SweepSetup& s) {
     const KernelArrays& a = s.arrays;
     const long stride = a.stride;
@@ -19,51 +19,49 @@ void sweep_with(const C& col, const SweepSetup& s) {
         const long shift = -((y + 1) * stride + 1) + y * s.nx;
         for (uint32_t r = s.row_first_run[y]; r < s.row_first_run[y + 1]; ++r) {
             const SweepRun& run = s.runs[r];
+            const size_t p0 = run.p0, p1 = run.p1;
+            using O = SolidOperator;
             if (!run.psm) {
                 if (force)
-                    stream_collide_run<C, false, true, SolidOperator::Original>(col, a, run.p0,
-                                                                              run.p1, shift);
+                    stream_collide_run<C, false, true, O::Original, kInc>(col, a, p0, p1, shift);
                 else
-                    stream_collide_run<C, false, false, SolidOperator::Original>(col, a, run.p0,
-                                                                               run.p1, shift);
-                continue;
-            }
-            switch (op) {
-            case SolidOperator::Original:
+                    stream_collide_run<C, false, false, O::Original, kInc>(col, a, p0, p1, shift);
+            } else if (op == O::Original) {
                 if (force)
-                    stream_collide_run<C, true, true, SolidOperator::Original>(col, a, run.p0,
-                                                                             run.p1, shift);
+                    stream_collide_run<C, true, true, O::Original, kInc>(col, a, p0, p1, shift);
                 else
-                    stream_collide_run<C, true, false, SolidOperator::Original>(col, a, run.p0,
-                                                                              run.p1, shift);
-                break;
-            case SolidOperator::Superposition:
+                    stream_collide_run<C, true, false, O::Original, kInc>(col, a, p0, p1, shift);
+            } else if (op == O::Superposition) {
                 if (force)
-                    stream_collide_run<C, true, true, SolidOperator::Superposition>(
-                        col, a, run.p0, run.p1, shift);
+                    stream_collide_run<C, true, true, O::Superposition, kInc>(col, a, p0, p1,
+                                                                               shift);
                 else
-                    stream_collide_run<C, true, false, SolidOperator::Superposition>(
-                        col, a, run.p0, run.p1, shift);
-                break;
-            case SolidOperator::Modified:
+                    stream_collide_run<C, true, false, O::Superposition, kInc>(col, a, p0, p1,
+                                                                                shift);
+            } else {
                 if (force)
-                    stream_collide_run<C, true, true, SolidOperator::Modified>(col, a, run.p0,
-                                                                             run.p1, shift);
+                    stream_collide_run<C, true, true, O::Modified, kInc>(col, a, p0, p1, shift);
                 else
-                    stream_collide_run<C, true, false, SolidOperator::Modified>(col, a, run.p0,
-                                                                              run.p1, shift);
-                break;
+                    stream_collide_run<C, true, false, O::Modified, kInc>(col, a, p0, p1, shift);
             }
         }
     }
+}
+
+template <class C>
+void sweep_model(const C& col, const SweepSetup& s) {
+    if (s.incompressible)
+        sweep_with<C, true>(col, s);
+    else
+        sweep_with<C, false>(col, s);
 }
 } // namespace
 
 void MUSH_LBM_SWEEP_NAME(const SweepSetup& s) {
     if (s.trt)
-        sweep_with(TrtCollision::from_tau(s.tau, s.trt_magic), s);
+        sweep_model(TrtCollision::from_tau(s.tau, s.trt_magic), s);
     else
-        sweep_with(BgkCollision::from_tau(s.tau), s);
+        sweep_model(BgkCollision::from_tau(s.tau), s);
 }
 
 } // namespace mush::lbm

@@ -5,7 +5,7 @@
 //   [0.1172, 0.1176] Pa.
 // Run twice: the cylinder as staircase bounce-back nodes, and as a partially saturated disk (eps
 // from the covered cell area). Inlet: a moving bounce-back column carrying the parabola (velocity
-// inlet); outlet: open edge at rho0 (non-equilibrium extrapolation); channel walls: bounce-back edges. Forces from the momentum
+// inlet); He & Luo incompressible equilibrium (see docs/lbm.md); outlet: open edge at rho0 (non-equilibrium extrapolation); channel walls: bounce-back edges. Forces from the momentum
 // exchange (bounce-back) and the PSM solid term.
 #include "common/error.hpp"
 #include "common/run_directory.hpp"
@@ -26,7 +26,7 @@ struct Coefficients {
     double wall_s = 0;
 };
 
-Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice) {
+Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool incompressible) {
     const double dx = kD / nodes_per_diameter;
     SolverParameters p;
     p.ny = static_cast<size_t>(std::lround(kH / dx));
@@ -38,6 +38,7 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice) {
     p.thickness = 1.0;
     p.collision = CollisionModel::TRT;
     p.edges = {Edge::Wall, Edge::Outflow, Edge::Wall, Edge::Wall}; // outlet at rho0
+    p.incompressible = incompressible;
     p.warn = [](const std::string&) {};
     Solver s(p);
     const size_t nx = p.nx, ny = p.ny, n = nx * ny;
@@ -139,25 +140,30 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice) {
 mush::validation::Case cylinder_2d1() {
     return {"lbm.cylinder_2d1", "Schaefer-Turek 2D-1 (Re 20): drag, lift, pressure difference", [] {
                 using mush::validation::Metric;
-                // D = 20 nodes and u_max = 0.05 keep the case under 60 s on 2 cores; resolution
-                // studies: MUSH_LBM_CYLINDER_D=40 MUSH_LBM_CYLINDER_U=0.05 mush validate ...
+                // D = 40 nodes and u_max = 0.15 keep the case under 60 s on 2 cores; resolution
+                // studies: MUSH_LBM_CYLINDER_D=20 MUSH_LBM_CYLINDER_U=0.05 mush validate ...; set
+                // MUSH_LBM_CYLINDER_COMPRESSIBLE=1 for the standard (compressible) equilibrium
                 const char* env_d = std::getenv("MUSH_LBM_CYLINDER_D");
                 const char* env_u = std::getenv("MUSH_LBM_CYLINDER_U");
-                const size_t nd = env_d ? std::strtoul(env_d, nullptr, 10) : 20;
-                const double u_lattice = env_u ? std::strtod(env_u, nullptr) : 0.05;
+                const char* env_c = std::getenv("MUSH_LBM_CYLINDER_COMPRESSIBLE");
+                const bool incompressible = env_c == nullptr;
+                const size_t nd = env_d ? std::strtoul(env_d, nullptr, 10) : 40;
+                const double u_lattice = env_u ? std::strtod(env_u, nullptr) : 0.15;
                 if (nd < 4 || nd % 10 != 0 || !(u_lattice > 0 && u_lattice < 0.3))
                     throw InputError("MUSH_LBM_CYLINDER_D must be a multiple of 10 (>= 10) and "
                                      "MUSH_LBM_CYLINDER_U in (0, 0.3)");
                 mush::validation::CaseResult res;
                 for (bool psm : {false, true}) {
-                    const Coefficients c = run(nd, psm, u_lattice);
+                    const Coefficients c = run(nd, psm, u_lattice, incompressible);
                     const std::string tag = psm ? " (PSM disk)" : " (bounce-back)";
                     res.metrics.push_back(Metric::within("c_D" + tag, c.cd, 5.58, 0.01));
                     res.metrics.push_back(Metric::within("c_L" + tag, c.cl, 0.0107, 0.0003));
                     res.metrics.push_back(Metric::within("dp" + tag, c.dp, 0.1174, 0.0002, "Pa"));
                     std::ostringstream os;
                     os << (psm ? "PSM disk" : "bounce-back") << ": D = " << nd
-                       << " nodes, u_max = " << u_lattice << " lattice, TRT Lambda = 3/16, tau = "
+                       << " nodes, u_max = " << u_lattice << " lattice, TRT Lambda = 3/16, "
+                       << (incompressible ? "incompressible" : "compressible")
+                       << " equilibrium, tau = "
                        << 3.0 * kNu * (u_lattice * (kD / nd) / kUmax) / ((kD / nd) * (kD / nd)) + 0.5
                        << ", " << c.steps << " steps (" << c.wall_s << " s): c_D = " << c.cd
                        << ", c_L = " << c.cl << ", dp = " << c.dp << " Pa";

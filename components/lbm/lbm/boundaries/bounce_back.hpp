@@ -26,8 +26,9 @@ struct WallLink {
 // Fills the bounce-back slots in L.f (the current populations) and accumulates the lattice
 // momentum per step taken by each wall node into force_x/force_y (row-major interior arrays,
 // entries for wall nodes are zeroed first). Serial: links are few next to nodes.
+// `incompressible`: the moving-wall term carries rho0 (He & Luo) instead of the local rho.
 inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, double* force_x,
-                             double* force_y, bool accumulate_force) {
+                             double* force_y, bool accumulate_force, bool incompressible) {
     if (accumulate_force)
         for (const WallLink& l : links)
             if (l.force_node >= 0)
@@ -39,8 +40,9 @@ inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, dou
         double back = out;
         if (l.velocity_coef != 0.0) {
             double rho = 1.0; // the lattice stores f - w
-            for (int k = 0; k < d2q9::q; ++k)
-                rho += L.f[k][l.fluid];
+            if (!incompressible)
+                for (int k = 0; k < d2q9::q; ++k)
+                    rho += L.f[k][l.fluid];
             back += l.velocity_coef * rho;
         }
         L.f[i][l.wall] = back;

@@ -12,7 +12,7 @@ namespace mush::lbm {
 
 enum class Side { West, East, South, North };
 
-inline void fill_outlet_node(Lattice& L, size_t ghost, size_t inner) {
+inline void fill_outlet_node(Lattice& L, size_t ghost, size_t inner, bool incompressible) {
     using namespace d2q9;
     double h[q], heq[q], heq0[q];
     double drho = 0, jx = 0, jy = 0;
@@ -22,31 +22,32 @@ inline void fill_outlet_node(Lattice& L, size_t ghost, size_t inner) {
         jx += h[i] * cx[i];
         jy += h[i] * cy[i];
     }
-    const double ux = jx / (1.0 + drho), uy = jy / (1.0 + drho);
-    equilibrium_deviation(drho, ux, uy, heq);
-    equilibrium_deviation(0.0, ux, uy, heq0);
+    const double rho_u = incompressible ? 1.0 : 1.0 + drho;
+    const double ux = jx / rho_u, uy = jy / rho_u;
+    equilibrium_deviation(drho, rho_u, ux, uy, heq);
+    equilibrium_deviation(0.0, 1.0, ux, uy, heq0);
     for (int i = 0; i < q; ++i)
         L.f[i][ghost] = heq0[i] + (h[i] - heq[i]);
 }
 
-inline void fill_outlet(Lattice& L, Side side) {
+inline void fill_outlet(Lattice& L, Side side, bool incompressible) {
     const long nx = static_cast<long>(L.nx), ny = static_cast<long>(L.ny);
     switch (side) {
     case Side::West:
         for (long y = -1; y <= ny; ++y)
-            fill_outlet_node(L, L.at(-1, y), L.at(0, std::clamp(y, 0L, ny - 1)));
+            fill_outlet_node(L, L.at(-1, y), L.at(0, std::clamp(y, 0L, ny - 1)), incompressible);
         break;
     case Side::East:
         for (long y = -1; y <= ny; ++y)
-            fill_outlet_node(L, L.at(nx, y), L.at(nx - 1, std::clamp(y, 0L, ny - 1)));
+            fill_outlet_node(L, L.at(nx, y), L.at(nx - 1, std::clamp(y, 0L, ny - 1)), incompressible);
         break;
     case Side::South:
         for (long x = -1; x <= nx; ++x)
-            fill_outlet_node(L, L.at(x, -1), L.at(std::clamp(x, 0L, nx - 1), 0));
+            fill_outlet_node(L, L.at(x, -1), L.at(std::clamp(x, 0L, nx - 1), 0), incompressible);
         break;
     case Side::North:
         for (long x = -1; x <= nx; ++x)
-            fill_outlet_node(L, L.at(x, ny), L.at(std::clamp(x, 0L, nx - 1), ny - 1));
+            fill_outlet_node(L, L.at(x, ny), L.at(std::clamp(x, 0L, nx - 1), ny - 1), incompressible);
         break;
     }
 }
