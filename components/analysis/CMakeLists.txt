@@ -12,6 +12,7 @@ add_library(mush_analysis
   image/hdf5_stack.cpp
   normalize/normalize.cpp
   profiles/displacement_profile.cpp
+  profiles/grain_strain.cpp
   profiles/roi_profile.cpp
   synth/detector.cpp
   synth/grain_state.cpp

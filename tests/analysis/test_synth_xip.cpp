@@ -227,3 +227,36 @@ TEST_CASE("XIP thickness criteria (a), (b), (c) recover a thicker sample") {
     // (no pixel counted as liquid, as in a compacted zone, so (b) cannot apply)
     check_frame(&moved, 0.3e-3, ThicknessCriterion::Compacted, -1.0);
 }
+
+#include "profiles/grain_strain.hpp"
+
+TEST_CASE("triangle strains of grain centres recover a homogeneous deformation") {
+    const GrainState g = random_disks(2e-3, 2e-3, 60e-6, 0.2, 0.45, 21);
+    const auto tris = delaunay(g.x, g.y);
+    // Euler: a triangulation of n points with h hull points has 2n - 2 - h triangles.
+    CHECK(tris.size() > g.size());
+    CHECK(tris.size() < 2 * g.size());
+    // stretch 2% in x, -1% in y, then rotate by 0.2 rad: strain must not see the rotation
+    const double c = std::cos(0.2), s = std::sin(0.2);
+    GrainState d = g;
+    for (size_t k = 0; k < g.size(); ++k) {
+        const double X = 1.02 * g.x[k], Y = 0.99 * g.y[k];
+        d.x[k] = c * X - s * Y;
+        d.y[k] = s * X + c * Y;
+    }
+    const auto st = grain_triangle_strains(g, d, 3.0); // a loose (45%) random packing
+    REQUIRE(st.size() > g.size() / 2);
+    double worst = 0;
+    for (const auto& t : st) {
+        worst = std::max(worst, std::fabs(t.exx - 0.02));
+        worst = std::max(worst, std::fabs(t.eyy + 0.01));
+        worst = std::max(worst, std::fabs(t.exy));
+        worst = std::max(worst, std::fabs(t.area_strain - (1.02 * 0.99 - 1)));
+    }
+    CHECK(worst < 1e-9);
+    GrainState fewer = g;
+    fewer.r.pop_back();
+    fewer.x.pop_back();
+    fewer.y.pop_back();
+    CHECK_THROWS_AS(grain_triangle_strains(g, fewer), mush::InputError);
+}
