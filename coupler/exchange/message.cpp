@@ -3,7 +3,6 @@
 #include "common/error.hpp"
 #include "common/h5io.hpp"
 
-#include <H5LTpublic.h>
 #include <cstring>
 #include <hdf5.h>
 
@@ -289,9 +288,18 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
     h5::quiet();
     if (size < 8 || std::memcmp(image, "\x89HDF\r\n\x1a\n", 8) != 0)
         throw SchemaError(spec.name + ": payload is not an HDF5 file image");
-    // Read in place: the image is not copied and not released by HDF5.
-    hid_t fid = H5LTopen_file_image(const_cast<std::byte*>(image), size,
-                                    H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE);
+    // Read in place: the core driver is handed the image itself through the same callbacks as
+    // encode_into (H5LTopen_file_image would do as much, but leaks its callback data on every
+    // open in HDF5 1.10: 72 bytes per message, a slow leak over a long run).
+    InPlaceImage im{const_cast<std::byte*>(image), size};
+    PropList fapl{H5Pcreate(H5P_FILE_ACCESS)};
+    H5FD_file_image_callbacks_t callbacks{image_malloc, image_memcpy, image_realloc, image_free,
+                                          udata_copy,   udata_free,   &im};
+    H5Pset_fapl_core(fapl.id, 64 * 1024, 0);
+    if (H5Pset_file_image_callbacks(fapl.id, &callbacks) < 0 ||
+        H5Pset_file_image(fapl.id, im.dest, size) < 0)
+        throw SchemaError(spec.name + ": cannot hand the image to HDF5");
+    hid_t fid = H5Fopen("mush-exchange-image", H5F_ACC_RDONLY, fapl.id);
     if (fid < 0)
         throw SchemaError(spec.name + ": payload is a damaged HDF5 image");
     h5::Handle file(fid);
