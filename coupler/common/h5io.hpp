@@ -39,21 +39,45 @@ class Handle {
 // Silences HDF5's own error printing (once per process). Called by everything below.
 void quiet();
 
-Handle create_file(const std::filesystem::path& path);   // truncates
-Handle open_file(const std::filesystem::path& path);     // read-only; InputError if unreadable
+Handle create_file(const std::filesystem::path& path); // truncates
+Handle open_file(const std::filesystem::path& path);   // read-only; InputError if unreadable
 Handle open_or_create_group(hid_t loc, const std::string& path);
-Handle open_group(hid_t loc, const std::string& path);   // InputError if missing
+Handle open_group(hid_t loc, const std::string& path); // InputError if missing
 bool exists(hid_t loc, const std::string& path);
 std::string file_name(hid_t loc);
 
 template <typename T>
 struct Type;
-template <> struct Type<double> { static hid_t native() { return H5T_NATIVE_DOUBLE; } static constexpr const char* name = "float64"; };
-template <> struct Type<float> { static hid_t native() { return H5T_NATIVE_FLOAT; } static constexpr const char* name = "float32"; };
-template <> struct Type<int64_t> { static hid_t native() { return H5T_NATIVE_INT64; } static constexpr const char* name = "int64"; };
-template <> struct Type<int32_t> { static hid_t native() { return H5T_NATIVE_INT32; } static constexpr const char* name = "int32"; };
-template <> struct Type<uint8_t> { static hid_t native() { return H5T_NATIVE_UINT8; } static constexpr const char* name = "uint8"; };
-template <> struct Type<uint16_t> { static hid_t native() { return H5T_NATIVE_UINT16; } static constexpr const char* name = "uint16"; };
+template <>
+struct Type<double> {
+    static hid_t native() { return H5T_NATIVE_DOUBLE; }
+    static constexpr const char* name = "float64";
+};
+template <>
+struct Type<float> {
+    static hid_t native() { return H5T_NATIVE_FLOAT; }
+    static constexpr const char* name = "float32";
+};
+template <>
+struct Type<int64_t> {
+    static hid_t native() { return H5T_NATIVE_INT64; }
+    static constexpr const char* name = "int64";
+};
+template <>
+struct Type<int32_t> {
+    static hid_t native() { return H5T_NATIVE_INT32; }
+    static constexpr const char* name = "int32";
+};
+template <>
+struct Type<uint8_t> {
+    static hid_t native() { return H5T_NATIVE_UINT8; }
+    static constexpr const char* name = "uint8";
+};
+template <>
+struct Type<uint16_t> {
+    static hid_t native() { return H5T_NATIVE_UINT16; }
+    static constexpr const char* name = "uint16";
+};
 
 // Writes a dataset of the given shape (row-major) with a `units` attribute (SI, "1" if none).
 template <typename T>

@@ -253,7 +253,9 @@ const std::string& Options::get_text(const std::string& key) const {
 bool Options::get_flag(const std::string& key) const {
     return spec(key, Kind::Flag).value == "true";
 }
-bool Options::has(const std::string& key) const { return index_.count(key) != 0; }
+bool Options::has(const std::string& key) const {
+    return index_.count(key) != 0;
+}
 const std::string& Options::source(const std::string& key) const {
     auto it = index_.find(key);
     if (it == index_.end())
@@ -275,14 +277,15 @@ std::string Options::help() const {
             section = sec;
             os << "\n[" << (sec.empty() ? "command line" : sec) << "]\n";
         }
-        std::string lhs = "  --" + s.key + "=" + (s.default_value.empty() ? "\"\"" : s.default_value);
+        std::string lhs =
+            "  --" + s.key + "=" + (s.default_value.empty() ? "\"\"" : s.default_value);
         os << lhs;
         if (lhs.size() < 40)
             os << std::string(40 - lhs.size(), ' ');
         else
             os << "\n" << std::string(40, ' ');
-        os << "[" << (s.unit.empty() ? (s.kind == Kind::Text || s.kind == Kind::Flag ? "-" : "1")
-                                     : s.unit)
+        os << "["
+           << (s.unit.empty() ? (s.kind == Kind::Text || s.kind == Kind::Flag ? "-" : "1") : s.unit)
            << "] " << s.help;
         if (s.kind == Kind::Real || s.kind == Kind::Integer) {
             if (std::isfinite(s.min) && s.min > -9e18)

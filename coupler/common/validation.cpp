@@ -39,7 +39,9 @@ std::string Metric::test_symbol() const {
     return "?";
 }
 
-void Registry::add(Case c) { cases_.push_back(std::move(c)); }
+void Registry::add(Case c) {
+    cases_.push_back(std::move(c));
+}
 
 std::vector<CaseOutcome> run(const Registry& r, const std::vector<std::string>& prefixes,
                              bool exact, bool print_progress) {
@@ -110,8 +112,8 @@ nlohmann::json to_json(const std::vector<CaseOutcome>& outcomes) {
                                {"reference", m.reference},
                                {"tolerance", m.tolerance},
                                {"unit", m.unit}});
-        cases.push_back({{"name", o.name}, {"pass", o.pass}, {"wall_s", o.wall_s},
-                         {"metrics", metrics}});
+        cases.push_back(
+            {{"name", o.name}, {"pass", o.pass}, {"wall_s", o.wall_s}, {"metrics", metrics}});
     }
     return {{"cases", cases}};
 }

@@ -29,12 +29,12 @@ struct Metric {
 
 struct CaseResult {
     std::vector<Metric> metrics;
-    std::vector<std::string> notes;   // printed under the table: resolution, settings used
+    std::vector<std::string> notes; // printed under the table: resolution, settings used
 };
 
 struct Case {
-    std::string name;         // "lbm.poiseuille"
-    std::string description;  // one line
+    std::string name;        // "lbm.poiseuille"
+    std::string description; // one line
     std::function<CaseResult()> run;
 };
 
@@ -53,7 +53,7 @@ struct CaseOutcome {
     double wall_s = 0;
     std::vector<Metric> metrics;
     std::vector<std::string> notes;
-    std::string error;  // non-empty when the case threw
+    std::string error; // non-empty when the case threw
 };
 
 // Runs the cases whose names start with one of `prefixes` (all if empty; exact match if `exact`).

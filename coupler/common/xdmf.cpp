@@ -93,6 +93,8 @@ std::string Collection::xml() const {
     return os.str();
 }
 
-void Collection::write(const std::filesystem::path& path) const { write_file_atomic(path, xml()); }
+void Collection::write(const std::filesystem::path& path) const {
+    write_file_atomic(path, xml());
+}
 
 } // namespace mush::xdmf

@@ -10,24 +10,24 @@ namespace mush::xdmf {
 
 struct Attribute {
     std::string name;
-    std::string h5_ref;         // "file.h5:/group/dataset"
-    std::vector<size_t> dims;   // dataset shape as stored
-    bool vector = false;        // last dimension is a 2- or 3-component vector
+    std::string h5_ref;       // "file.h5:/group/dataset"
+    std::vector<size_t> dims; // dataset shape as stored
+    bool vector = false;      // last dimension is a 2- or 3-component vector
     std::string number_type = "Float";
     int precision = 8;
 };
 
 struct UniformGrid2D {
     double time = 0;
-    size_t nx = 0, ny = 0;      // nodes
-    double origin_x = 0, origin_y = 0, dx = 1, dy = 1;  // m
+    size_t nx = 0, ny = 0;                             // nodes
+    double origin_x = 0, origin_y = 0, dx = 1, dy = 1; // m
     std::vector<Attribute> attributes; // node-centred, shape [ny, nx] or [ny, nx, 2]
 };
 
 struct PointSet {
     double time = 0;
     size_t n = 0;
-    std::string xy_ref;          // "file.h5:/group/position", shape [n, 2], m
+    std::string xy_ref; // "file.h5:/group/position", shape [n, 2], m
     std::vector<Attribute> attributes;
 };
 
@@ -45,7 +45,7 @@ class Collection {
     void add(const UniformGrid2D& g);
     void add(const PointSet& p);
     void add(const SegmentSet& s);
-    std::string xml() const;            // a complete .xmf document
+    std::string xml() const;                             // a complete .xmf document
     void write(const std::filesystem::path& path) const; // atomic
 
   private:

@@ -10,9 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <cstdio>
 #include <sstream>
 #include <unistd.h>
 
@@ -61,7 +61,8 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         // A component may wait on the coupler while the coupler waits on the other component:
         // its patience must outlast the coupler's, so that the coupler names the right culprit.
         argv.push_back("--couple.timeout_s=" + std::to_string(2.0 * cfg.timeout_s + 2.0));
-        argv.push_back("--couple.startup_timeout_s=" + std::to_string(2.0 * cfg.startup_timeout_s + 2.0));
+        argv.push_back("--couple.startup_timeout_s=" +
+                       std::to_string(2.0 * cfg.startup_timeout_s + 2.0));
         argv.push_back("--out=" + out.string());
         argv.push_back("--couple.checkpoint_dir=" + (out / "checkpoints").string());
         if (cfg.restart_step >= 0)
@@ -90,10 +91,10 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     long step = 0;
     auto failure = [&](ChildProcess& who, ChildProcess& other, const std::string& how) {
         other.stop();
-        return RuntimeFailure("the " + who.role() + " component (" + who.executable_name() +
-                              ", pid " + std::to_string(who.pid()) + ") " + how +
-                              " at coupling step " + std::to_string(step) + "; the other component was stopped. Its last output:\n" +
-                              who.console_tail());
+        return RuntimeFailure(
+            "the " + who.role() + " component (" + who.executable_name() + ", pid " +
+            std::to_string(who.pid()) + ") " + how + " at coupling step " + std::to_string(step) +
+            "; the other component was stopped. Its last output:\n" + who.console_tail());
     };
     WaitPolicy wait{cfg.timeout_s, [&] {
                         if (!dem.running())
@@ -190,8 +191,8 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         // A checkpoint of the state after step k is asked for with the messages of step k + 1
         // and is consistent once both components have answered them.
         long prev = step - 1;
-        bool checkpoint = cfg.checkpoint_every > 0 && prev > 0 && prev % cfg.checkpoint_every == 0 &&
-                          prev != cfg.restart_step;
+        bool checkpoint = cfg.checkpoint_every > 0 && prev > 0 &&
+                          prev % cfg.checkpoint_every == 0 && prev != cfg.restart_step;
         double m0 = wall_seconds();
         mapping.to_lattice(state, lbm_in);
         lbm_in.step = step;
@@ -211,15 +212,16 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         timed_receive(r_state, state, "the grain state", dem, lbm);
         keep(state);
         if (checkpoint) {
-            nlohmann::json rec{{"step", prev},
-                               {"dem", checkpoint_path((rd.path() / "dem" / "checkpoints").string(), prev)},
-                               {"lbm", checkpoint_path((rd.path() / "lbm" / "checkpoints").string(), prev)}};
+            nlohmann::json rec{
+                {"step", prev},
+                {"dem", checkpoint_path((rd.path() / "dem" / "checkpoints").string(), prev)},
+                {"lbm", checkpoint_path((rd.path() / "lbm" / "checkpoints").string(), prev)}};
             std::filesystem::create_directories(rd.path() / "checkpoints");
             rd.write_json("checkpoints/step_" + std::to_string(prev) + ".json", rec);
             rd.write_json("checkpoints/latest.json", rec);
             // The series up to the checkpoint goes with it, so a resumed run continues it.
             rd.write_text("coupling.dat", series.str());
-    rd.write_text("timings.dat", timings.str());
+            rd.write_text("timings.dat", timings.str());
         }
 
         const auto& frac = lbm_in.f64("solid_fraction");

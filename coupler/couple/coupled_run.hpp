@@ -16,23 +16,23 @@ class Summary;
 namespace mush::coupler {
 
 struct ComponentLaunch {
-    std::string role;                 // "dem" or "lbm"
-    std::string executable;           // resolved path or name on PATH
-    std::vector<std::string> args;    // its INI file and overrides (coupling args are added)
+    std::string role;              // "dem" or "lbm"
+    std::string executable;        // resolved path or name on PATH
+    std::vector<std::string> args; // its INI file and overrides (coupling args are added)
 };
 
 struct CoupledRunConfig {
     LatticeGeometry lattice;
     MappingOptions mapping;
-    long steps = 10;                  // coupling steps
-    double timeout_s = 10.0;          // a silent peer is hung after this
-    double startup_timeout_s = 3600;  // patience for the DEM's first state (sample generation)
+    long steps = 10;                 // coupling steps
+    double timeout_s = 10.0;         // a silent peer is hung after this
+    double startup_timeout_s = 3600; // patience for the DEM's first state (sample generation)
     size_t capacity_bytes = 64u << 20;
-    std::filesystem::path record_dir;    // keep every exchanged buffer as .h5 (empty: off)
-    std::filesystem::path dump_dir;      // keep the last buffer of each channel as .h5 (empty: off)
+    std::filesystem::path record_dir; // keep every exchanged buffer as .h5 (empty: off)
+    std::filesystem::path dump_dir;   // keep the last buffer of each channel as .h5 (empty: off)
     ComponentLaunch dem, lbm;
-    long checkpoint_every = 0;        // coupling steps between coordinated checkpoints (0: off)
-    long restart_step = -1;           // >= 0: resume from the checkpoint set of this step
+    long checkpoint_every = 0; // coupling steps between coordinated checkpoints (0: off)
+    long restart_step = -1;    // >= 0: resume from the checkpoint set of this step
 };
 
 // The last consistent checkpoint set of a run directory (-1 if none).

@@ -36,7 +36,8 @@ std::string role_of(const std::string& key_or_section, const std::vector<std::st
 }
 } // namespace
 
-SplitConfig split_config(const std::vector<std::string>& files, const std::vector<std::string>& args,
+SplitConfig split_config(const std::vector<std::string>& files,
+                         const std::vector<std::string>& args,
                          const std::vector<std::string>& roles) {
     SplitConfig out;
     for (const auto& f : files) {
@@ -71,8 +72,8 @@ SplitConfig split_config(const std::vector<std::string>& files, const std::vecto
     }
     for (const auto& a : args) {
         if (a.rfind("--", 0) == 0) {
-            std::string key = a.substr(2, a.find('=') == std::string::npos ? std::string::npos
-                                                                           : a.find('=') - 2);
+            std::string key =
+                a.substr(2, a.find('=') == std::string::npos ? std::string::npos : a.find('=') - 2);
             std::string local;
             std::string r = role_of(key, roles, &local);
             if (!r.empty()) {

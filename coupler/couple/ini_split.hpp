@@ -10,10 +10,10 @@
 namespace mush::coupler {
 
 struct SplitConfig {
-    std::map<std::string, std::string> per_role;  // role -> INI text of its sections
-    std::string own;                              // the coupler's sections
-    std::map<std::string, std::vector<std::string>> role_overrides;  // --dem.x=... per role
-    std::vector<std::string> own_args;            // everything else on the command line
+    std::map<std::string, std::string> per_role; // role -> INI text of its sections
+    std::string own;                             // the coupler's sections
+    std::map<std::string, std::vector<std::string>> role_overrides; // --dem.x=... per role
+    std::vector<std::string> own_args; // everything else on the command line
 };
 
 SplitConfig split_config(const std::vector<std::string>& ini_files,

@@ -8,8 +8,8 @@ namespace mush::coupler {
 
 struct LatticeGeometry {
     size_t nx = 0, ny = 0;
-    double dx = 0;            // m
-    double origin_x = 0;      // m, lower-left corner of the lattice domain
+    double dx = 0;       // m
+    double origin_x = 0; // m, lower-left corner of the lattice domain
     double origin_y = 0;
     double node_x(size_t i) const { return origin_x + (static_cast<double>(i) + 0.5) * dx; }
     double node_y(size_t j) const { return origin_y + (static_cast<double>(j) + 0.5) * dx; }

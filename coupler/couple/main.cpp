@@ -18,22 +18,33 @@ using namespace mush;
 namespace {
 
 void declare(Options& o) {
-    o.text("components.dem", "mush-dem", "executable playing the DEM role (name beside mush-couple, on PATH, or a path)");
+    o.text("components.dem", "mush-dem",
+           "executable playing the DEM role (name beside mush-couple, on PATH, or a path)");
     o.text("components.lbm", "mush-lbm", "executable playing the LBM role");
     o.integer("coupling.steps", 10, "1", "coupling steps (one LBM step each)", 1, 1000000000);
-    o.integer("coupling.n_sub", 100, "1", "DEM steps per coupling step (the paper: 100)", 1, 1000000);
-    o.real("coupling.dt", 6.66e-4, "s", "coupling (LBM) timestep; the DEM step is dt / n_sub", 0, 1, true);
-    o.real("coupling.hydrodynamic_radius", 0.8, "1", "factor on grain radii seen by the liquid (the paper: 0.8)", 0, 1, true);
-    o.flag("coupling.solid_zone_outside_membrane", true, "nodes outside the membrane polygon are a no-flow solid zone");
-    o.real("coupling.timeout_s", 10.0, "s", "a component silent this long is reported as hung", 0.1, 86400);
-    o.real("coupling.startup_timeout_s", 3600.0, "s", "patience for the DEM's first state (it may generate its sample first)", 0.1, 1e7);
-    o.integer("coupling.capacity_mib", 64, "MiB", "capacity of each shared-memory channel", 1, 16384);
+    o.integer("coupling.n_sub", 100, "1", "DEM steps per coupling step (the paper: 100)", 1,
+              1000000);
+    o.real("coupling.dt", 6.66e-4, "s", "coupling (LBM) timestep; the DEM step is dt / n_sub", 0, 1,
+           true);
+    o.real("coupling.hydrodynamic_radius", 0.8, "1",
+           "factor on grain radii seen by the liquid (the paper: 0.8)", 0, 1, true);
+    o.flag("coupling.solid_zone_outside_membrane", true,
+           "nodes outside the membrane polygon are a no-flow solid zone");
+    o.real("coupling.timeout_s", 10.0, "s", "a component silent this long is reported as hung", 0.1,
+           86400);
+    o.real("coupling.startup_timeout_s", 3600.0, "s",
+           "patience for the DEM's first state (it may generate its sample first)", 0.1, 1e7);
+    o.integer("coupling.capacity_mib", 64, "MiB", "capacity of each shared-memory channel", 1,
+              16384);
     o.integer("lattice.nx", 64, "1", "lattice nodes along x", 2, 100000);
     o.integer("lattice.ny", 64, "1", "lattice nodes along y", 2, 100000);
     o.real("lattice.dx", 40e-6, "m", "lattice spacing (the paper: 40 um)", 0, 1, true);
-    o.real("lattice.origin_x", 0.0, "m", "x of the lattice domain's lower-left corner in the DEM frame (nodes at cell centres)");
-    o.real("lattice.origin_y", 0.0, "m", "y of the lattice domain's lower-left corner in the DEM frame");
-    o.integer("coupling.checkpoint_every", 0, "1", "coupling steps between coordinated checkpoints (0: none)", 0, 1000000000);
+    o.real("lattice.origin_x", 0.0, "m",
+           "x of the lattice domain's lower-left corner in the DEM frame (nodes at cell centres)");
+    o.real("lattice.origin_y", 0.0, "m",
+           "y of the lattice domain's lower-left corner in the DEM frame");
+    o.integer("coupling.checkpoint_every", 0, "1",
+              "coupling steps between coordinated checkpoints (0: none)", 0, 1000000000);
     o.text("out", "runs/coupled", "run directory");
     o.text("restart", "", "resume the run in this directory from its last consistent checkpoint");
     o.text("record", "", "keep every exchanged buffer as .h5 files in this directory");
@@ -85,7 +96,8 @@ int body(int argc, char** argv) {
             else if (args[k] == "--exe")
                 exe = value("--exe");
             else
-                throw InputError("--replay takes --role dem|lbm and --exe X only, not '" + args[k] + "'");
+                throw InputError("--replay takes --role dem|lbm and --exe X only, not '" + args[k] +
+                                 "'");
         }
         std::ifstream in(fs::path(dir) / (role + ".args"));
         if (!in)
@@ -97,7 +109,8 @@ int body(int argc, char** argv) {
         while (std::getline(in, line))
             cargs.push_back(line);
         fs::path out = fs::path(dir) / ("replay-" + role);
-        auto rep = coupler::replay(dir, role, exe.empty() ? recorded_exe : resolve(exe), cargs, out, 10.0);
+        auto rep =
+            coupler::replay(dir, role, exe.empty() ? recorded_exe : resolve(exe), cargs, out, 10.0);
         std::printf("replayed %ld coupling steps of the %s role (%s)\n", rep.steps, role.c_str(),
                     exe.empty() ? recorded_exe.c_str() : exe.c_str());
         std::printf("%-28s %14s %14s\n", "dataset", "max |diff|", "max |record|");
@@ -123,7 +136,8 @@ int body(int argc, char** argv) {
             throw InputError("--restart takes the run directory alone, not INI files");
         restart_step = coupler::latest_checkpoint(restart_dir);
         if (restart_step < 0)
-            throw InputError("run directory '" + restart_dir + "' has no consistent checkpoint "
+            throw InputError("run directory '" + restart_dir +
+                             "' has no consistent checkpoint "
                              "(checkpoints/latest.json); was coupling.checkpoint_every set?");
         files = {(fs::path(restart_dir) / "coupler.ini").string(),
                  (fs::path(restart_dir) / "dem.ini").string(),
@@ -146,7 +160,8 @@ int body(int argc, char** argv) {
             for (const auto& o : split.role_overrides[role]) {
                 auto eq = o.find('=');
                 if (eq == std::string::npos)
-                    throw InputError("override '" + o + "' needs the form --" + role + ".key=value");
+                    throw InputError("override '" + o + "' needs the form --" + role +
+                                     ".key=value");
                 std::string key = o.substr(2, eq - 2);
                 auto dot = key.rfind('.');
                 if (dot == std::string::npos)
@@ -198,7 +213,6 @@ int body(int argc, char** argv) {
     for (const auto& o : split.role_overrides["lbm"])
         cfg.lbm.args.push_back(o);
 
-
     summary.config(opts.to_json());
     auto timings = coupler::run_coupled(cfg, rd, summary);
     summary.write(rd);
@@ -212,4 +226,6 @@ int body(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) { return mush::run_main("mush-couple", body, argc, argv); }
+int main(int argc, char** argv) {
+    return mush::run_main("mush-couple", body, argc, argv);
+}

@@ -56,9 +56,8 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     for (size_t c = 0; c < nc; ++c) {
         size_t b = static_cast<size_t>(cbody[c]);
         if (b >= n_bodies_)
-            throw exchange::SchemaError("dem_state: circle " + std::to_string(c) +
-                                        " names body " + std::to_string(b) + " of " +
-                                        std::to_string(n_bodies_));
+            throw exchange::SchemaError("dem_state: circle " + std::to_string(c) + " names body " +
+                                        std::to_string(b) + " of " + std::to_string(n_bodies_));
         double ca = std::cos(ang[b]), sa = std::sin(ang[b]);
         Box& bx = boxes[c];
         bx.cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
@@ -96,11 +95,11 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             size_t k = first[c], w = xs.size() - 1;
             for (long j = bx.j0; j <= bx.j1; ++j)
                 for (long i = bx.i0; i <= bx.i1; ++i)
-                    raw[k++] = {static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
-                                                      static_cast<size_t>(i)),
-                                bx.body,
-                                areas[static_cast<size_t>(j - bx.j0) * w +
-                                      static_cast<size_t>(i - bx.i0)]};
+                    raw[k++] = {
+                        static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
+                                              static_cast<size_t>(i)),
+                        bx.body,
+                        areas[static_cast<size_t>(j - bx.j0) * w + static_cast<size_t>(i - bx.i0)]};
         }
     }
     std::vector<size_t>& per_node = per_node_;
@@ -175,18 +174,28 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             double vx = wvel[2 * w], vy = wvel[2 * w + 1];
             bool moving = vx != 0.0 || vy != 0.0;
             double ex = x1 - x0, ey = y1 - y0, len2 = ex * ex + ey * ey;
-            long i0 = std::max(0L, static_cast<long>(std::floor((std::min(x0, x1) - g_.origin_x) / dx)) - 1);
-            long i1 = std::min(static_cast<long>(g_.nx) - 1, static_cast<long>(std::ceil((std::max(x0, x1) - g_.origin_x) / dx)) + 1);
-            long j0 = std::max(0L, static_cast<long>(std::floor((std::min(y0, y1) - g_.origin_y) / dx)) - 1);
-            long j1 = std::min(static_cast<long>(g_.ny) - 1, static_cast<long>(std::ceil((std::max(y0, y1) - g_.origin_y) / dx)) + 1);
+            long i0 = std::max(
+                0L, static_cast<long>(std::floor((std::min(x0, x1) - g_.origin_x) / dx)) - 1);
+            long i1 =
+                std::min(static_cast<long>(g_.nx) - 1,
+                         static_cast<long>(std::ceil((std::max(x0, x1) - g_.origin_x) / dx)) + 1);
+            long j0 = std::max(
+                0L, static_cast<long>(std::floor((std::min(y0, y1) - g_.origin_y) / dx)) - 1);
+            long j1 =
+                std::min(static_cast<long>(g_.ny) - 1,
+                         static_cast<long>(std::ceil((std::max(y0, y1) - g_.origin_y) / dx)) + 1);
             for (long j = j0; j <= j1; ++j)
                 for (long i = i0; i <= i1; ++i) {
-                    double x = g_.node_x(static_cast<size_t>(i)), y = g_.node_y(static_cast<size_t>(j));
-                    double t = len2 > 0 ? std::clamp(((x - x0) * ex + (y - y0) * ey) / len2, 0.0, 1.0) : 0.0;
+                    double x = g_.node_x(static_cast<size_t>(i)),
+                           y = g_.node_y(static_cast<size_t>(j));
+                    double t = len2 > 0
+                                   ? std::clamp(((x - x0) * ex + (y - y0) * ey) / len2, 0.0, 1.0)
+                                   : 0.0;
                     double qx = x0 + t * ex - x, qy = y0 + t * ey - y;
                     if (qx * qx + qy * qy <= 0.25 * dx * dx) {
                         size_t n = static_cast<size_t>(j) * g_.nx + static_cast<size_t>(i);
-                        kind[n] = static_cast<uint8_t>(moving ? NodeKind::MovingWall : NodeKind::FixedWall);
+                        kind[n] = static_cast<uint8_t>(moving ? NodeKind::MovingWall
+                                                              : NodeKind::FixedWall);
                         usol[2 * n] = vx;
                         usol[2 * n + 1] = vy;
                         frac[n] = 0.0;

@@ -20,9 +20,9 @@
 namespace mush::coupler {
 
 struct MappingOptions {
-    double hydrodynamic_radius = 0.8;  // factor on circle radii seen by the liquid
+    double hydrodynamic_radius = 0.8; // factor on circle radii seen by the liquid
     bool solid_zone_outside_membrane = true;
-    bool walls_as_nodes = true;        // mark nodes on wall segments as (moving) walls
+    bool walls_as_nodes = true; // mark nodes on wall segments as (moving) walls
 };
 
 class Mapping {
@@ -38,15 +38,15 @@ class Mapping {
     struct Share {
         uint32_t node;
         uint32_t body;
-        double area;   // m^2 of this body's circles inside the node's cell
+        double area; // m^2 of this body's circles inside the node's cell
     };
     LatticeGeometry g_;
     MappingOptions o_;
-    std::vector<Share> shares_;          // sorted by node
-    std::vector<Share> raw_;             // per-circle candidate cells (scratch)
-    std::vector<size_t> per_node_;       // counting-sort offsets (scratch)
-    std::vector<double> node_area_;      // total solid area per node (before clipping)
-    std::vector<uint8_t> kind_;          // node kinds of the last to_lattice
+    std::vector<Share> shares_;     // sorted by node
+    std::vector<Share> raw_;        // per-circle candidate cells (scratch)
+    std::vector<size_t> per_node_;  // counting-sort offsets (scratch)
+    std::vector<double> node_area_; // total solid area per node (before clipping)
+    std::vector<uint8_t> kind_;     // node kinds of the last to_lattice
     std::vector<double> body_x_, body_y_;
     size_t n_bodies_ = 0;
 };

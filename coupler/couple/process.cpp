@@ -40,8 +40,8 @@ ChildProcess::ChildProcess(std::string role, const std::vector<std::string>& arg
 }
 
 ChildProcess::ChildProcess(ChildProcess&& o) noexcept
-    : role_(std::move(o.role_)), console_(std::move(o.console_)), exe_(std::move(o.exe_)), pid_(o.pid_), ended_(o.ended_),
-      status_(o.status_) {
+    : role_(std::move(o.role_)), console_(std::move(o.console_)), exe_(std::move(o.exe_)),
+      pid_(o.pid_), ended_(o.ended_), status_(o.status_) {
     o.pid_ = -1;
 }
 
@@ -59,7 +59,9 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& o) noexcept {
     return *this;
 }
 
-ChildProcess::~ChildProcess() { stop(0.5); }
+ChildProcess::~ChildProcess() {
+    stop(0.5);
+}
 
 bool ChildProcess::running() {
     if (pid_ <= 0 || ended_)

@@ -29,7 +29,8 @@ Message load(const std::filesystem::path& file, const MessageSpec& spec) {
         throw InputError("cannot read recorded message '" + file.string() + "'");
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     try {
-        return Message::decode(spec, reinterpret_cast<const std::byte*>(bytes.data()), bytes.size());
+        return Message::decode(spec, reinterpret_cast<const std::byte*>(bytes.data()),
+                               bytes.size());
     } catch (const SchemaError& e) {
         throw InputError("recorded message '" + file.string() + "': " + e.what());
     }

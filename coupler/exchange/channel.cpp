@@ -34,7 +34,7 @@ struct SegmentHeader {
     uint32_t layout;
     uint32_t reserved0;
     int64_t schema;
-    uint64_t capacity;            // payload bytes
+    uint64_t capacity; // payload bytes
     std::atomic<uint64_t> sequence;
     uint64_t payload_size;
     uint64_t checksum;
@@ -42,8 +42,8 @@ struct SegmentHeader {
     std::atomic<int32_t> writer_pid;
     std::atomic<int32_t> reader_pid;
     std::atomic<uint32_t> state;
-    double publish_time;          // CLOCK_REALTIME of the last publish, s
-    char message[32];             // message name of the payload
+    double publish_time; // CLOCK_REALTIME of the last publish, s
+    char message[32];    // message name of the payload
     sem_t slot_full;
     sem_t slot_free;
 };
@@ -69,12 +69,20 @@ bool process_alive(pid_t pid) {
 }
 
 namespace {
-SegmentHeader* header(void* base) { return static_cast<SegmentHeader*>(base); }
-std::byte* payload(void* base) { return static_cast<std::byte*>(base) + payload_offset; }
+SegmentHeader* header(void* base) {
+    return static_cast<SegmentHeader*>(base);
+}
+std::byte* payload(void* base) {
+    return static_cast<std::byte*>(base) + payload_offset;
+}
 
-std::string shm_name(const std::string& name) { return name.front() == '/' ? name : "/" + name; }
+std::string shm_name(const std::string& name) {
+    return name.front() == '/' ? name : "/" + name;
+}
 
-std::string err(const std::string& what) { return what + ": " + std::strerror(errno); }
+std::string err(const std::string& what) {
+    return what + ": " + std::strerror(errno);
+}
 
 double realtime_now() {
     timespec ts;
@@ -136,7 +144,8 @@ Channel Channel::create(const std::string& name, size_t capacity) {
         pid_t creator = -1;
         if (old >= 0) {
             struct stat st {};
-            if (::fstat(old, &st) == 0 && static_cast<size_t>(st.st_size) >= sizeof(SegmentHeader)) {
+            if (::fstat(old, &st) == 0 &&
+                static_cast<size_t>(st.st_size) >= sizeof(SegmentHeader)) {
                 void* p = ::mmap(nullptr, sizeof(SegmentHeader), PROT_READ, MAP_SHARED, old, 0);
                 if (p != MAP_FAILED) {
                     creator = header(p)->creator_pid.load();
@@ -202,17 +211,18 @@ Channel Channel::open(const std::string& name, Role role, double timeout_s) {
                 std::atomic_thread_fence(std::memory_order_acquire);
                 if (h->magic == magic_value) {
                     if (h->layout != layout_version || h->schema != schema_version) {
-                        std::string msg = "channel '" + name + "' speaks layout " +
-                                          std::to_string(h->layout) + ", schema " +
-                                          std::to_string(h->schema) + "; this build speaks layout " +
-                                          std::to_string(layout_version) + ", schema " +
-                                          std::to_string(schema_version);
+                        std::string msg =
+                            "channel '" + name + "' speaks layout " + std::to_string(h->layout) +
+                            ", schema " + std::to_string(h->schema) +
+                            "; this build speaks layout " + std::to_string(layout_version) +
+                            ", schema " + std::to_string(schema_version);
                         ::munmap(base, total);
                         throw ChannelError(msg);
                     }
                     if (payload_offset + h->capacity != total) {
                         ::munmap(base, total);
-                        throw ChannelError("channel '" + name + "' has a damaged header (capacity)");
+                        throw ChannelError("channel '" + name +
+                                           "' has a damaged header (capacity)");
                     }
                     if (role == Role::Observer)
                         return Channel(name, base, total, role, false);
@@ -232,8 +242,12 @@ Channel Channel::open(const std::string& name, Role role, double timeout_s) {
     }
 }
 
-size_t Channel::capacity() const { return header(base_)->capacity; }
-uint64_t Channel::sequence() const { return header(base_)->sequence.load(); }
+size_t Channel::capacity() const {
+    return header(base_)->capacity;
+}
+uint64_t Channel::sequence() const {
+    return header(base_)->sequence.load();
+}
 
 void Channel::check_header() const {
     const SegmentHeader* h = header(base_);
@@ -258,17 +272,22 @@ void Channel::wait_slot(bool want_full, const WaitPolicy& w, const char* what) {
         }
         if (sem_trywait(sem) == 0)
             return;
-        double t_block = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        double t_block =
+            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                .count();
         int rc = sem_timedwait(sem, &ts);
-        waited_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count() - t_block;
+        waited_s_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                .count() -
+            t_block;
         if (rc == 0)
             return;
         if (errno != ETIMEDOUT && errno != EINTR)
             throw ChannelError(err("channel '" + name_ + "': waiting for " + what + " failed"));
         pid_t peer = want_full ? h->writer_pid.load() : h->reader_pid.load();
         const char* peer_role = want_full ? "writer" : "reader";
-        std::string where = "channel '" + name_ + "' (last sequence " +
-                            std::to_string(h->sequence.load()) + ")";
+        std::string where =
+            "channel '" + name_ + "' (last sequence " + std::to_string(h->sequence.load()) + ")";
         if (h->state.load() == Closed)
             throw ChannelError(where + ": the " + std::string(peer_role) + " closed the channel");
         if (!process_alive(peer))
@@ -390,7 +409,9 @@ std::vector<std::byte> Channel::snapshot_image() const {
     return out;
 }
 
-void Channel::unlink(const std::string& name) { ::shm_unlink(shm_name(name).c_str()); }
+void Channel::unlink(const std::string& name) {
+    ::shm_unlink(shm_name(name).c_str());
+}
 
 int Channel::remove_stale(const std::string& prefix) {
     int removed = 0;

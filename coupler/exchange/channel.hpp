@@ -28,8 +28,8 @@ struct ChannelError : std::runtime_error {
 };
 
 struct WaitPolicy {
-    double timeout_s = 10.0;              // a peer silent this long is reported as hung
-    std::function<void()> extra_check;    // e.g. the coupler's waitpid() on its children; throws
+    double timeout_s = 10.0;           // a peer silent this long is reported as hung
+    std::function<void()> extra_check; // e.g. the coupler's waitpid() on its children; throws
 };
 
 enum class Role { Writer, Reader, Observer };
@@ -66,9 +66,9 @@ class Channel {
 
     const std::string& name() const { return name_; }
     size_t capacity() const;
-    uint64_t sequence() const;             // newest sequence number in the segment
+    uint64_t sequence() const;                           // newest sequence number in the segment
     uint64_t last_sequence() const { return last_seq_; } // last one this end sent or received
-    double waited_s() const { return waited_s_; }         // total time blocked on the peer
+    double waited_s() const { return waited_s_; }        // total time blocked on the peer
     // Removes the segment name (the creator does this at destruction as well).
     static void unlink(const std::string& name);
     // Removes segments named "/mush.*" whose creator process no longer exists; returns how many.

@@ -9,8 +9,12 @@ constexpr uint64_t P1 = 0x9E3779B185EBCA87ULL;
 constexpr uint64_t P2 = 0xC2B2AE3D27D4EB4FULL;
 constexpr uint64_t P3 = 0x165667B19E3779F9ULL;
 
-inline uint64_t rotl(uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
-inline uint64_t lane(uint64_t acc, uint64_t word) { return rotl(acc + word * P2, 31) * P1; }
+inline uint64_t rotl(uint64_t x, int r) {
+    return (x << r) | (x >> (64 - r));
+}
+inline uint64_t lane(uint64_t acc, uint64_t word) {
+    return rotl(acc + word * P2, 31) * P1;
+}
 inline uint64_t load(const unsigned char* p) {
     uint64_t v;
     std::memcpy(&v, p, 8);

@@ -20,8 +20,8 @@ std::string channel_name(const std::string& prefix, const MessageSpec& m) {
 void declare_coupling_options(Options& o) {
     o.text("couple.prefix", "",
            "shared-memory channel prefix given by mush-couple; empty for a standalone run");
-    o.real("couple.timeout_s", 10.0, "s",
-           "a coupling peer silent this long is reported as hung", 0.1, 86400.0);
+    o.real("couple.timeout_s", 10.0, "s", "a coupling peer silent this long is reported as hung",
+           0.1, 86400.0);
     o.real("couple.startup_timeout_s", 3600.0, "s",
            "patience for the first message (the DEM may generate its sample first)", 0.1, 1e7);
     o.text("couple.restart", "",
@@ -35,13 +35,16 @@ void declare_coupling_options(Options& o) {
 Endpoint::Endpoint(const std::string& prefix, ComponentRole role, double timeout_s,
                    double startup_timeout_s)
     : role_(role), wait_{timeout_s, {}}, startup_timeout_s_(startup_timeout_s),
-      in_(Channel::open(channel_name(prefix, role == ComponentRole::Dem ? dem_input() : lbm_input()),
-                        Role::Reader, timeout_s)),
+      in_(Channel::open(
+          channel_name(prefix, role == ComponentRole::Dem ? dem_input() : lbm_input()),
+          Role::Reader, timeout_s)),
       out_(Channel::open(
           channel_name(prefix, role == ComponentRole::Dem ? dem_state() : lbm_output()),
           Role::Writer, timeout_s)) {}
 
-void Endpoint::publish(const Message& m) { out_.publish(m, wait_); }
+void Endpoint::publish(const Message& m) {
+    out_.publish(m, wait_);
+}
 
 void Endpoint::receive(Message& m) {
     // The first message may be long in coming (the other component starts up); the peers'

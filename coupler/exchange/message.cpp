@@ -26,7 +26,9 @@ hid_t native(DType t) {
     return H5T_NATIVE_DOUBLE;
 }
 
-size_t element_size(DType t) { return t == DType::U8 ? 1 : 8; }
+size_t element_size(DType t) {
+    return t == DType::U8 ? 1 : 8;
+}
 
 const void* raw(const Message::Array& a) {
     return std::visit([](const auto& v) { return static_cast<const void*>(v.data()); }, a);
@@ -39,7 +41,9 @@ size_t count(const std::vector<size_t>& shape) {
     return n;
 }
 
-bool is_literal(const std::string& d) { return !d.empty() && d[0] >= '0' && d[0] <= '9'; }
+bool is_literal(const std::string& d) {
+    return !d.empty() && d[0] >= '0' && d[0] <= '9';
+}
 
 // Binds symbolic dimensions across datasets; throws naming the dataset and dimension.
 class ShapeBinder {
@@ -84,8 +88,8 @@ void Message::store(const std::string& name, Array a, std::vector<size_t> shape,
         throw SchemaError(spec_->name + ": no dataset '" + name + "' in schema version " +
                           std::to_string(schema_version));
     if (d->dtype != t)
-        throw SchemaError(spec_->name + ": dataset '" + name + "' must be " +
-                          dtype_name(d->dtype) + ", got " + dtype_name(t));
+        throw SchemaError(spec_->name + ": dataset '" + name + "' must be " + dtype_name(d->dtype) +
+                          ", got " + dtype_name(t));
     if (d->dims.size() != shape.size())
         throw SchemaError(spec_->name + ": dataset '" + name + "' must have rank " +
                           std::to_string(d->dims.size()));
@@ -188,9 +192,15 @@ void* image_realloc(void* ptr, size_t size, H5FD_file_image_op_t, void* udata) {
         return nullptr;
     return size <= im->cap ? im->dest : nullptr;
 }
-herr_t image_free(void*, H5FD_file_image_op_t, void*) { return 0; }
-void* udata_copy(void* udata) { return udata; }
-herr_t udata_free(void*) { return 0; }
+herr_t image_free(void*, H5FD_file_image_op_t, void*) {
+    return 0;
+}
+void* udata_copy(void* udata) {
+    return udata;
+}
+herr_t udata_free(void*) {
+    return 0;
+}
 } // namespace
 
 size_t Message::encode_into(std::byte* dest, size_t cap) const {
@@ -204,8 +214,8 @@ size_t Message::encode_into(std::byte* dest, size_t cap) const {
                           " bytes, the channel holds " + std::to_string(cap) +
                           " (raise the channel capacity)");
     InPlaceImage im{dest, cap};
-    H5FD_file_image_callbacks_t callbacks{image_malloc, image_memcpy, image_realloc, image_free,
-                                          udata_copy,   udata_free,   &im};
+    H5FD_file_image_callbacks_t callbacks{
+        image_malloc, image_memcpy, image_realloc, image_free, udata_copy, udata_free, &im};
     H5Pset_fapl_core(fapl.id, estimate, 0);
     if (H5Pset_file_image_callbacks(fapl.id, &callbacks) < 0)
         throw SchemaError(spec_->name + ": cannot set HDF5 file image callbacks");
@@ -241,8 +251,8 @@ size_t Message::encode_into(std::byte* dest, size_t cap) const {
         h5::Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
         // Contiguous storage allocated at creation, never filled: the raw bytes are copied in
         // place below, once the file layout is final.
-        h5::Handle ds(H5Dcreate2(loc, leaf.c_str(), native(d.dtype), space, H5P_DEFAULT,
-                                 dcpl.id, H5P_DEFAULT));
+        h5::Handle ds(H5Dcreate2(loc, leaf.c_str(), native(d.dtype), space, H5P_DEFAULT, dcpl.id,
+                                 H5P_DEFAULT));
         if (!ds.valid())
             throw SchemaError(spec_->name + ": cannot create dataset '" + d.name + "'");
         h5::attr(ds, "units", d.unit);
@@ -255,8 +265,8 @@ size_t Message::encode_into(std::byte* dest, size_t cap) const {
     // The flush writes all metadata and grows the in-memory file to its end (zero-filled); only
     // then do the raw bytes go in, each dataset with one memcpy.
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
-        throw SchemaError(spec_->name + ": encoded message does not fit in " +
-                          std::to_string(cap) + " bytes (raise the channel capacity)");
+        throw SchemaError(spec_->name + ": encoded message does not fit in " + std::to_string(cap) +
+                          " bytes (raise the channel capacity)");
     ssize_t size = H5Fget_file_image(file, nullptr, 0);
     if (size <= 0)
         throw SchemaError(spec_->name + ": cannot take the HDF5 file image");
@@ -293,8 +303,8 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
     // open in HDF5 1.10: 72 bytes per message, a slow leak over a long run).
     InPlaceImage im{const_cast<std::byte*>(image), size};
     PropList fapl{H5Pcreate(H5P_FILE_ACCESS)};
-    H5FD_file_image_callbacks_t callbacks{image_malloc, image_memcpy, image_realloc, image_free,
-                                          udata_copy,   udata_free,   &im};
+    H5FD_file_image_callbacks_t callbacks{
+        image_malloc, image_memcpy, image_realloc, image_free, udata_copy, udata_free, &im};
     H5Pset_fapl_core(fapl.id, 64 * 1024, 0);
     if (H5Pset_file_image_callbacks(fapl.id, &callbacks) < 0 ||
         H5Pset_file_image(fapl.id, im.dest, size) < 0)
@@ -343,7 +353,8 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
         binder.bind(d, shape);
         size_t n = count(shape);
         if (n * element_size(d.dtype) > size)
-            throw SchemaError(spec.name + ": dataset '" + d.name + "' claims more data than the image holds");
+            throw SchemaError(spec.name + ": dataset '" + d.name +
+                              "' claims more data than the image holds");
         std::string units;
         try {
             units = h5::read_attr_string(ds, "units");
@@ -383,8 +394,7 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
         if (offset != HADDR_UNDEF && H5Tequal(type, native(d.dtype)) > 0 &&
             offset + nbytes <= size) {
             std::memcpy(dst, image + offset, nbytes);
-        } else if (n > 0 &&
-                   H5Dread(ds, native(d.dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, dst) < 0) {
+        } else if (n > 0 && H5Dread(ds, native(d.dtype), H5S_ALL, H5S_ALL, H5P_DEFAULT, dst) < 0) {
             throw SchemaError(spec.name + ": dataset '" + d.name + "' cannot be read");
         }
         m.shapes_[d.name] = shape;
@@ -392,8 +402,8 @@ void Message::decode_into(const std::byte* image, size_t size, Message& m) {
 }
 
 bool Message::operator==(const Message& o) const {
-    return spec_ == o.spec_ && step == o.step && time_s == o.time_s && command == o.command && data_ == o.data_ &&
-           shapes_ == o.shapes_;
+    return spec_ == o.spec_ && step == o.step && time_s == o.time_s && command == o.command &&
+           data_ == o.data_ && shapes_ == o.shapes_;
 }
 
 } // namespace mush::exchange

@@ -6,11 +6,11 @@
 namespace mush::exchange {
 
 enum class NodeKind : uint8_t {
-    Liquid = 0,              // plain fluid node (solid_fraction is 0 there)
-    PartiallySaturated = 1,  // fluid node with solid_fraction in (0, 1] and solid_velocity (PSM)
-    SolidZone = 2,           // outside the membrane: no flow, excluded from liquid statistics
-    FixedWall = 3,           // bounce-back wall at rest
-    MovingWall = 4,          // bounce-back wall moving with solid_velocity at that node (push plate)
+    Liquid = 0,             // plain fluid node (solid_fraction is 0 there)
+    PartiallySaturated = 1, // fluid node with solid_fraction in (0, 1] and solid_velocity (PSM)
+    SolidZone = 2,          // outside the membrane: no flow, excluded from liquid statistics
+    FixedWall = 3,          // bounce-back wall at rest
+    MovingWall = 4,         // bounce-back wall moving with solid_velocity at that node (push plate)
 };
 
 inline constexpr uint8_t node_kind_count = 5;

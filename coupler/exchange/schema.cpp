@@ -31,13 +31,20 @@ const MessageSpec& dem_state() {
             {"bodies/velocity", DType::F64, {"n_bodies", "2"}, "m/s", "centroid velocity"},
             {"bodies/angular_velocity", DType::F64, {"n_bodies"}, "rad/s", "angular velocity"},
             {"bodies/mass", DType::F64, {"n_bodies"}, "kg", "mass (for the DEM thickness)"},
-            {"bodies/inertia", DType::F64, {"n_bodies"}, "kg m^2", "moment of inertia about centroid"},
+            {"bodies/inertia",
+             DType::F64,
+             {"n_bodies"},
+             "kg m^2",
+             "moment of inertia about centroid"},
             {"circles/body", DType::I64, {"n_circles"}, "-", "index into bodies of the owner"},
             {"circles/offset", DType::F64, {"n_circles", "2"}, "m", "centre in the body frame"},
             {"circles/radius", DType::F64, {"n_circles"}, "m", "radius"},
             {"walls/endpoints", DType::F64, {"n_walls", "4"}, "m", "segment x0 y0 x1 y1"},
             {"walls/velocity", DType::F64, {"n_walls", "2"}, "m/s", "translation velocity"},
-            {"membrane/body", DType::I64, {"n_membrane"}, "-",
+            {"membrane/body",
+             DType::I64,
+             {"n_membrane"},
+             "-",
              "membrane bodies in chain order (closed polygon)"},
         }};
     return spec;
@@ -49,7 +56,10 @@ const MessageSpec& lbm_input() {
         "coupler -> lbm",
         {
             {"solid_fraction", DType::F64, {"ny", "nx"}, "1", "solid area fraction per node"},
-            {"solid_velocity", DType::F64, {"ny", "nx", "2"}, "m/s",
+            {"solid_velocity",
+             DType::F64,
+             {"ny", "nx", "2"},
+             "m/s",
              "rigid-body velocity of the solid (or moving wall) at the node"},
             {"node_kind", DType::U8, {"ny", "nx"}, "-", "mush::exchange::NodeKind code"},
         }};
@@ -61,9 +71,16 @@ const MessageSpec& lbm_output() {
         "lbm_output",
         "lbm -> coupler",
         {
-            {"hydro_force", DType::F64, {"ny", "nx", "2"}, "N",
+            {"hydro_force",
+             DType::F64,
+             {"ny", "nx", "2"},
+             "N",
              "force of the liquid on the solid in the node (for the LBM thickness)"},
-            {"pressure", DType::F64, {"ny", "nx"}, "Pa", "liquid pressure change (rho - rho0) c_s^2"},
+            {"pressure",
+             DType::F64,
+             {"ny", "nx"},
+             "Pa",
+             "liquid pressure change (rho - rho0) c_s^2"},
         }};
     return spec;
 }

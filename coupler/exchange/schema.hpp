@@ -18,16 +18,16 @@ enum class DType : uint8_t { F64, I64, U8 };
 const char* dtype_name(DType t);
 
 struct DatasetSpec {
-    std::string name;               // HDF5 path inside the message image, e.g. "bodies/position"
+    std::string name; // HDF5 path inside the message image, e.g. "bodies/position"
     DType dtype;
-    std::vector<std::string> dims;  // symbolic ("n_bodies") or literal ("2")
-    std::string unit;               // SI; "1" for dimensionless, "-" for identifiers and codes
+    std::vector<std::string> dims; // symbolic ("n_bodies") or literal ("2")
+    std::string unit;              // SI; "1" for dimensionless, "-" for identifiers and codes
     std::string description;
 };
 
 struct MessageSpec {
-    std::string name;               // "dem_state", ...
-    std::string direction;          // "dem -> coupler", for documentation and error messages
+    std::string name;      // "dem_state", ...
+    std::string direction; // "dem -> coupler", for documentation and error messages
     std::vector<DatasetSpec> datasets;
     const DatasetSpec* find(std::string_view dataset) const;
 };

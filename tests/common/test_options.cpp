@@ -19,7 +19,8 @@ Options make() {
     return o;
 }
 std::string write_ini(const std::string& text) {
-    auto p = std::filesystem::temp_directory_path() / ("mush-opt-" + std::to_string(getpid()) + ".ini");
+    auto p =
+        std::filesystem::temp_directory_path() / ("mush-opt-" + std::to_string(getpid()) + ".ini");
     std::ofstream(p) << text;
     return p.string();
 }

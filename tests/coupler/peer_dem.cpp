@@ -2,14 +2,14 @@
 // free flight under the liquid's force, v += F/m dt, x += v dt. It proves that any executable
 // speaking the exchange schema can be coupled, and lets the tests kill, stop or crash a peer.
 #include "common/error.hpp"
-#include "common/options.hpp"
 #include "common/h5io.hpp"
+#include "common/options.hpp"
 #include "common/run_directory.hpp"
 #include "exchange/endpoint.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <csignal>
+#include <cstdlib>
 #include <unistd.h>
 
 using namespace mush;
@@ -27,8 +27,10 @@ static int body(int argc, char** argv) {
         .real("dem.vx", 1e-3, "m/s", "initial velocity x")
         .real("dem.vy", 0.0, "m/s", "initial velocity y")
         .real("dem.dt", 1e-6, "s", "timestep", 0, 1, true)
-        .integer("dem.crash_at_step", -1, "1", "abort() at this coupling step (test faults)", -1, 1000000000)
-        .integer("dem.hang_at_step", -1, "1", "stop answering at this coupling step", -1, 1000000000)
+        .integer("dem.crash_at_step", -1, "1", "abort() at this coupling step (test faults)", -1,
+                 1000000000)
+        .integer("dem.hang_at_step", -1, "1", "stop answering at this coupling step", -1,
+                 1000000000)
         .text("out", ".", "run directory");
     declare_coupling_options(o);
     if (!o.parse(argc, argv))
@@ -36,7 +38,8 @@ static int body(int argc, char** argv) {
     if (o.get_text("couple.prefix").empty())
         throw InputError("peer-dem runs only under mush-couple (couple.prefix is empty)");
     size_t nx = o.get_integer("dem.bodies_x"), ny = o.get_integer("dem.bodies_y"), n = nx * ny;
-    double r = o.get_real("dem.radius"), mass = o.get_real("dem.density") * M_PI * r * r * o.get_real("dem.thickness");
+    double r = o.get_real("dem.radius"),
+           mass = o.get_real("dem.density") * M_PI * r * r * o.get_real("dem.thickness");
     double inertia = 0.5 * mass * r * r;
     std::vector<double> pos(2 * n), vel(2 * n), ang(n, 0), omg(n, 0);
     for (size_t j = 0; j < ny; ++j)
@@ -131,4 +134,6 @@ static int body(int argc, char** argv) {
     return 0;
 }
 
-int main(int argc, char** argv) { return mush::run_main("peer-dem", body, argc, argv); }
+int main(int argc, char** argv) {
+    return mush::run_main("peer-dem", body, argc, argv);
+}

@@ -1,8 +1,8 @@
 // A minimal executable playing the LBM role, written for the coupler's tests: a liquid at rest
 // that pulls on the solid with a linear drag, f = -gamma * solid_fraction * u_s * dx^2 per node.
 #include "common/error.hpp"
-#include "common/options.hpp"
 #include "common/h5io.hpp"
+#include "common/options.hpp"
 #include "common/run_directory.hpp"
 #include "exchange/endpoint.hpp"
 
@@ -21,7 +21,8 @@ static int body(int argc, char** argv) {
         .real("lbm.dt", 1e-4, "s", "timestep", 0, 1, true)
         .real("lbm.gamma", 1e3, "N s/m^4", "drag per unit solid area and velocity", 0, 1e30)
         .integer("lbm.crash_at_step", -1, "1", "abort() at this coupling step", -1, 1000000000)
-        .integer("lbm.hang_at_step", -1, "1", "stop answering at this coupling step", -1, 1000000000)
+        .integer("lbm.hang_at_step", -1, "1", "stop answering at this coupling step", -1,
+                 1000000000)
         .text("out", ".", "run directory");
     declare_coupling_options(o);
     if (!o.parse(argc, argv))
@@ -52,7 +53,8 @@ static int body(int argc, char** argv) {
         const auto& eps = in.f64("solid_fraction");
         const auto& us = in.f64("solid_velocity");
         if (eps.size() != nx * ny)
-            throw InputError("lbm_input has " + std::to_string(eps.size()) + " nodes, lbm.nx * lbm.ny = " + std::to_string(nx * ny));
+            throw InputError("lbm_input has " + std::to_string(eps.size()) +
+                             " nodes, lbm.nx * lbm.ny = " + std::to_string(nx * ny));
         std::vector<double> f(2 * nx * ny);
         for (size_t k = 0; k < nx * ny; ++k) {
             f[2 * k] = -gamma * eps[k] * us[2 * k] * dx * dx;
@@ -67,4 +69,6 @@ static int body(int argc, char** argv) {
     return 0;
 }
 
-int main(int argc, char** argv) { return mush::run_main("peer-lbm", body, argc, argv); }
+int main(int argc, char** argv) {
+    return mush::run_main("peer-lbm", body, argc, argv);
+}

@@ -16,7 +16,8 @@
 namespace fs = std::filesystem;
 
 TEST_CASE("coupled.momentum: grains plus liquid conserve momentum over 1000 coupling steps") {
-    fs::path dir = fs::temp_directory_path() / ("mush-coupled-momentum-" + std::to_string(getpid()));
+    fs::path dir =
+        fs::temp_directory_path() / ("mush-coupled-momentum-" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     const double dx = 4e-5, thickness = 180e-6;
@@ -46,7 +47,8 @@ TEST_CASE("coupled.momentum: grains plus liquid conserve momentum over 1000 coup
     // Liquid: the last field file, sum of rho u over the nodes times the node volume.
     fs::path last;
     for (auto& e : fs::directory_iterator(dir / "run" / "lbm"))
-        if (e.path().filename().string().rfind("fields_", 0) == 0 && e.path().filename() > last.filename())
+        if (e.path().filename().string().rfind("fields_", 0) == 0 &&
+            e.path().filename() > last.filename())
             last = e.path();
     REQUIRE(!last.empty());
     auto f = mush::h5::open_file(last);
@@ -61,7 +63,8 @@ TEST_CASE("coupled.momentum: grains plus liquid conserve momentum over 1000 coup
     ly *= dx * dx * thickness;
     const double gx = dem["momentum_x"].get<double>(), gy = dem["momentum_y"].get<double>();
     const double p0 = std::hypot(p0x, p0y);
-    INFO("grains " << gx << " " << gy << ", liquid " << lx << " " << ly << ", initial " << p0x << " " << p0y);
+    INFO("grains " << gx << " " << gy << ", liquid " << lx << " " << ly << ", initial " << p0x
+                   << " " << p0y);
     // The liquid must have taken a real share (the test is not vacuous) ...
     CHECK(std::hypot(lx, ly) > 1e-3 * p0);
     // ... and given it back exactly.

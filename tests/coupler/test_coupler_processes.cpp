@@ -18,7 +18,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-fs::path bin() { return mush::test::bin_dir(); }
+fs::path bin() {
+    return mush::test::bin_dir();
+}
 
 struct Result {
     int status;
@@ -27,18 +29,21 @@ struct Result {
 };
 
 Result couple(const std::string& name, const std::vector<std::string>& extra) {
-    fs::path out = fs::temp_directory_path() / ("mush-couple-test-" + name + "-" + std::to_string(getpid()));
+    fs::path out =
+        fs::temp_directory_path() / ("mush-couple-test-" + name + "-" + std::to_string(getpid()));
     fs::remove_all(out);
     fs::create_directories(out);
     fs::path ini = out / "case.ini";
-    std::ofstream(ini) << "[components]\ndem = " << (bin() / "peer-dem").string() << "\nlbm = "
-                       << (bin() / "peer-lbm").string()
-                       << "\n[coupling]\nsteps = 40\nn_sub = 10\ndt = 1e-4\nhydrodynamic_radius = 0.8\n"
-                          "timeout_s = 2\n[lattice]\nnx = 64\nny = 64\ndx = 4e-5\n"
-                          "[dem]\nbodies_x = 3\nbodies_y = 3\nradius = 1e-4\nspacing = 6e-4\norigin = 6e-4\n"
-                          "density = 2500\nthickness = 1\nvx = 1e-3\nvy = 5e-4\n"
-                          "[lbm]\ngamma = 1e6\n";
-    std::string cmd = (bin() / "mush-couple").string() + " " + ini.string() + " --out=" + (out / "run").string();
+    std::ofstream(ini)
+        << "[components]\ndem = " << (bin() / "peer-dem").string()
+        << "\nlbm = " << (bin() / "peer-lbm").string()
+        << "\n[coupling]\nsteps = 40\nn_sub = 10\ndt = 1e-4\nhydrodynamic_radius = 0.8\n"
+           "timeout_s = 2\n[lattice]\nnx = 64\nny = 64\ndx = 4e-5\n"
+           "[dem]\nbodies_x = 3\nbodies_y = 3\nradius = 1e-4\nspacing = 6e-4\norigin = 6e-4\n"
+           "density = 2500\nthickness = 1\nvx = 1e-3\nvy = 5e-4\n"
+           "[lbm]\ngamma = 1e6\n";
+    std::string cmd =
+        (bin() / "mush-couple").string() + " " + ini.string() + " --out=" + (out / "run").string();
     for (const auto& e : extra)
         cmd += " " + e;
     cmd += " > " + (out / "stdout.txt").string() + " 2>&1";
@@ -48,7 +53,8 @@ Result couple(const std::string& name, const std::vector<std::string>& extra) {
     std::ifstream in(out / "stdout.txt");
     std::stringstream ss;
     ss << in.rdbuf();
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : 128, dt, ss.str() + "\n[run dir " + out.string() + "]"};
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : 128, dt,
+            ss.str() + "\n[run dir " + out.string() + "]"};
 }
 
 int count_segments() {
@@ -64,7 +70,8 @@ TEST_CASE("three processes couple through shared memory and match the closed for
     Result r = couple("ok", {});
     INFO(r.output);
     REQUIRE(r.status == 0);
-    fs::path run = fs::temp_directory_path() / ("mush-couple-test-ok-" + std::to_string(getpid())) / "run";
+    fs::path run =
+        fs::temp_directory_path() / ("mush-couple-test-ok-" + std::to_string(getpid())) / "run";
     nlohmann::json dem = nlohmann::json::parse(std::ifstream(run / "dem" / "summary.json"));
     // Each disk: m dv/dt = -gamma A_h v, force held over n_sub substeps (explicit in the force).
     double r0 = 1e-4, m = 2500 * M_PI * r0 * r0, Ah = M_PI * 0.64 * r0 * r0, gamma = 1e6;
@@ -98,7 +105,8 @@ TEST_CASE("a crashing DEM or LBM is reported within seconds, naming the componen
 
 TEST_CASE("a hung component is reported after the configured timeout") {
     for (std::string role : {"dem", "lbm"}) {
-        Result r = couple("hang-" + role, {"--" + role + ".hang_at_step=5", "--coupling.timeout_s=1"});
+        Result r =
+            couple("hang-" + role, {"--" + role + ".hang_at_step=5", "--coupling.timeout_s=1"});
         INFO(r.output);
         CHECK(r.status != 0);
         CHECK(r.seconds < 5.0);
@@ -115,7 +123,8 @@ TEST_CASE("restart from the last consistent checkpoint ends bit for bit as an un
     REQUIRE(broken.status != 0);
     fs::path base = fs::temp_directory_path();
     fs::path run_b = base / ("mush-couple-test-broken-" + std::to_string(getpid())) / "run";
-    nlohmann::json latest = nlohmann::json::parse(std::ifstream(run_b / "checkpoints" / "latest.json"));
+    nlohmann::json latest =
+        nlohmann::json::parse(std::ifstream(run_b / "checkpoints" / "latest.json"));
     CHECK(latest["step"] == 20);
     std::string cmd = (bin() / "mush-couple").string() + " --restart " + run_b.string() +
                       " --dem.crash_at_step=-1 > " + (base / "restart.txt").string() + " 2>&1";

@@ -52,8 +52,9 @@ struct Outcome {
 };
 
 Outcome inject(const std::string& victim, int sig, double timeout_s, unsigned seed) {
-    fs::path dir = fs::temp_directory_path() / ("mush-faults-" + victim + "-" + std::to_string(sig) +
-                                                "-" + std::to_string(getpid()));
+    fs::path dir =
+        fs::temp_directory_path() /
+        ("mush-faults-" + victim + "-" + std::to_string(sig) + "-" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     fs::path log = dir / "out.txt";
@@ -66,8 +67,8 @@ Outcome inject(const std::string& victim, int sig, double timeout_s, unsigned se
         std::string ini = std::string(MUSH_SOURCE_DIR_FOR_TESTS) + "/workflows/demo.ini";
         std::string out = "--out=" + (dir / "run").string();
         std::string to = "--coupling.timeout_s=" + std::to_string(timeout_s);
-        execl(exe.c_str(), exe.c_str(), ini.c_str(), out.c_str(), to.c_str(), "--coupling.steps=100000",
-              "--dem:sample.scale=0.15", static_cast<char*>(nullptr));
+        execl(exe.c_str(), exe.c_str(), ini.c_str(), out.c_str(), to.c_str(),
+              "--coupling.steps=100000", "--dem:sample.scale=0.15", static_cast<char*>(nullptr));
         _exit(127);
     }
     Outcome o;
@@ -101,7 +102,8 @@ Outcome inject(const std::string& victim, int sig, double timeout_s, unsigned se
     o.seconds_after_fault = std::chrono::duration<double>(clk::now() - t_fault).count();
     o.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
     o.output = mush::test::slurp(log);
-    o.others_left = !children(coupler, "mush-dem").empty() || !children(coupler, "mush-lbm").empty();
+    o.others_left =
+        !children(coupler, "mush-dem").empty() || !children(coupler, "mush-lbm").empty();
     if (sig == SIGSTOP)
         kill(victims.front(), SIGKILL), kill(victims.front(), SIGCONT);
     return o;

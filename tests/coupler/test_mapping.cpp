@@ -1,6 +1,6 @@
 #include "circle_cell_area.hpp"
-#include "fill.hpp"
 #include "exchange/node_kind.hpp"
+#include "fill.hpp"
 #include "mapping.hpp"
 
 #include <catch2/catch.hpp>
@@ -17,7 +17,8 @@ TEST_CASE("circle-rectangle area is exact against fine quadrature and limits") {
     CHECK(circle_rectangle_area(0, 0, 1, 2, 3, 0, 1) == 0.0);
     // Random cells against a 4000 x 4000 midpoint rule.
     const double cx = 0.37, cy = -0.21, r = 1.3;
-    const double cells[][4] = {{-1, 0, -1, 0}, {0.5, 1.5, 0.2, 1.2}, {-1.2, -0.2, 0.4, 1.4}, {0.2, 0.4, -0.3, -0.1}};
+    const double cells[][4] = {
+        {-1, 0, -1, 0}, {0.5, 1.5, 0.2, 1.2}, {-1.2, -0.2, 0.4, 1.4}, {0.2, 0.4, -0.3, -0.1}};
     for (const auto& c : cells) {
         const int n = 4000;
         double hx = (c[1] - c[0]) / n, hy = (c[3] - c[2]) / n, sum = 0;
@@ -37,7 +38,8 @@ TEST_CASE("grid areas of a disc equal the per-cell closed form") {
     double total = 0;
     for (size_t j = 0; j + 1 < ys.size(); ++j)
         for (size_t i = 0; i + 1 < xs.size(); ++i) {
-            double want = circle_rectangle_area(0.12, -0.05, 0.6, xs[i], xs[i + 1], ys[j], ys[j + 1]);
+            double want =
+                circle_rectangle_area(0.12, -0.05, 0.6, xs[i], xs[i + 1], ys[j], ys[j + 1]);
             CHECK(out[j * (xs.size() - 1) + i] == Approx(want).margin(1e-15));
             total += want;
         }
@@ -47,12 +49,16 @@ TEST_CASE("grid areas of a disc equal the per-cell closed form") {
 TEST_CASE("mapping: solid fraction integrates to the hydrodynamic area; forces are conserved") {
     LatticeGeometry g{40, 30, 1e-4, 0.0, 0.0};
     Mapping map(g, MappingOptions{0.8, false, true});
-    std::map<std::string, size_t> dims{{"n_bodies", 3}, {"n_circles", 6}, {"n_walls", 0}, {"n_membrane", 0}};
+    std::map<std::string, size_t> dims{
+        {"n_bodies", 3}, {"n_circles", 6}, {"n_walls", 0}, {"n_membrane", 0}};
     Message s = filled_message(dem_state(), dims, 3);
     std::vector<double> pos{1.2e-3, 1.1e-3, 2.5e-3, 1.6e-3, 3.1e-3, 0.9e-3};
     s.put("bodies/position", pos, {3, 2});
     s.put("circles/body", std::vector<int64_t>{0, 0, 1, 1, 2, 2}, {6});
-    s.put("circles/offset", std::vector<double>{-1e-4, 0, 1e-4, 0, 0, -1.2e-4, 0, 1.2e-4, 0.5e-4, 0.5e-4, -0.5e-4, -0.5e-4}, {6, 2});
+    s.put("circles/offset",
+          std::vector<double>{-1e-4, 0, 1e-4, 0, 0, -1.2e-4, 0, 1.2e-4, 0.5e-4, 0.5e-4, -0.5e-4,
+                              -0.5e-4},
+          {6, 2});
     std::vector<double> radius{1.5e-4, 1.5e-4, 1.2e-4, 1.2e-4, 1.0e-4, 1.0e-4};
     s.put("circles/radius", radius, {6});
     Message in(lbm_input());
@@ -90,7 +96,8 @@ TEST_CASE("mapping: solid fraction integrates to the hydrodynamic area; forces a
 TEST_CASE("rigid-body velocity at nodes is v + omega x r") {
     LatticeGeometry g{20, 20, 1e-4, 0.0, 0.0};
     Mapping map(g, MappingOptions{1.0, false, false});
-    std::map<std::string, size_t> dims{{"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 0}, {"n_membrane", 0}};
+    std::map<std::string, size_t> dims{
+        {"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 0}, {"n_membrane", 0}};
     Message s = filled_message(dem_state(), dims, 1);
     s.put("bodies/position", std::vector<double>{1e-3, 1e-3}, {1, 2});
     s.put("bodies/velocity", std::vector<double>{0.1, -0.2}, {1, 2});
@@ -110,7 +117,8 @@ TEST_CASE("solid zone: nodes outside the membrane polygon, as point_in_polygon s
     LatticeGeometry g{60, 50, 1e-4, -1e-3, -1e-3};
     Mapping map(g, MappingOptions{0.8, true, false});
     const size_t nb = 24;
-    std::map<std::string, size_t> dims{{"n_bodies", nb}, {"n_circles", nb}, {"n_walls", 0}, {"n_membrane", nb}};
+    std::map<std::string, size_t> dims{
+        {"n_bodies", nb}, {"n_circles", nb}, {"n_walls", 0}, {"n_membrane", nb}};
     Message s = filled_message(dem_state(), dims, 5);
     std::vector<double> pos(2 * nb), px, py;
     std::vector<int64_t> chain(nb), cb(nb);

@@ -20,8 +20,8 @@ std::string unique(const std::string& tag) {
     return "mush.test." + tag + "." + std::to_string(getpid());
 }
 
-const std::map<std::string, size_t> dims{{"n_bodies", 50}, {"n_circles", 100}, {"n_walls", 4},
-                                         {"n_membrane", 20}, {"ny", 32},       {"nx", 40}};
+const std::map<std::string, size_t> dims{{"n_bodies", 50},   {"n_circles", 100}, {"n_walls", 4},
+                                         {"n_membrane", 20}, {"ny", 32},         {"nx", 40}};
 
 // Runs `body` in a child process; returns its exit status (0 = the child's checks passed).
 template <typename F>
@@ -185,7 +185,8 @@ TEST_CASE("a segment of another schema version is refused when opened") {
     Channel c = Channel::create(name, 1 << 16);
     int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
     REQUIRE(fd >= 0);
-    auto* base = static_cast<int64_t*>(mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
+    auto* base =
+        static_cast<int64_t*>(mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
     close(fd);
     base[2] = 99; // the header's schema field (offset 16)
     munmap(base, 4096);

@@ -8,8 +8,8 @@
 using namespace mush::exchange;
 
 namespace {
-const std::map<std::string, size_t> small_dims{{"n_bodies", 7},  {"n_circles", 14}, {"n_walls", 3},
-                                               {"n_membrane", 5}, {"ny", 6},        {"nx", 9}};
+const std::map<std::string, size_t> small_dims{{"n_bodies", 7},   {"n_circles", 14}, {"n_walls", 3},
+                                               {"n_membrane", 5}, {"ny", 6},         {"nx", 9}};
 
 // Finds `needle` in the image and overwrites it (to forge versions, units, names).
 void patch(std::vector<std::byte>& img, const std::string& needle, const std::string& with) {

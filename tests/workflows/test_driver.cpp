@@ -12,7 +12,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-fs::path bin() { return mush::test::bin_dir(); }
+fs::path bin() {
+    return mush::test::bin_dir();
+}
 
 std::pair<int, std::string> run(const std::string& args) {
     fs::path out = fs::temp_directory_path() / ("mush-driver-" + std::to_string(getpid()) + ".txt");
@@ -25,7 +27,8 @@ std::pair<int, std::string> run(const std::string& args) {
 }
 
 fs::path write(const std::string& name, const std::string& text) {
-    fs::path p = fs::temp_directory_path() / ("mush-driver-" + std::to_string(getpid()) + "-" + name);
+    fs::path p =
+        fs::temp_directory_path() / ("mush-driver-" + std::to_string(getpid()) + "-" + name);
     std::ofstream(p) << text;
     return p;
 }

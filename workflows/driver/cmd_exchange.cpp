@@ -16,8 +16,8 @@ int cmd_exchange(const std::vector<std::string>& args) {
             throw InputError("usage: mush exchange dump SEGMENT FILE");
         auto ch = exchange::Channel::open(args[1], exchange::Role::Observer, 2.0);
         auto image = ch.snapshot_image();
-        write_file_atomic(args[2], std::string_view(reinterpret_cast<const char*>(image.data()),
-                                                    image.size()));
+        write_file_atomic(
+            args[2], std::string_view(reinterpret_cast<const char*>(image.data()), image.size()));
         std::printf("wrote message %lu of channel '%s' (%zu bytes) to %s (open it with h5dump)\n",
                     static_cast<unsigned long>(ch.sequence()), args[1].c_str(), image.size(),
                     args[2].c_str());

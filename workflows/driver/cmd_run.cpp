@@ -3,9 +3,9 @@
 #include "common/run_directory.hpp"
 #include "workflow_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <map>
 #include <unistd.h>
 
@@ -16,9 +16,10 @@ namespace mush::driver {
 namespace {
 // Which executable runs which kind of workflow. A new kind is one line here.
 const std::map<std::string, std::string>& runners() {
-    static const std::map<std::string, std::string> r{
-        {"coupled", "mush-couple"}, {"dem", "mush-dem"}, {"lbm", "mush-lbm"},
-        {"analysis", "mush-analyze"}};
+    static const std::map<std::string, std::string> r{{"coupled", "mush-couple"},
+                                                      {"dem", "mush-dem"},
+                                                      {"lbm", "mush-lbm"},
+                                                      {"analysis", "mush-analyze"}};
     return r;
 }
 } // namespace

@@ -8,10 +8,18 @@
 // Each component declares `void mush::<comp>::register_validation(Registry&)`; declared here
 // rather than included so that the driver depends on names, not on component headers.
 namespace mush {
-namespace dem { void register_validation(validation::Registry&); }
-namespace lbm { void register_validation(validation::Registry&); }
-namespace analysis { void register_validation(validation::Registry&); }
-namespace coupler { void register_validation(validation::Registry&); }
+namespace dem {
+void register_validation(validation::Registry&);
+}
+namespace lbm {
+void register_validation(validation::Registry&);
+}
+namespace analysis {
+void register_validation(validation::Registry&);
+}
+namespace coupler {
+void register_validation(validation::Registry&);
+}
 } // namespace mush
 
 namespace mush::driver {

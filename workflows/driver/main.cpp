@@ -69,4 +69,6 @@ int body(int argc, char** argv) {
 } // namespace
 } // namespace mush::driver
 
-int main(int argc, char** argv) { return mush::run_main("mush", mush::driver::body, argc, argv); }
+int main(int argc, char** argv) {
+    return mush::run_main("mush", mush::driver::body, argc, argv);
+}

@@ -9,9 +9,9 @@ namespace mush::driver {
 
 struct WorkflowFile {
     std::string path;
-    std::string kind;         // "coupled", "dem", "lbm", ...
-    std::string description;  // one line for `mush list`
-    std::string body;         // the file without its [workflow] section
+    std::string kind;        // "coupled", "dem", "lbm", ...
+    std::string description; // one line for `mush list`
+    std::string body;        // the file without its [workflow] section
 };
 
 WorkflowFile read_workflow(const std::string& path);
