@@ -50,10 +50,14 @@ Options declare() {
               {"noble-torczynski", "eps"})
         .text("lbm.solid_operator", "original", "PSM solid collision operator",
               {"original", "superposition", "modified"})
-        .text("lbm.edge_west", "wall", "west edge", {"wall", "periodic", "outflow"})
-        .text("lbm.edge_east", "wall", "east edge", {"wall", "periodic", "outflow"})
-        .text("lbm.edge_south", "wall", "south edge", {"wall", "periodic", "outflow"})
-        .text("lbm.edge_north", "wall", "north edge", {"wall", "periodic", "outflow"})
+        .text("lbm.edge_west", "wall", "west edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_east", "wall", "east edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_south", "wall", "south edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_north", "wall", "north edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .real("lbm.edge_west_value", 0, "Pa or m/s",
+              "Zou-He west edge: pressure change (Pa) or normal velocity along +x (m/s)")
+        .real("lbm.edge_east_value", 0, "Pa or m/s",
+              "Zou-He east edge: pressure change (Pa) or normal velocity along +x (m/s)")
         .real("lbm.body_ax", 0, "m/s^2", "body acceleration on the liquid, x")
         .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y");
     o.text("run.case", "channel", "what to simulate",
@@ -101,6 +105,7 @@ SolverParameters parameters(const Options& o, Log& log) {
     p.edges = {parse_edge(o.get_text("lbm.edge_west")), parse_edge(o.get_text("lbm.edge_east")),
                parse_edge(o.get_text("lbm.edge_south")), parse_edge(o.get_text("lbm.edge_north"))};
     p.body_acceleration = {o.get_real("lbm.body_ax"), o.get_real("lbm.body_ay")};
+    p.edge_value = {o.get_real("lbm.edge_west_value"), o.get_real("lbm.edge_east_value"), 0, 0};
     p.warn = [&log](const std::string& m) {
         std::fprintf(stderr, "mush-lbm: %s\n", m.c_str());
         log.line(m);

@@ -21,6 +21,8 @@ enum class Edge {
     Wall,     // fixed half-way bounce-back (the ghost layer is a wall at rest)
     Periodic, // the opposite edge (both edges of an axis must say so)
     Outflow,  // open outlet at rho0: equilibrium + extrapolated non-equilibrium (outflow.hpp)
+    ZouHePressure, // west/east only: prescribed pressure change (zou_he.hpp)
+    ZouHeVelocity, // west/east only: prescribed uniform normal velocity (zou_he.hpp)
 };
 
 struct Lattice {

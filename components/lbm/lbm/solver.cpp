@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "lbm/boundaries/outflow.hpp"
 #include "lbm/boundaries/periodic.hpp"
+#include "lbm/boundaries/zou_he.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,7 +65,13 @@ Edge parse_edge(const std::string& n) {
         return Edge::Periodic;
     if (n == "outflow")
         return Edge::Outflow;
-    throw InputError("LBM edge '" + n + "' unknown; expected wall, periodic or outflow");
+    if (n == "zou-he-pressure")
+        return Edge::ZouHePressure;
+    if (n == "zou-he-velocity")
+        return Edge::ZouHeVelocity;
+    throw InputError("LBM edge '" + n +
+                     "' unknown; expected wall, periodic, outflow, zou-he-pressure or "
+                     "zou-he-velocity");
 }
 
 Solver::Solver(SolverParameters p) : p_(std::move(p)) {
@@ -81,6 +88,11 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
             throw InputError(std::string("LBM edges: ") + edge_name(2 * axis) + " and " +
                              edge_name(2 * axis + 1) + " must both be periodic or neither");
     }
+    for (int e = 2; e < 4; ++e)
+        if (p_.edges[e] == Edge::ZouHePressure || p_.edges[e] == Edge::ZouHeVelocity)
+            throw InputError(std::string("LBM edges: Zou-He edges are available on west and east "
+                                         "only, not ") +
+                             edge_name(e));
     if (p_.collision == CollisionModel::TRT && !(p_.trt_magic > 0))
         throw InputError("TRT magic parameter must be positive, got " +
                          std::to_string(p_.trt_magic));
@@ -357,6 +369,16 @@ void Solver::prepare() {
     if (p_.edges[3] == Edge::Outflow)
         fill_outlet(lat_, Side::North, p_.incompressible);
     apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true, p_.incompressible);
+    for (int e = 0; e < 2; ++e) {
+        const bool pressure = p_.edges[e] == Edge::ZouHePressure;
+        if (!pressure && p_.edges[e] != Edge::ZouHeVelocity)
+            continue;
+        const double value = pressure ? 1.0 + p_.edge_value[e] / units_.pressure_scale()
+                                      : p_.edge_value[e] / units_.velocity_scale();
+        const size_t x = e == 0 ? 0 : p_.nx - 1;
+        apply_zou_he(lat_, e == 1, pressure, value,
+                     [&](long y) { return is_liquid_kind(kind_[static_cast<size_t>(y) * p_.nx + x]); });
+    }
 }
 
 void Solver::sweep() {

@@ -46,6 +46,9 @@ struct SolverParameters {
     SolidOperator solid_operator = SolidOperator::Original;
     // What lies beyond the west, east, south, north edges.
     std::array<Edge, 4> edges = {Edge::Wall, Edge::Wall, Edge::Wall, Edge::Wall};
+    // For Zou-He edges: the pressure change dp (Pa, ZouHePressure) or the normal velocity along +x
+    // (m/s, ZouHeVelocity) on the west, east, south, north edges (south/north unused).
+    std::array<double, 4> edge_value = {0, 0, 0, 0};
     std::array<double, 2> body_acceleration = {0, 0}; // m/s^2, acts on the liquid (Guo)
     // He & Luo (1997) incompressible equilibrium: momentum rho0 u instead of rho u, so that the
     // viscous stress does not grow with the density (pressure) level; for channel flows with an
@@ -149,6 +152,7 @@ class Solver {
 CollisionModel parse_collision(const std::string& name);     // "bgk" | "trt"
 PsmWeighting parse_psm_weighting(const std::string& name);   // "noble-torczynski" | "eps"
 SolidOperator parse_solid_operator(const std::string& name); // "original" | "superposition" | "modified"
-Edge parse_edge(const std::string& name);                    // "wall" | "periodic" | "outflow"
+// "wall" | "periodic" | "outflow" | "zou-he-pressure" | "zou-he-velocity"
+Edge parse_edge(const std::string& name);
 
 } // namespace mush::lbm
