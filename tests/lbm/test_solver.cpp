@@ -164,3 +164,54 @@ TEST_CASE("a solid zone that moves: nodes turning liquid start at their neighbou
     s.check_health();
     CHECK(s.pressure_change()[5 * n + 25] == 0.0); // solid zone reports no pressure change
 }
+
+TEST_CASE("Zou-He pressure edges drive Poiseuille flow with the right flux") {
+    const size_t nx = 48, ny = 16;
+    SolverParameters p = small(nx, ny, 0.9);
+    p.edges = {Edge::ZouHePressure, Edge::ZouHePressure, Edge::Wall, Edge::Wall};
+    Solver probe(p);
+    // a pressure drop that gives u_max ~ 0.005 lattice: dp = 8 mu u_max L / H^2
+    const double H = ny * p.dx, L = (nx - 1) * p.dx;
+    const double umax = 0.005 * probe.units().velocity_scale();
+    const double dp = 8.0 * p.viscosity * umax * L / (H * H);
+    p.edge_value = {dp, 0.0, 0, 0};
+    Solver s(p);
+    s.run(6000);
+    s.check_health();
+    const auto v = s.velocity();
+    const size_t x = nx / 2;
+    // the local pressure gradient at mid-channel sets the local parabola
+    const auto pc = s.pressure_change();
+    const double G = -(pc[(ny / 2) * nx + x + 1] - pc[(ny / 2) * nx + x - 1]) / (2 * p.dx);
+    double err = 0, ref = 0;
+    for (size_t y = 0; y < ny; ++y) {
+        const double yy = (y + 0.5) * p.dx;
+        const double exact = G / (2 * p.viscosity) * yy * (H - yy) / (s.density()[y * nx + x] / p.rho0);
+        err = std::max(err, std::abs(v[2 * (y * nx + x)] - exact));
+        ref = std::max(ref, exact);
+    }
+    INFO("max error " << err / ref << ", G " << G << " vs mean " << dp / L);
+    CHECK(err / ref < 0.01);
+    CHECK(G == Approx(dp / L).epsilon(0.05));
+}
+
+TEST_CASE("Zou-He velocity inlet delivers its mass flux") {
+    const size_t nx = 40, ny = 12;
+    SolverParameters p = small(nx, ny, 0.8);
+    p.edges = {Edge::ZouHeVelocity, Edge::ZouHePressure, Edge::Wall, Edge::Wall};
+    Solver probe(p);
+    const double uin = 0.01 * probe.units().velocity_scale();
+    p.edge_value = {uin, 0.0, 0, 0};
+    Solver s(p);
+    s.run(5000);
+    s.check_health();
+    const auto v = s.velocity();
+    const auto r = s.density();
+    double flux_in = 0, flux_mid = 0;
+    for (size_t y = 0; y < ny; ++y) {
+        flux_in += r[y * nx] * v[2 * (y * nx)];
+        flux_mid += r[y * nx + nx / 2] * v[2 * (y * nx + nx / 2)];
+    }
+    CHECK(v[2 * (5 * nx)] == Approx(uin).epsilon(1e-9));
+    CHECK(flux_mid == Approx(flux_in).epsilon(1e-3));
+}
