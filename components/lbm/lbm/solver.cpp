@@ -118,6 +118,11 @@ void Solver::warn(const std::string& msg) const {
         std::fprintf(stderr, "mush-lbm: %s\n", msg.c_str());
 }
 
+void Solver::set_wall_fraction(std::function<double(size_t, size_t, int)> q) {
+    wall_fraction_ = std::move(q);
+    rebuild();
+}
+
 void Solver::set_body_acceleration(double ax, double ay) {
     if (!std::isfinite(ax) || !std::isfinite(ay))
         throw InputError("LBM body acceleration must be finite");
@@ -348,8 +353,21 @@ void Solver::rebuild() {
                 double coef = 0.0;
                 if (k == static_cast<uint8_t>(NodeKind::MovingWall) && force_node >= 0)
                     coef = moving_wall_coefficient(i, us_x_[force_node], us_y_[force_node]);
-                links_.push_back({static_cast<uint32_t>(p), static_cast<uint32_t>(w), force_node,
-                                  static_cast<uint8_t>(i), coef});
+                WallLink link{static_cast<uint32_t>(p), static_cast<uint32_t>(w), force_node,
+                              static_cast<uint8_t>(i), coef};
+                if (wall_fraction_ && k == static_cast<uint8_t>(NodeKind::FixedWall)) {
+                    // direction from the liquid node towards the wall is opposite(i)
+                    const double q = wall_fraction_(static_cast<size_t>(x), static_cast<size_t>(y),
+                                                    d2q9::opposite[i]);
+                    const long sx = x + d2q9::cx[i], sy = y + d2q9::cy[i];
+                    const bool second_ok = sx >= 0 && sy >= 0 && sx < nx && sy < ny &&
+                                           is_liquid_kind(kind_[static_cast<size_t>(sy * nx + sx)]);
+                    if (q > 0.0 && q <= 1.0 && (q >= 0.5 || second_ok)) {
+                        link.q = q;
+                        link.second = static_cast<uint32_t>(lat_.at(sx, sy));
+                    }
+                }
+                links_.push_back(link);
             }
         }
     prepare();

@@ -83,6 +83,10 @@ class Solver {
     // mean density of its liquid neighbours and its solid velocity.
     void set_node_kind(std::span<const exchange::NodeKind> kinds);
     void set_body_acceleration(double ax_m_s2, double ay_m_s2);
+    // Curved fixed walls: for the link from liquid node (x, y) along direction i (D2Q9 order, see
+    // d2q9.hpp) into a FixedWall node, the fraction q in (0, 1] of the link before the wall surface.
+    // Links get interpolated bounce-back (Bouzidi 2001); return 0.5 (or leave unset) for half-way.
+    void set_wall_fraction(std::function<double(size_t x, size_t y, int i)> q);
     // Equilibrium populations for density [ny*nx] kg/m^3 and velocity [ny*nx*2] m/s.
     void initialise(std::span<const double> density, std::span<const double> velocity);
     void initialise_uniform(double density_kg_m3, double ux_m_s, double uy_m_s);
@@ -147,6 +151,7 @@ class Solver {
     long step_ = 0;
     bool mach_warned_ = false;
     bool use_avx2_ = false;
+    std::function<double(size_t, size_t, int)> wall_fraction_;
 };
 
 CollisionModel parse_collision(const std::string& name);     // "bgk" | "trt"

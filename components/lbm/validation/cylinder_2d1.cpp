@@ -3,7 +3,9 @@
 // U_max = 0.3 m/s, nu = 1e-3 m^2/s, rho = 1 kg/m^3. Reference intervals:
 //   c_D in [5.57, 5.59], c_L in [0.0104, 0.0110], dp = p(0.15, 0.2) - p(0.25, 0.2) in
 //   [0.1172, 0.1176] Pa.
-// Run twice: the cylinder as staircase bounce-back nodes, and as a partially saturated disk (eps
+// Run twice: the cylinder as bounce-back nodes with interpolated (Bouzidi) links, the exact
+// wall distance per link (MUSH_LBM_CYLINDER_STAIRCASE=1: plain half-way staircase), and as a
+// partially saturated disk (eps
 // from the covered cell area). Inlet: a moving bounce-back column carrying the parabola (velocity
 // inlet); He & Luo incompressible equilibrium (see docs/lbm.md); outlet: open edge at rho0 (non-equilibrium extrapolation); channel walls: bounce-back edges. Forces from the momentum
 // exchange (bounce-back) and the PSM solid term.
@@ -26,7 +28,8 @@ struct Coefficients {
     double wall_s = 0;
 };
 
-Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool incompressible) {
+Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool incompressible,
+                 bool interpolated) {
     const double dx = kD / nodes_per_diameter;
     SolverParameters p;
     p.ny = static_cast<size_t>(std::lround(kH / dx));
@@ -68,6 +71,22 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool
         body = nodes_inside(cylinder, nx, ny, dx);
         for (size_t m : body)
             kind[m] = exchange::NodeKind::FixedWall;
+        if (interpolated) {
+            // exact distance along each cut link to the circle (Bouzidi interpolation)
+            const double cx = cylinder.x / dx - 0.5, cy = cylinder.y / dx - 0.5; // node units
+            const double r = cylinder.radius / dx;
+            s.set_wall_fraction([=](size_t x, size_t y, int i) {
+                const double ex = double(x) - cx, ey = double(y) - cy;
+                const double ux = d2q9::cx[i], uy = d2q9::cy[i];
+                const double a = ux * ux + uy * uy, b = 2 * (ex * ux + ey * uy);
+                const double c = ex * ex + ey * ey - r * r;
+                const double disc = b * b - 4 * a * c;
+                if (disc < 0)
+                    return 0.5;
+                const double t = (-b - std::sqrt(disc)) / (2 * a);
+                return (t > 0 && t <= 1.0) ? t : 0.5;
+            });
+        }
     }
     for (size_t m : body) {
         vel[2 * m] = 0;
@@ -147,6 +166,7 @@ mush::validation::Case cylinder_2d1() {
                 const char* env_u = std::getenv("MUSH_LBM_CYLINDER_U");
                 const char* env_c = std::getenv("MUSH_LBM_CYLINDER_COMPRESSIBLE");
                 const bool incompressible = env_c == nullptr;
+                const bool interpolated = std::getenv("MUSH_LBM_CYLINDER_STAIRCASE") == nullptr;
                 const size_t nd = env_d ? std::strtoul(env_d, nullptr, 10) : 40;
                 const double u_lattice = env_u ? std::strtod(env_u, nullptr) : 0.15;
                 if (nd < 4 || nd % 10 != 0 || !(u_lattice > 0 && u_lattice < 0.3))
@@ -154,13 +174,16 @@ mush::validation::Case cylinder_2d1() {
                                      "MUSH_LBM_CYLINDER_U in (0, 0.3)");
                 mush::validation::CaseResult res;
                 for (bool psm : {false, true}) {
-                    const Coefficients c = run(nd, psm, u_lattice, incompressible);
-                    const std::string tag = psm ? " (PSM disk)" : " (bounce-back)";
+                    const Coefficients c = run(nd, psm, u_lattice, incompressible, interpolated);
+                    const std::string tag = psm ? " (PSM disk)"
+                                                : interpolated ? " (interpolated bounce-back)"
+                                                               : " (bounce-back)";
                     res.metrics.push_back(Metric::within("c_D" + tag, c.cd, 5.58, 0.01));
                     res.metrics.push_back(Metric::within("c_L" + tag, c.cl, 0.0107, 0.0003));
                     res.metrics.push_back(Metric::within("dp" + tag, c.dp, 0.1174, 0.0002, "Pa"));
                     std::ostringstream os;
-                    os << (psm ? "PSM disk" : "bounce-back") << ": D = " << nd
+                    os << (psm ? "PSM disk" : interpolated ? "interpolated bounce-back" : "bounce-back")
+                       << ": D = " << nd
                        << " nodes, u_max = " << u_lattice << " lattice, TRT Lambda = 3/16, "
                        << (incompressible ? "incompressible" : "compressible")
                        << " equilibrium, tau = "

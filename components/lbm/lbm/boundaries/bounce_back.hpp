@@ -21,6 +21,11 @@ struct WallLink {
     int32_t force_node;      // row-major interior index that receives the force, -1 for none
     uint8_t dir;             // i: the population pulled from the wall into the liquid node
     double velocity_coef;    // 6 w_i (c_i . u_w) in lattice units (0 for a wall at rest)
+    // Interpolated bounce-back (Bouzidi, Firdaouss & Lallemand 2001) for curved fixed walls: q is
+    // the fraction of the link from the liquid node to the wall surface (1/2: plain half-way) and
+    // second the padded index of the next liquid node away from the wall (x + c_i).
+    double q = 0.5;
+    uint32_t second = 0;
 };
 
 // Fills the bounce-back slots in L.f (the current populations) and accumulates the lattice
@@ -38,6 +43,12 @@ inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, dou
         // h = f - w and w_i = w_opp(i), so bounce-back reads the same on h as on f
         const double out = L.f[d2q9::opposite[i]][l.fluid];
         double back = out;
+        if (l.q != 0.5) { // h = f - w is interpolated like f: the weights sum to one
+            if (l.q < 0.5)
+                back = 2.0 * l.q * out + (1.0 - 2.0 * l.q) * L.f[d2q9::opposite[i]][l.second];
+            else
+                back = out / (2.0 * l.q) + (2.0 * l.q - 1.0) / (2.0 * l.q) * L.f[i][l.fluid];
+        }
         if (l.velocity_coef != 0.0) {
             double rho = 1.0; // the lattice stores f - w
             if (!incompressible)
