@@ -8,6 +8,7 @@
 #include "replay.hpp"
 
 #include <fstream>
+#include <sstream>
 
 #include <filesystem>
 #include <unistd.h>
@@ -139,12 +140,20 @@ int body(int argc, char** argv) {
             throw InputError("run directory '" + restart_dir +
                              "' has no consistent checkpoint "
                              "(checkpoints/latest.json); was coupling.checkpoint_every set?");
-        files = {(fs::path(restart_dir) / "coupler.ini").string(),
-                 (fs::path(restart_dir) / "dem.ini").string(),
-                 (fs::path(restart_dir) / "lbm.ini").string()};
+        files = {(fs::path(restart_dir) / "coupler.ini").string()};
         rest.push_back("--out=" + restart_dir);
     }
     coupler::SplitConfig split = coupler::split_config(files, rest, {"dem", "lbm"});
+    if (!restart_dir.empty())
+        for (const char* role : {"dem", "lbm"}) {
+            // The run's own component files, already in the component's section names.
+            std::ifstream in(fs::path(restart_dir) / (std::string(role) + ".ini"));
+            if (!in)
+                throw InputError("run directory '" + restart_dir + "' has no " + role + ".ini");
+            std::stringstream text;
+            text << in.rdbuf();
+            split.per_role[role] = text.str();
+        }
     opts.parse_text(split.own, files.empty() ? "(no file)" : files.front());
     opts.parse_args(split.own_args);
 
