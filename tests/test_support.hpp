@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/types.h>
 #include <unistd.h>
+#include <vector>
 
 namespace mush::test {
 
@@ -21,6 +23,30 @@ inline std::string slurp(const std::filesystem::path& p) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+// Live (not zombie) children of `parent` whose command name is `comm`, from /proc.
+inline std::vector<pid_t> children(pid_t parent, const std::string& comm) {
+    std::vector<pid_t> out;
+    for (auto& e : std::filesystem::directory_iterator("/proc")) {
+        std::string name = e.path().filename();
+        if (name.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        std::ifstream st(e.path() / "stat");
+        std::string line;
+        if (!std::getline(st, line))
+            continue;
+        auto l = line.find('('), r = line.rfind(')');
+        if (l == std::string::npos || r == std::string::npos || r + 2 >= line.size())
+            continue;
+        std::istringstream rest(line.substr(r + 2));
+        char state = 0;
+        pid_t ppid = 0;
+        rest >> state >> ppid;
+        if (ppid == parent && line.substr(l + 1, r - l - 1) == comm && state != 'Z')
+            out.push_back(std::stoi(name));
+    }
+    return out;
 }
 
 } // namespace mush::test

@@ -51,9 +51,11 @@ Handle open_file(const std::filesystem::path& path) {
     return Handle(f);
 }
 
-bool exists(hid_t loc, const std::string& path) {
-    quiet();
-    // Walk component by component: H5Lexists fails on a missing intermediate group.
+namespace {
+// Calls `visit` with each leading part of a slash-separated path ("a", "a/b", "a/b/c") until
+// it returns false; returns whether every part was visited.
+template <typename F>
+bool for_each_prefix(const std::string& path, F visit) {
     std::string partial;
     size_t pos = 0;
     while (pos <= path.size()) {
@@ -63,35 +65,34 @@ bool exists(hid_t loc, const std::string& path) {
         std::string part = path.substr(pos, next - pos);
         if (!part.empty()) {
             partial += (partial.empty() ? "" : "/") + part;
-            if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0)
+            if (!visit(partial))
                 return false;
         }
         pos = next + 1;
     }
     return true;
 }
+} // namespace
+
+bool exists(hid_t loc, const std::string& path) {
+    quiet();
+    // Part by part: H5Lexists fails on a missing intermediate group.
+    return for_each_prefix(
+        path, [&](const std::string& p) { return H5Lexists(loc, p.c_str(), H5P_DEFAULT) > 0; });
+}
 
 Handle open_or_create_group(hid_t loc, const std::string& path) {
     quiet();
-    std::string partial;
-    size_t pos = 0;
-    while (pos <= path.size()) {
-        size_t next = path.find('/', pos);
-        if (next == std::string::npos)
-            next = path.size();
-        std::string part = path.substr(pos, next - pos);
-        if (!part.empty()) {
-            partial += (partial.empty() ? "" : "/") + part;
-            if (H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) {
-                hid_t g = H5Gcreate2(loc, partial.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-                if (g < 0)
-                    throw RuntimeFailure("cannot create HDF5 group '" + partial + "' in '" +
-                                         file_name(loc) + "'");
-                H5Gclose(g);
-            }
+    for_each_prefix(path, [&](const std::string& p) {
+        if (H5Lexists(loc, p.c_str(), H5P_DEFAULT) <= 0) {
+            hid_t g = H5Gcreate2(loc, p.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            if (g < 0)
+                throw RuntimeFailure("cannot create HDF5 group '" + p + "' in '" + file_name(loc) +
+                                     "'");
+            H5Gclose(g);
         }
-        pos = next + 1;
-    }
+        return true;
+    });
     hid_t g = H5Gopen2(loc, path.c_str(), H5P_DEFAULT);
     if (g < 0)
         throw RuntimeFailure("cannot open HDF5 group '" + path + "'");

@@ -331,12 +331,14 @@ void Channel::publish(const Message& m, const WaitPolicy& w) {
     sem_post(&h->slot_full);
 }
 
-std::vector<std::byte> Channel::receive_image(const WaitPolicy& w) {
+void Channel::consume_next(const WaitPolicy& w,
+                           const std::function<void(const std::byte*, size_t, uint64_t)>& use) {
     if (role_ != Role::Reader)
         throw std::logic_error("receive on a channel not opened as reader");
     check_header();
     wait_slot(true, w, "a message");
     SegmentHeader* h = header(base_);
+    // The slot is handed back however `use` ends: the writer never waits on a failed read.
     struct Release {
         sem_t* s;
         ~Release() { sem_post(s); }
@@ -352,7 +354,13 @@ std::vector<std::byte> Channel::receive_image(const WaitPolicy& w) {
     if (checksum64(payload(base_), h->payload_size) != h->checksum)
         throw ChannelError("channel '" + name_ + "': message " + std::to_string(seq) +
                            " has a bad checksum (corrupted payload)");
-    return std::vector<std::byte>(payload(base_), payload(base_) + h->payload_size);
+    use(payload(base_), h->payload_size, seq);
+}
+
+std::vector<std::byte> Channel::receive_image(const WaitPolicy& w) {
+    std::vector<std::byte> out;
+    consume_next(w, [&](const std::byte* p, size_t n, uint64_t) { out.assign(p, p + n); });
+    return out;
 }
 
 Message Channel::receive(const MessageSpec& spec, const WaitPolicy& w) {
@@ -362,31 +370,14 @@ Message Channel::receive(const MessageSpec& spec, const WaitPolicy& w) {
 }
 
 void Channel::receive_into(Message& out, const WaitPolicy& w) {
-    if (role_ != Role::Reader)
-        throw std::logic_error("receive on a channel not opened as reader");
-    check_header();
-    wait_slot(true, w, "a message");
-    SegmentHeader* h = header(base_);
-    struct Release {
-        sem_t* s;
-        ~Release() { sem_post(s); }
-    } release{&h->slot_free};
-    uint64_t seq = h->sequence.load(std::memory_order_acquire);
-    if (seq != last_seq_ + 1)
-        throw ChannelError("channel '" + name_ + "': message " + std::to_string(seq) +
-                           " arrived after " + std::to_string(last_seq_) + " (out of order)");
-    last_seq_ = seq;
-    if (h->payload_size > h->capacity)
-        throw ChannelError("channel '" + name_ + "': payload size exceeds the capacity");
-    if (checksum64(payload(base_), h->payload_size) != h->checksum)
-        throw ChannelError("channel '" + name_ + "': message " + std::to_string(seq) +
-                           " has a bad checksum (corrupted payload)");
-    try {
-        Message::decode_into(payload(base_), h->payload_size, out);
-    } catch (const SchemaError& e) {
-        throw ChannelError("channel '" + name_ + "', message " + std::to_string(seq) + ": " +
-                           e.what());
-    }
+    consume_next(w, [&](const std::byte* p, size_t n, uint64_t seq) {
+        try {
+            Message::decode_into(p, n, out);
+        } catch (const SchemaError& e) {
+            throw ChannelError("channel '" + name_ + "', message " + std::to_string(seq) + ": " +
+                               e.what());
+        }
+    });
 }
 
 void Channel::close() {

@@ -77,6 +77,9 @@ class Channel {
   private:
     Channel(std::string name, void* base, size_t mapped, Role role, bool owner);
     void wait_slot(bool want_full, const WaitPolicy& w, const char* what);
+    // Waits for the next message, checks sequence and checksum, lets `use` read it in place.
+    void consume_next(const WaitPolicy& w,
+                      const std::function<void(const std::byte*, size_t, uint64_t)>& use);
     void check_header() const;
 
     std::string name_;

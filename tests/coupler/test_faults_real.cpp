@@ -19,30 +19,7 @@ namespace fs = std::filesystem;
 using clk = std::chrono::steady_clock;
 
 namespace {
-// Children of `parent` whose command name is `comm`.
-std::vector<pid_t> children(pid_t parent, const std::string& comm) {
-    std::vector<pid_t> out;
-    for (auto& e : fs::directory_iterator("/proc")) {
-        std::string name = e.path().filename();
-        if (name.find_first_not_of("0123456789") != std::string::npos)
-            continue;
-        std::ifstream st(e.path() / "stat");
-        std::string line;
-        if (!std::getline(st, line))
-            continue;
-        auto l = line.find('('), r = line.rfind(')');
-        if (l == std::string::npos || r == std::string::npos)
-            continue;
-        std::string c = line.substr(l + 1, r - l - 1);
-        std::istringstream rest(line.substr(r + 2));
-        char state;
-        pid_t ppid;
-        rest >> state >> ppid;
-        if (ppid == parent && c == comm && state != 'Z')
-            out.push_back(std::stoi(name));
-    }
-    return out;
-}
+using mush::test::children;
 
 struct Outcome {
     int status = -1;

@@ -38,23 +38,8 @@ pid_t start(const fs::path& run, const fs::path& log) {
 }
 
 pid_t child_named(pid_t parent, const std::string& comm) {
-    for (auto& e : fs::directory_iterator("/proc")) {
-        std::string name = e.path().filename();
-        if (name.find_first_not_of("0123456789") != std::string::npos)
-            continue;
-        std::ifstream st(e.path() / "stat");
-        std::string line;
-        if (!std::getline(st, line))
-            continue;
-        auto l = line.find('('), r = line.rfind(')');
-        std::istringstream rest(line.substr(r + 2));
-        char state;
-        pid_t ppid;
-        rest >> state >> ppid;
-        if (ppid == parent && line.substr(l + 1, r - l - 1) == comm)
-            return std::stoi(name);
-    }
-    return -1;
+    auto c = mush::test::children(parent, comm);
+    return c.empty() ? -1 : c.front();
 }
 
 fs::path last_snapshot(const fs::path& dir) {
