@@ -154,18 +154,52 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
             save_image(cfg.dump_dir, m.spec().name + ".h5", m);
     };
 
-    std::ostringstream series;
-    series << "# step time_s mean_solid_fraction liquid_force_on_grains_x_N "
-              "liquid_force_on_grains_y_N mean_pressure_change_Pa\n";
+    // The per-step tables are streams, like the log: appended and flushed row by row, so that
+    // memory stays flat however long the run (a resumed run first cuts them back to its
+    // checkpoint, atomically).
     long first = 1;
+    auto open_table = [&](const std::string& name, const std::string& header, size_t columns) {
+        std::filesystem::path p = rd.path() / name;
+        std::string kept = header;
+        if (cfg.restart_step >= 0) {
+            // Whole rows of consecutive steps up to the checkpoint; a row cut short by the
+            // crash, or anything after the checkpoint, is dropped.
+            std::ifstream old(p);
+            std::string line;
+            long expect = 1;
+            while (std::getline(old, line)) {
+                if (line.empty() || line[0] == '#')
+                    continue;
+                std::istringstream fields(line);
+                long row_step = 0;
+                size_t count = 0;
+                std::string f;
+                if (!(fields >> row_step))
+                    break;
+                for (count = 1; fields >> f; ++count) {
+                }
+                if (row_step != expect || row_step > cfg.restart_step || count != columns)
+                    break;
+                kept += line + "\n";
+                ++expect;
+            }
+        }
+        write_file_atomic(p, kept);
+        std::ofstream out(p, std::ios::app);
+        if (!out)
+            throw RuntimeFailure("cannot append to '" + p.string() + "'");
+        out.precision(17);
+        return out;
+    };
+    std::ofstream series =
+        open_table("coupling.dat",
+                   "# step time_s mean_solid_fraction liquid_force_on_grains_x_N "
+                   "liquid_force_on_grains_y_N mean_pressure_change_Pa\n",
+                   6);
+    std::ofstream timings =
+        open_table("timings.dat", "# per coupling step, s: step mapping exchange lbm dem\n", 5);
     if (cfg.restart_step >= 0) {
-        // Resume: keep the history up to the checkpoint, then continue from it.
         first = cfg.restart_step + 1;
-        std::ifstream old(rd.path() / "coupling.dat");
-        std::string line;
-        while (std::getline(old, line))
-            if (!line.empty() && line[0] != '#' && std::stol(line) <= cfg.restart_step)
-                series << line << "\n";
         rd.log().line("resuming from the checkpoint set of coupling step " +
                       std::to_string(cfg.restart_step));
     }
@@ -184,8 +218,6 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     const double t_loop = wall_seconds();
     t.waiting_s = t.exchange_s = t.mapping_s = 0;
     Progress progress("coupled", static_cast<double>(cfg.steps - first + 1), "steps", &rd.log());
-    std::ostringstream timings;
-    timings << "# per coupling step, s: step mapping exchange lbm dem\n";
     for (step = first; step <= cfg.steps; ++step) {
         const CoupledRunTimings before = t;
         // A checkpoint of the state after step k is asked for with the messages of step k + 1
@@ -219,9 +251,8 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
             std::filesystem::create_directories(rd.path() / "checkpoints");
             rd.write_json("checkpoints/step_" + std::to_string(prev) + ".json", rec);
             rd.write_json("checkpoints/latest.json", rec);
-            // The series up to the checkpoint goes with it, so a resumed run continues it.
-            rd.write_text("coupling.dat", series.str());
-            rd.write_text("timings.dat", timings.str());
+            series.flush();
+            timings.flush();
         }
 
         const auto& frac = lbm_in.f64("solid_fraction");
@@ -257,8 +288,11 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         throw failure(lbm, dem, "did not finish cleanly (" + lbm.describe() + ")");
 
     t.total_s = wall_seconds() - t_loop;
-    rd.write_text("coupling.dat", series.str());
-    rd.write_text("timings.dat", timings.str());
+    series.close();
+    timings.close();
+    if (!series || !timings)
+        throw RuntimeFailure("cannot write coupling.dat / timings.dat in '" + rd.path().string() +
+                             "' (disk full?)");
     std::string why;
     if (!draw_plot(rd.path(), "coupling",
                    gnuplot_preamble("coupling") +
