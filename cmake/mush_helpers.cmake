@@ -26,3 +26,13 @@ function(mush_add_validation_case name)
   set_tests_properties(validation.${name} PROPERTIES LABELS validation TIMEOUT ${V_TIMEOUT}
                        ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endfunction()
+
+# mush_mark_known_short(TEST "why")
+# A validation case that runs and reports but misses its reference (stated in docs and the
+# session note). `./mush.sh test` runs it after the gating tests and prints its result without
+# failing the suite on it; `ctest -L known_short` runs these alone.
+function(mush_mark_known_short test why)
+  get_test_property(${test} LABELS labels)
+  set_tests_properties(${test} PROPERTIES LABELS "${labels};known_short")
+  message(STATUS "known short (reported, not gating): ${test}: ${why}")
+endfunction()

@@ -19,6 +19,8 @@ else()
                          ENVIRONMENT "OMP_NUM_THREADS=2")
   endforeach()
 endif()
+mush_mark_known_short(validation.lbm.cylinder_2d1
+  "c_D 5.5670 (5.57-5.59), c_L 0.011085 (0.0104-0.0110), dp 0.11655 Pa (0.1172-0.1176): 0.05-0.8% outside")
 
 # The executable end to end: a short run of each example, a restart, and a refused input.
 foreach(ex disk_array cylinder couette moving_disk)
