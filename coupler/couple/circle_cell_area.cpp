@@ -46,11 +46,29 @@ double circle_rectangle_area(double cx, double cy, double r, double x0, double x
 
 void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
                        const std::vector<double>& ys, std::vector<double>& out) {
+    GridAreaScratch scratch;
+    circle_grid_areas(cx, cy, r, xs, ys, out, scratch);
+}
+
+void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
+                       const std::vector<double>& ys, std::vector<double>& out,
+                       GridAreaScratch& sc) {
     const size_t nx = xs.size() - 1, ny = ys.size() - 1;
     out.assign(nx * ny, 0.0);
     // Per column line: x (relative, clamped) and g(x). Per row line: y, its chord half-width
     // xc and g(-xc), g(xc). G(x, y) is then arithmetic only (see G above).
-    std::vector<double> X(nx + 1), gX(nx + 1), Y(ny + 1), XC(ny + 1), gm(ny + 1), gp(ny + 1);
+    auto& X = sc.X;
+    auto& gX = sc.gX;
+    auto& Y = sc.Y;
+    auto& XC = sc.XC;
+    auto& gm = sc.gm;
+    auto& gp = sc.gp;
+    X.resize(nx + 1);
+    gX.resize(nx + 1);
+    Y.resize(ny + 1);
+    XC.resize(ny + 1);
+    gm.resize(ny + 1);
+    gp.resize(ny + 1);
     for (size_t k = 0; k <= nx; ++k) {
         X[k] = std::clamp(xs[k] - cx, -r, r);
         gX[k] = g(X[k], r);

@@ -11,6 +11,13 @@ double circle_rectangle_area(double cx, double cy, double r, double x0, double x
 // The areas of one disc inside every cell of a grid block: columns bounded by xs[0..nx],
 // rows by ys[0..ny]. The transcendental parts are computed once per grid line, not per cell,
 // so a block costs O(nx + ny) square roots and arcsines. out[j * nx + i] for cell (i, j).
+// `scratch` holds the per-line tables between calls (one per thread): no allocation per disc.
+struct GridAreaScratch {
+    std::vector<double> X, gX, Y, XC, gm, gp;
+};
+void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
+                       const std::vector<double>& ys, std::vector<double>& out,
+                       GridAreaScratch& scratch);
 void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
                        const std::vector<double>& ys, std::vector<double>& out);
 

@@ -80,6 +80,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
 #pragma omp parallel
     {
         std::vector<double> xs, ys, areas;
+        GridAreaScratch scratch;
 #pragma omp for schedule(dynamic, 64)
         for (size_t c = 0; c < nc; ++c) {
             const Box& bx = boxes[c];
@@ -91,7 +92,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 xs.push_back(g_.node_x(static_cast<size_t>(i)) - half);
             for (long j = bx.j0; j <= bx.j1 + 1; ++j)
                 ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
-            circle_grid_areas(bx.cx, bx.cy, bx.r, xs, ys, areas);
+            circle_grid_areas(bx.cx, bx.cy, bx.r, xs, ys, areas, scratch);
             size_t k = first[c], w = xs.size() - 1;
             for (long j = bx.j0; j <= bx.j1; ++j)
                 for (long i = bx.i0; i <= bx.i1; ++i)
