@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,6 +68,25 @@ TEST_CASE("mush list names every shipped workflow with its kind") {
     for (auto& e : fs::recursive_directory_iterator(MUSH_WORKFLOWS))
         if (e.path().extension() == ".ini")
             CHECK(out.find(fs::relative(e.path(), MUSH_WORKFLOWS).string()) != std::string::npos);
+}
+
+TEST_CASE("mush validate writes the report in the agreed JSON shape") {
+    fs::path json =
+        fs::temp_directory_path() / ("mush-validate-" + std::to_string(getpid()) + ".json");
+    auto [rc, out] = run("validate dem.clump_mass --exact --json " + json.string());
+    INFO(out);
+    REQUIRE(rc == 0);
+    CHECK(out.find("1 passed, 0 failed") != std::string::npos);
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+    REQUIRE(j["cases"].size() == 1);
+    const auto& c = j["cases"][0];
+    CHECK(c["name"] == "dem.clump_mass");
+    CHECK(c["pass"] == true);
+    CHECK(c["wall_s"].is_number());
+    REQUIRE(!c["metrics"].empty());
+    for (const auto& m : c["metrics"])
+        for (const char* key : {"name", "value", "reference", "tolerance", "unit"})
+            CHECK(m.contains(key));
 }
 
 TEST_CASE("mush validate refuses unknown cases and options") {
