@@ -248,29 +248,32 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
         sim.add_bond(best_a, best_b);
     }
     rep.bonds = int(sim.bonds().size());
-    // One force evaluation with the shear-stage law (elastic, no history) gives F_0 = k_n,e U_0.
-    {
+    // One force evaluation with the shear-stage law (elastic, no history) gives F_0 = k_n,e U_0;
+    // from it U_y, F_y and F_N, then the shear-stage parameters and a pack at rest at t = 0.
+    auto measure_f0_and_switch_to_shear = [&](bool reset_bonds) {
         Parameters probe = shear;
         probe.contact.plastic = false;
         probe.dt = 1e-30; // evaluate forces without moving anything measurable
         sim.set_parameters(probe);
         sim.step();
         rep.F0 = mean_grain_contact_force(sim);
-    }
-    rep.U0 = rep.F0 / shear.contact.kn_elastic;
-    rep.Uy = rep.U0 + s.yield_overlap_increment;
-    rep.Fy = shear.contact.kn_elastic * rep.Uy;
-    rep.FN = s.membrane_force_fraction * rep.Fy;
-    shear.contact.yield_overlap = rep.Uy;
-    shear.membrane_force = rep.FN;
-    sim.set_parameters(shear);
-    for (auto& v : sim.mutable_bodies().velocity)
-        v = {0, 0};
-    for (auto& w : sim.mutable_bodies().angular_velocity)
-        w = 0;
-    for (auto& bd : sim.mutable_bonds())
-        bd.normal_force = bd.shear_force = bd.moment = 0;
-    sim.restore(0.0, 0, {}, {});
+        rep.U0 = rep.F0 / shear.contact.kn_elastic;
+        rep.Uy = rep.U0 + s.yield_overlap_increment;
+        rep.Fy = shear.contact.kn_elastic * rep.Uy;
+        rep.FN = s.membrane_force_fraction * rep.Fy;
+        shear.contact.yield_overlap = rep.Uy;
+        shear.membrane_force = rep.FN;
+        sim.set_parameters(shear);
+        for (auto& v : sim.mutable_bodies().velocity)
+            v = {0, 0};
+        for (auto& w : sim.mutable_bodies().angular_velocity)
+            w = 0;
+        if (reset_bonds)
+            for (auto& bd : sim.mutable_bonds())
+                bd.normal_force = bd.shear_force = bd.moment = 0;
+        sim.restore(0.0, 0, {}, {});
+    };
+    measure_f0_and_switch_to_shear(true);
     if (s.relax_steps > 0) {
         // Optional: settle again with the walls gone and the membrane holding the pack (the
         // order the paper describes), at the shear-stage stiffness with generation damping and
@@ -288,24 +291,7 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
                 break;
         }
         rep.relax_steps = k;
-        Parameters probe = shear;
-        probe.contact.plastic = false;
-        probe.dt = 1e-30;
-        sim.set_parameters(probe);
-        sim.step();
-        rep.F0 = mean_grain_contact_force(sim);
-        rep.U0 = rep.F0 / shear.contact.kn_elastic;
-        rep.Uy = rep.U0 + s.yield_overlap_increment;
-        rep.Fy = shear.contact.kn_elastic * rep.Uy;
-        rep.FN = s.membrane_force_fraction * rep.Fy;
-        shear.contact.yield_overlap = rep.Uy;
-        shear.membrane_force = rep.FN;
-        sim.set_parameters(shear);
-        for (auto& v : sim.mutable_bodies().velocity)
-            v = {0, 0};
-        for (auto& w : sim.mutable_bodies().angular_velocity)
-            w = 0;
-        sim.restore(0.0, 0, {}, {});
+        measure_f0_and_switch_to_shear(false);
     }
     sim.advance(0); // circle positions and the neighbour list of the final state
     {
