@@ -224,8 +224,6 @@ Channel Channel::open(const std::string& name, Role role, double timeout_s) {
                         throw ChannelError("channel '" + name +
                                            "' has a damaged header (capacity)");
                     }
-                    if (role == Role::Observer)
-                        return Channel(name, base, total, role, false);
                     return Channel(name, base, total, role, false);
                 }
                 ::munmap(base, total);

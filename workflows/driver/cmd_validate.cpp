@@ -17,9 +17,6 @@ void register_validation(validation::Registry&);
 namespace analysis {
 void register_validation(validation::Registry&);
 }
-namespace coupler {
-void register_validation(validation::Registry&);
-}
 } // namespace mush
 
 namespace mush::driver {
@@ -34,9 +31,6 @@ static validation::Registry all_cases() {
 #endif
 #ifdef MUSH_HAVE_ANALYSIS_VALIDATION
     analysis::register_validation(r);
-#endif
-#ifdef MUSH_HAVE_COUPLER_VALIDATION
-    coupler::register_validation(r);
 #endif
     return r;
 }
