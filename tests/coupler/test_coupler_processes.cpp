@@ -78,8 +78,10 @@ TEST_CASE("three processes couple through shared memory and match the closed for
     double factor = 1.0 - gamma * Ah * 10 * 1e-5 / m, v = 1e-3;
     for (int k = 0; k < 40; ++k)
         v *= factor;
-    // 1e-6: the torque arms run to node centres, not to the centroids of the covered areas, so
-    // the disks pick up a tiny spin that the closed form (pure translation) lacks.
+    // 1e-6, not round-off: measured 6.5e-8 relative since nodes sit at cell centres. Our
+    // (unverified) reading: torque arms run to node centres, not to the centroids of the
+    // covered areas, so disks that drift off a symmetric placement spin slightly, which the
+    // closed form (pure translation) lacks. A missing or doubled node would be ~1e-2.
     CHECK(dem["momentum_x"].get<double>() == Approx(9 * m * v).epsilon(1e-6));
     nlohmann::json s = nlohmann::json::parse(std::ifstream(run / "summary.json"));
     CHECK(s["figures"]["coupling_steps"] == 40);
