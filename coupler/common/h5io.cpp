@@ -2,6 +2,8 @@
 
 #include "error.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <mutex>
 
 namespace mush::h5 {
@@ -24,7 +26,14 @@ void Handle::reset() {
 
 void quiet() {
     static std::once_flag once;
-    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+    std::call_once(once, [] {
+        // A file whose close failed (disk full) stays in HDF5's tables half torn down, and the
+        // library's own exit handler then closes it again and dies of SIGSEGV after the clear
+        // error was printed. Every file is closed by its Handle, so that handler has nothing
+        // to do; without it a failed close ends with the error and its exit status.
+        H5dont_atexit();
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    });
 }
 
 std::string file_name(hid_t loc) {
@@ -39,6 +48,22 @@ Handle create_file(const std::filesystem::path& path) {
     if (f < 0)
         throw RuntimeFailure("cannot create HDF5 file '" + path.string() + "'");
     return Handle(f);
+}
+
+void close_written(Handle& file, const std::filesystem::path& final_path) {
+    quiet();
+    if (!file.valid())
+        return;
+    const hid_t id = file.release(); // closed here either way: a failed close is not retried
+    errno = 0;
+    const bool flushed = H5Fflush(id, H5F_SCOPE_GLOBAL) >= 0;
+    const int flush_errno = errno;
+    errno = 0;
+    const bool closed = H5Fclose(id) >= 0;
+    const int err = flush_errno != 0 ? flush_errno : errno;
+    if (!flushed || !closed)
+        throw RuntimeFailure("cannot write '" + final_path.string() + "': " +
+                             (err != 0 ? std::strerror(err) : "HDF5 could not flush the file"));
 }
 
 Handle open_file(const std::filesystem::path& path) {
@@ -158,8 +183,8 @@ std::vector<T> read(hid_t loc, const std::string& name, std::vector<hsize_t>* sh
     const hsize_t stored = H5Dget_storage_size(ds);
     if (n * sizeof(T) > (hsize_t(1) << 20) && n * sizeof(T) / 64 > stored)
         throw InputError("dataset '" + name + "' in '" + file_name(loc) + "' declares " +
-                         std::to_string(n) + " elements but stores only " +
-                         std::to_string(stored) + " bytes (damaged or truncated file)");
+                         std::to_string(n) + " elements but stores only " + std::to_string(stored) +
+                         " bytes (damaged or truncated file)");
     Handle ftype(H5Dget_type(ds));
     H5T_class_t cls = H5Tget_class(ftype);
     bool want_float = std::is_floating_point_v<T>;

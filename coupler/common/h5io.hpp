@@ -31,6 +31,11 @@ class Handle {
     operator hid_t() const { return id_; }
     bool valid() const { return id_ >= 0; }
     void reset();
+    hid_t release() { // gives up ownership without closing
+        const hid_t id = id_;
+        id_ = H5I_INVALID_HID;
+        return id;
+    }
 
   private:
     hid_t id_ = H5I_INVALID_HID;
@@ -40,7 +45,12 @@ class Handle {
 void quiet();
 
 Handle create_file(const std::filesystem::path& path); // truncates
-Handle open_file(const std::filesystem::path& path);   // read-only; InputError if unreadable
+// Closes a file being written and checks that it reached the disk: HDF5 writes most metadata
+// only when the file is closed, so a full disk often shows here and nowhere before. Throws
+// RuntimeFailure "cannot write '<final_path>': <system error>". Call it before
+// AtomicFile::commit(); a Handle that is just destroyed closes without checking.
+void close_written(Handle& file, const std::filesystem::path& final_path);
+Handle open_file(const std::filesystem::path& path); // read-only; InputError if unreadable
 Handle open_or_create_group(hid_t loc, const std::string& path);
 Handle open_group(hid_t loc, const std::string& path); // InputError if missing
 bool exists(hid_t loc, const std::string& path);

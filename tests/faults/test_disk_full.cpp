@@ -54,7 +54,34 @@ Result run(const std::vector<std::string>& args, const fs::path& log) {
     return mush::test::run_logged(args, log);
 }
 
-// Every file under `dir` whose name is final: opens (HDF5) or parses (JSON); no temporaries.
+// Reads every dataset of an HDF5 file in full; returns how many, or -1 if one is unreadable
+// (a file whose close failed opens, but its data do not read back).
+herr_t read_dataset(hid_t obj, const char* name, const H5O_info_t* info, void* count) {
+    if (info->type != H5O_TYPE_DATASET)
+        return 0;
+    mush::h5::Handle ds(H5Dopen2(obj, name, H5P_DEFAULT));
+    mush::h5::Handle type(H5Dget_type(ds));
+    mush::h5::Handle space(H5Dget_space(ds));
+    const hssize_t n = H5Sget_simple_extent_npoints(space);
+    if (!ds.valid() || !type.valid() || n < 0)
+        return -1;
+    std::vector<char> buf(static_cast<size_t>(n) * H5Tget_size(type) + 1);
+    if (n > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+        return -1;
+    ++*static_cast<int*>(count);
+    return 0;
+}
+
+int read_every_dataset(const fs::path& file) {
+    mush::h5::Handle f = mush::h5::open_file(file);
+    int count = 0;
+    if (H5Ovisit(f, H5_INDEX_NAME, H5_ITER_NATIVE, read_dataset, &count) < 0)
+        return -1;
+    return count;
+}
+
+// Every file under `dir` whose name is final: opens and reads back in full (HDF5) or parses
+// (JSON); no temporaries.
 void check_nothing_half_written(const fs::path& dir) {
     int h5 = 0;
     for (auto& e : fs::recursive_directory_iterator(dir)) {
@@ -66,6 +93,7 @@ void check_nothing_half_written(const fs::path& dir) {
         if (e.path().extension() == ".h5") {
             ++h5;
             CHECK_NOTHROW(mush::h5::open_file(e.path()));
+            CHECK(read_every_dataset(e.path()) > 0);
         }
         if (e.path().extension() == ".json")
             CHECK_NOTHROW(nlohmann::json::parse(std::ifstream(e.path())));
@@ -114,6 +142,30 @@ TEST_CASE("a full disk stops mush-lbm with a clear error and no half-written fil
     CHECK(r.output.find(disk.dir.string() + "/second") != std::string::npos); // names the path
     check_nothing_half_written(disk.dir / "second");
     CHECK(contents(disk.dir / "first") == before);
+}
+
+// The disk fills exactly while the last checkpoint is closed (HDF5 writes its metadata then):
+// that close used to go unchecked, so a checkpoint.h5 whose data did not read back landed under
+// its final name, the run failed later on series.gp, and HDF5's exit handler, closing the torn
+// file again, ended the process with SIGSEGV.
+TEST_CASE("a disk that fills while a file is being closed gives the error, not a crash") {
+    Tmpfs disk("mush-diskfull-close");
+    if (!disk.mounted) {
+        WARN("SKIPPED: cannot mount a small tmpfs (" << disk.why_not << ")");
+        return;
+    }
+    const fs::path log =
+        fs::temp_directory_path() / ("mush-diskfull-close-" + std::to_string(getpid()) + ".txt");
+    Result r =
+        run({(mush::test::bin_dir() / "mush-lbm").string(), "--lbm.nx=60", "--lbm.ny=30",
+             "--run.steps=20", "--run.output_every=20", "--out=" + (disk.dir / "x").string()},
+            log);
+    INFO(r.output);
+    CHECK(r.code == 1); // not 139 (SIGSEGV)
+    CHECK(r.output.find("mush-lbm: failed: cannot write '" + (disk.dir / "x").string()) !=
+          std::string::npos);
+    CHECK(r.output.find("No space left on device") != std::string::npos);
+    check_nothing_half_written(disk.dir / "x");
 }
 
 TEST_CASE("a read-only output directory stops mush-lbm and mush-couple with a clear error") {

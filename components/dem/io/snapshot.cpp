@@ -222,6 +222,7 @@ void write_snapshot(const Simulation& sim, const std::filesystem::path& path) {
             Parameters p = sim.parameters();
             each_parameter(p, [&](const char* name, double& v) { h5::attr(g, name, v); });
         }
+        h5::close_written(f, path);
     }
     out.commit();
 }

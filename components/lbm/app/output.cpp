@@ -35,6 +35,7 @@ std::string FieldWriter::write(const Solver& s) {
             for (size_t i = 0; i < k.size(); ++i)
                 k[i] = static_cast<uint8_t>(kinds[i]);
             h5::write(f, "node_kind", k, s2, "1");
+            h5::close_written(f, out.final_path());
         }
         out.commit();
     }

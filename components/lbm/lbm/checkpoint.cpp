@@ -40,6 +40,7 @@ void Solver::write_checkpoint(const std::filesystem::path& file) const {
             us[2 * m + 1] = us_y_[m] * vs;
         }
         h5::write(f, "solid_velocity", us, s3, "m/s");
+        h5::close_written(f, file);
     }
     out.commit();
 }
