@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "contact/normal_elastic_plastic.hpp"
 #include "contact/normal_linear.hpp"
+#include "contact/window_friction.hpp"
 #include "integrate/central_difference.hpp"
 #include "membrane/membrane_constraint.hpp"
 #include "walls/servo.hpp"
@@ -452,6 +453,16 @@ void Simulation::compute_forces() {
         smallest_radius_ = circles_.radius.empty()
                                ? 0
                                : *std::min_element(circles_.radius.begin(), circles_.radius.end());
+        window_area_.assign(size_t(params_.window_friction > 0 ? nb : 0), 0.0);
+        window_polar_.assign(window_area_.size(), 0.0);
+        for (size_t b = 0; b < window_area_.size(); ++b) {
+            std::vector<CircleShape> shape;
+            for (int32_t c = bodies_.circle_begin[b]; c < bodies_.circle_begin[b + 1]; ++c)
+                shape.push_back({circles_.offset[size_t(c)], circles_.radius[size_t(c)]});
+            const AreaMoments m = union_moments(shape);
+            window_area_[b] = m.area;
+            window_polar_[b] = m.polar_about_centroid;
+        }
         if (params_.liquid_density > 0)
             for (size_t b = 0; b < size_t(nb); ++b) {
                 std::vector<CircleShape> shape;
@@ -467,6 +478,13 @@ void Simulation::compute_forces() {
     for (int64_t b = 0; b < nb; ++b) {
         Vec2 f = ext_force_[size_t(b)] + gravity_mass_[size_t(b)] * params_.gravity;
         double tq = ext_torque_[size_t(b)];
+        if (!window_area_.empty()) {
+            const WindowFrictionForce w = window_friction(
+                params_.window_friction, window_area_[size_t(b)], window_polar_[size_t(b)],
+                bodies_.velocity[size_t(b)], bodies_.angular_velocity[size_t(b)]);
+            f += w.force;
+            tq += w.torque;
+        }
         for (int32_t g = gather_begin_[size_t(b)]; g < gather_begin_[size_t(b) + 1]; ++g) {
             const Ref r = gather_pairs_[size_t(g)];
             if (r.side == 1) {

@@ -59,6 +59,9 @@ struct Parameters {
     // the buoyant weight (m - rho_L V) g, V = union area * thickness, as the liquid's own
     // hydrostatic pressure would give (the coupled LBM liquid carries no gravity).
     double liquid_density = 0;
+    // Pa s/m: grain-window friction coefficient c of contact/window_friction.hpp, F = -c A v
+    // (0: off).
+    double window_friction = 0;
     double skin = 0;            // m, Verlet skin; 0: 0.3 * mean circle radius
     ContactParameters contact;
     ParallelBondParameters bond;
@@ -206,6 +209,9 @@ class Simulation {
     std::vector<Vec2> force_;
     std::vector<double> torque_;
     std::vector<double> gravity_mass_; // kg per body: m, or m - rho_L V with a liquid
+    // In-plane area (m^2) and its polar moment (m^4) per body, for the window friction; set with
+    // gravity_mass_ when dem.window_friction is on.
+    std::vector<double> window_area_, window_polar_;
     // The lightest body (kg) and the smallest circle (m), for the blow-up guard's bound; set with
     // gravity_mass_ (the same events change them).
     double lightest_body_ = 0, smallest_radius_ = 0;

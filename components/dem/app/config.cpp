@@ -97,6 +97,10 @@ void declare_options(mush::Options& o) {
     o.real("dem.liquid_density", 0, "kg/m^3",
            "liquid the grains are immersed in: gravity acts on (m - rho_L V), the buoyant "
            "weight (0: dry)", 0, 1e6);
+    o.real("dem.window_friction", 0, "Pa s/m",
+           "grain-window friction c: the liquid film between each grain and the cell's two "
+           "windows resists its motion, F = -c A v, T = -c J omega (A grain area, J its polar "
+           "moment; c = 2 mu_L / film thickness; 0: off)", 0, 1e12);
 }
 
 SampleSpec sample_spec(const mush::Options& o) {
@@ -165,6 +169,7 @@ Parameters shear_parameters(const mush::Options& o) {
     p.local_damping = o.get_real("dem.damping");
     p.gravity = {0, -o.get_real("dem.gravity")};
     p.liquid_density = o.get_real("dem.liquid_density");
+    p.window_friction = o.get_real("dem.window_friction");
     auto& c = p.contact;
     c.plastic = true;
     c.kn_elastic = o.get_real("dem.kn_elastic");
