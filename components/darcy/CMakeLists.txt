@@ -22,6 +22,7 @@ add_library(mush_darcy_validation
   validation/pressure_diffusion.cpp
   validation/moving_pack.cpp
   validation/permeability.cpp
+  validation/hele_shaw.cpp
 )
 target_link_libraries(mush_darcy_validation PUBLIC mush_darcy)
 
@@ -30,7 +31,7 @@ target_include_directories(mush-darcy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mush-darcy PRIVATE mush_darcy_validation mush_darcy_coupling)
 
 # The darcy.* cases run through mush-darcy itself (ctest label validation).
-foreach(case column pressure_diffusion moving_pack permeability)
+foreach(case column pressure_diffusion moving_pack permeability hele_shaw)
   add_test(NAME validation.darcy.${case} COMMAND mush-darcy validate darcy.${case} --exact)
   set_tests_properties(validation.darcy.${case} PROPERTIES LABELS validation TIMEOUT 120
                        ENVIRONMENT "OMP_NUM_THREADS=2")

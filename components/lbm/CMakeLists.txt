@@ -27,6 +27,7 @@ add_library(mush_lbm_validation
   validation/permeability.cpp
   validation/moving_disk.cpp
   validation/cylinder_2d1.cpp
+  validation/hele_shaw.cpp
 )
 target_link_libraries(mush_lbm_validation PUBLIC mush_lbm)
 

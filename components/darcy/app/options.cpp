@@ -60,7 +60,11 @@ Options declare() {
         .real("lbm.edge_north_value", 0, "Pa or m/s",
               "pressure edge: pressure change (Pa); velocity edge: mixture flux along +y (m/s)")
         .real("lbm.body_ax", 0, "m/s^2", "body acceleration on the liquid, x")
-        .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y");
+        .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y")
+        .real("lbm.hele_shaw_gap", 0, "m",
+              "cell gap h: through-thickness wall friction -12 mu u / h^2 on the liquid, "
+              "1/k_eff = 1/k + 12/(phi h^2) (Hele-Shaw; 0: off)",
+              0, 1e3);
     // the Darcy liquid's own keys
     o.text("darcy.permeability", "kozeny-carman", "local permeability model k(eps)",
            {"kozeny-carman", "table"})
@@ -148,6 +152,7 @@ Parameters parameters(const Options& o, Log& log) {
     p.edge_value = {o.get_real("lbm.edge_west_value"), o.get_real("lbm.edge_east_value"),
                     o.get_real("lbm.edge_south_value"), o.get_real("lbm.edge_north_value")};
     p.body_acceleration = {o.get_real("lbm.body_ax"), o.get_real("lbm.body_ay")};
+    p.hele_shaw_gap = o.get_real("lbm.hele_shaw_gap");
     const double d = o.get_real("darcy.grain_diameter");
     if (o.get_text("darcy.permeability") == "table") {
         std::string file = o.get_text("darcy.permeability_table");

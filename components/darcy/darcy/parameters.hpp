@@ -48,6 +48,10 @@ struct Parameters {
     std::array<Edge, 4> edges = {Edge::Wall, Edge::Wall, Edge::Wall, Edge::Wall}; // W E S N
     std::array<double, 4> edge_value = {0, 0, 0, 0};
     std::array<double, 2> body_acceleration = {0, 0}; // m/s^2 on the liquid
+    // Hele-Shaw gap h (m) of the cell; 0: off. The through-thickness wall friction
+    // -12 mu u_f / h^2 on the liquid (per liquid volume) adds 12 / (phi h^2) to 1/k and drags
+    // the liquid carried by the solid (Solver::hele_shaw_resistance, docs/darcy.md).
+    double hele_shaw_gap = 0;
     LinearSolver linear_solver = LinearSolver::Automatic;
     double cg_tolerance = 1e-12; // relative residual of the conjugate gradient
     std::function<void(const std::string&)> warn;

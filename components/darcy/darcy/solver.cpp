@@ -112,7 +112,10 @@ Solver::Solver(Parameters p) : p_par_(std::move(p)), system_(std::make_unique<Li
         if ((q.edges[2 * axis] == Edge::Periodic) != (q.edges[2 * axis + 1] == Edge::Periodic))
             throw InputError(std::string(axis == 0 ? "west and east" : "south and north") +
                              " edges must both be periodic or neither");
-    if ((q.body_acceleration[0] != 0 || q.body_acceleration[1] != 0) && q.liquid_permeability == 0)
+    if (!(q.hele_shaw_gap >= 0) || !std::isfinite(q.hele_shaw_gap))
+        throw InputError("lbm.hele_shaw_gap must be >= 0 m (0: no wall friction)");
+    if ((q.body_acceleration[0] != 0 || q.body_acceleration[1] != 0) &&
+        q.liquid_permeability == 0 && q.hele_shaw_gap == 0)
         throw InputError("a body force on a liquid with no resistance (darcy.liquid_permeability "
                          "= 0, infinite) has no steady state; give darcy.liquid_permeability in "
                          "m^2");
@@ -199,6 +202,9 @@ void Solver::number_unknowns() {
                             : (infinite_liquid ? inf : p_par_.liquid_permeability);
         if (!infinite_liquid)
             k_[m] = std::min(k_[m], p_par_.liquid_permeability);
+        // the cell's walls in series with the pores: 1/k_eff = 1/k + 12 / (phi h^2)
+        if (p_par_.hele_shaw_gap > 0)
+            k_[m] = 1.0 / (1.0 / k_[m] + hele_shaw_resistance(m));
     }
     newly_liquid_.assign(n, 0);
     for (size_t m = 0; m < n; ++m) {
@@ -285,9 +291,9 @@ void Solver::assemble_and_solve() {
             continue;
         for (int d = 0; d < 4; ++d) {
             const double nxd = dx_of[d], nyd = dy_of[d];
-            const double g_n = gx * nxd + gy * nyd; // rho0 g . n, Pa/m
             Edge e = Edge::Wall;
             const long j = neighbour(m, d, &e);
+            const double g_n = drive(m, j, d, gx, gy); // rho0 g . n (- wall drag), Pa/m
             if (j >= 0 && is_liquid(static_cast<size_t>(j))) {
                 if (d == 0 || d == 2)
                     continue; // each interior face once, from its west/south node
@@ -384,6 +390,33 @@ double Solver::face_permeability(double ki, double kj) const {
     return 0.5 * (ki + kj);
 }
 
+// 12 / (phi h^2), 1/m^2: the cell walls' resistance to the flux q of node m (liquid fraction phi,
+// clamped as in k(eps)), in series with 1/k.
+double Solver::hele_shaw_resistance(size_t m) const {
+    const double h = p_par_.hele_shaw_gap;
+    if (!(h > 0))
+        return 0;
+    const double phi = std::max(1.0 - eps_[m], 1.0 - p_par_.permeability.max_solid_fraction);
+    return 12.0 / (phi * h * h);
+}
+
+// What drives the relative flux across face d of node m besides the pressure, Pa/m along the
+// face normal: rho0 g . n, less the cell walls' drag on the liquid that moves with the solid,
+// 12 mu u_s . n / h^2 (u_s the mean of the two nodes at an interior face, the node's own else).
+double Solver::drive(size_t m, long j, int d, double rho_gx, double rho_gy) const {
+    double g_n = rho_gx * dx_of[d] + rho_gy * dy_of[d];
+    const double h = p_par_.hele_shaw_gap;
+    if (h > 0) {
+        double usx = us_[2 * m], usy = us_[2 * m + 1];
+        if (j >= 0 && is_liquid(static_cast<size_t>(j))) {
+            usx = 0.5 * (usx + us_[2 * j]);
+            usy = 0.5 * (usy + us_[2 * j + 1]);
+        }
+        g_n -= 12.0 * p_par_.viscosity / (h * h) * (usx * dx_of[d] + usy * dy_of[d]);
+    }
+    return g_n;
+}
+
 // Pressure on a face where the relative flux out of node m is prescribed (wall, moving wall,
 // velocity edge): Darcy's law over the half cell, p_face = p_m + dx/2 (-mu flux / k + rho0 g.n).
 double Solver::wall_face_pressure(size_t m, double flux_out, double rho_g_n) const {
@@ -409,6 +442,7 @@ void Solver::compute_fluxes_and_forces() {
     std::fill(force_.begin(), force_.end(), 0.0);
     std::fill(q_.begin(), q_.end(), 0.0);
     lost_ = {0, 0};
+    walls_ = {0, 0};
     std::vector<double> pf_sum(2 * n, 0.0); // sum over faces of p_face n, per node
     for (size_t m = 0; m < n; ++m) {
         if (unknown_[m] < 0)
@@ -417,6 +451,7 @@ void Solver::compute_fluxes_and_forces() {
             const double nxd = dx_of[d], nyd = dy_of[d];
             Edge e = Edge::Wall;
             const long j = neighbour(m, d, &e);
+            const double g_n = drive(m, j, d, gx, gy);
             double pface = p_[m], flux = 0; // flux: relative (Darcy) flux out of m, m/s
             if (j >= 0 && is_liquid(static_cast<size_t>(j))) {
                 if (unknown_[j] != unknown_[m]) {
@@ -430,26 +465,26 @@ void Solver::compute_fluxes_and_forces() {
                                     ? 0.5 * (p_[m] + p_[j])
                                     : (ki * p_[m] + kj * p_[j]) / (ki + kj);
                     const double kf = face_permeability(ki, kj);
-                    flux = kf / mu * ((p_[m] - p_[j]) / dx + gx * nxd + gy * nyd);
+                    flux = kf / mu * ((p_[m] - p_[j]) / dx + g_n);
                 }
             } else if (j >= 0) {
                 const double un =
                     kind_[j] == NodeKind::MovingWall ? us_[2 * j] * nxd + us_[2 * j + 1] * nyd : 0;
                 flux = un - (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
-                pface = wall_face_pressure(m, flux, gx * nxd + gy * nyd);
+                pface = wall_face_pressure(m, flux, g_n);
                 force_[2 * j] += pface * nxd * dx * t; // the wall node takes the face pressure
                 force_[2 * j + 1] += pface * nyd * dx * t;
             } else if (e == Edge::Outflow || e == Edge::Pressure) {
                 pface = e == Edge::Pressure ? q.edge_value[edge_of[d]] : 0.0;
                 const double kf = 2.0 * (std::isinf(k_[m]) ? k_big : k_[m]);
-                flux = kf / mu * ((p_[m] - pface) / dx + gx * nxd + gy * nyd);
+                flux = kf / mu * ((p_[m] - pface) / dx + g_n);
             } else if (e == Edge::Velocity) {
                 flux = q.edge_value[edge_of[d]] * (nxd + nyd) -
                        (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
-                pface = wall_face_pressure(m, flux, gx * nxd + gy * nyd);
+                pface = wall_face_pressure(m, flux, g_n);
             } else {
                 flux = -(1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd); // no liquid
-                pface = wall_face_pressure(m, flux, gx * nxd + gy * nyd);
+                pface = wall_face_pressure(m, flux, g_n);
             }
             pf_sum[2 * m] += pface * nxd;
             pf_sum[2 * m + 1] += pface * nyd;
@@ -458,8 +493,20 @@ void Solver::compute_fluxes_and_forces() {
             q_[2 * m + 1] += 0.5 * flux * nyd;
         }
         const double phi = 1.0 - eps_[m];
-        const double fx = -pf_sum[2 * m] * dx * t + phi * gx * dx * dx * t;
-        const double fy = -pf_sum[2 * m + 1] * dx * t + phi * gy * dx * dx * t;
+        double fx = -pf_sum[2 * m] * dx * t + phi * gx * dx * dx * t;
+        double fy = -pf_sum[2 * m + 1] * dx * t + phi * gy * dx * dx * t;
+        if (q.hele_shaw_gap > 0) {
+            // the part of -grad p that the cell's walls take: phi 12 mu u_f / h^2 per volume,
+            // u_f = u_s + q / phi_clamped
+            const double c = 12.0 * mu / (q.hele_shaw_gap * q.hele_shaw_gap) * dx * dx * t;
+            const double phi_c = std::max(phi, 1.0 - q.permeability.max_solid_fraction);
+            const double wx = c * (phi / phi_c * q_[2 * m] + phi * us_[2 * m]);
+            const double wy = c * (phi / phi_c * q_[2 * m + 1] + phi * us_[2 * m + 1]);
+            fx -= wx;
+            fy -= wy;
+            walls_[0] += wx;
+            walls_[1] += wy;
+        }
         if (eps_[m] > 0) {
             force_[2 * m] += fx;
             force_[2 * m + 1] += fy;

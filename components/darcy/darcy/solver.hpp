@@ -62,6 +62,8 @@ class Solver {
     const std::vector<exchange::NodeKind>& node_kind() const { return kind_; }
     // Force given to nodes of pure liquid with finite liquid_permeability (not on any solid), N.
     std::array<double, 2> force_on_pure_liquid() const { return lost_; }
+    // Force of the liquid on the cell's glass walls (lbm.hele_shaw_gap > 0; not on the solid), N.
+    std::array<double, 2> force_on_cell_walls() const { return walls_; }
 
     bool is_liquid(size_t node) const; // Liquid or PartiallySaturated
     void check_health() const;         // RuntimeFailure naming step and node on NaN/inf
@@ -88,6 +90,8 @@ class Solver {
     long neighbour(size_t node, int dir, Edge* edge) const; // -1: beyond a non-periodic edge
     double face_permeability(double ki, double kj) const;
     double wall_face_pressure(size_t node, double flux_out, double rho_g_n) const;
+    double hele_shaw_resistance(size_t node) const;
+    double drive(size_t node, long j, int dir, double rho_gx, double rho_gy) const;
 
     Parameters p_par_;
     std::vector<exchange::NodeKind> kind_;
@@ -98,6 +102,7 @@ class Solver {
     std::vector<long> unknown_; // per node, -1 off the liquid
     size_t unknowns_ = 0;
     std::array<double, 2> lost_{0, 0};
+    std::array<double, 2> walls_{0, 0};
     double time_ = 0;
     long steps_ = 0;
     int iterations_ = 0;

@@ -9,6 +9,7 @@ mush::validation::Case column();
 mush::validation::Case pressure_diffusion();
 mush::validation::Case moving_pack();
 mush::validation::Case permeability();
+mush::validation::Case hele_shaw();
 
 inline Parameters sample_c_liquid(size_t nx, size_t ny) {
     Parameters p;

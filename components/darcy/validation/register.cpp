@@ -9,6 +9,7 @@ void register_validation(mush::validation::Registry& r) {
     r.add(validation_cases::pressure_diffusion());
     r.add(validation_cases::moving_pack());
     r.add(validation_cases::permeability());
+    r.add(validation_cases::hele_shaw());
 }
 
 } // namespace mush::darcy

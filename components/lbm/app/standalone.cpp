@@ -63,7 +63,11 @@ Options declare() {
         .real("lbm.edge_north_value", 0, "Pa",
               "Zou-He north edge: pressure change (Pa), e.g. 0 for a drained top")
         .real("lbm.body_ax", 0, "m/s^2", "body acceleration on the liquid, x")
-        .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y");
+        .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y")
+        .real("lbm.hele_shaw_gap", 0, "m",
+              "cell gap h: through-thickness wall friction -12 mu u / h^2 on the liquid "
+              "(Hele-Shaw; 0: off)",
+              0, 1e3);
     o.text("run.case", "channel", "what to simulate",
            {"channel", "cylinder", "disk_array", "moving_disk"})
         .integer("run.steps", 1000, "1", "time steps", 0, 1000000000)
@@ -109,6 +113,7 @@ SolverParameters parameters(const Options& o, Log& log) {
     p.edges = {parse_edge(o.get_text("lbm.edge_west")), parse_edge(o.get_text("lbm.edge_east")),
                parse_edge(o.get_text("lbm.edge_south")), parse_edge(o.get_text("lbm.edge_north"))};
     p.body_acceleration = {o.get_real("lbm.body_ax"), o.get_real("lbm.body_ay")};
+    p.hele_shaw_gap = o.get_real("lbm.hele_shaw_gap");
     p.edge_value = {o.get_real("lbm.edge_west_value"), o.get_real("lbm.edge_east_value"),
                     o.get_real("lbm.edge_south_value"), o.get_real("lbm.edge_north_value")};
     p.warn = [&log](const std::string& m) {

@@ -6,6 +6,7 @@
 // boundaries/bounce_back.hpp), and edges into ghost copies (periodic.hpp, outflow.hpp).
 #include "lbm/d2q9.hpp"
 #include "lbm/forcing/guo.hpp"
+#include "lbm/forcing/hele_shaw.hpp"
 #include "lbm/psm/solid_operator.hpp"
 #include "lbm/sweep.hpp"
 
@@ -48,6 +49,7 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
     double* __restrict force_x = a.force_x + interior_shift;
     double* __restrict force_y = a.force_y + interior_shift;
     const double gx = a.gx, gy = a.gy, omega = a.omega;
+    const double hs = a.hele_shaw, hs_phi = a.hele_shaw_phi;
     const Collision c = col;
 
 #pragma GCC ivdep
@@ -68,6 +70,11 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
         if constexpr (kForce) {
             fx = (1.0 - b) * rho_u * gx;
             fy = (1.0 - b) * rho_u * gy;
+            if (hs > 0.0) {
+                const double a_b = (1.0 - b) * hs;
+                hele_shaw::add_friction(a_b, kPsm ? hele_shaw::step_factor(a_b) : hs_phi, jx, jy,
+                                        fx, fy);
+            }
         }
         const double ux = (jx + 0.5 * fx) * inv_rho;
         const double uy = (jy + 0.5 * fy) * inv_rho;

@@ -5,6 +5,7 @@
 #include "lbm/boundaries/periodic.hpp"
 #include "lbm/boundaries/zou_he.hpp"
 #include "lbm/boundaries/zou_he_north_south.hpp"
+#include "lbm/forcing/hele_shaw.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -108,6 +109,11 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
     force_x_.assign(n, 0.0);
     force_y_.assign(n, 0.0);
     set_body_acceleration(p_.body_acceleration[0], p_.body_acceleration[1]);
+    if (!(p_.hele_shaw_gap >= 0) || !std::isfinite(p_.hele_shaw_gap))
+        throw InputError("lbm.hele_shaw_gap must be >= 0 m (0: no wall friction), got " +
+                         std::to_string(p_.hele_shaw_gap));
+    hele_shaw_rate_ =
+        hele_shaw::lattice_rate(units_.kinematic_viscosity(), units_.dt, p_.hele_shaw_gap);
     rebuild();
     initialise_uniform(p_.rho0, 0.0, 0.0);
 }
@@ -423,6 +429,8 @@ void Solver::sweep() {
     a.force_y = force_y_.data();
     a.gx = gx_;
     a.gy = gy_;
+    a.hele_shaw = hele_shaw_rate_;
+    a.hele_shaw_phi = hele_shaw::step_factor(hele_shaw_rate_);
     a.omega = 1.0 / units_.tau();
     a.stride = static_cast<long>(lat_.stride);
     st.runs = runs_.data();
@@ -433,7 +441,7 @@ void Solver::sweep() {
     st.tau = units_.tau();
     st.trt_magic = p_.trt_magic;
     st.solid_operator = p_.solid_operator;
-    st.force = gx_ != 0.0 || gy_ != 0.0;
+    st.force = gx_ != 0.0 || gy_ != 0.0 || hele_shaw_rate_ > 0.0;
     st.incompressible = p_.incompressible;
     // Small lattices step in well under a millisecond: there a thread team costs more than it
     // gains (and stalls when a core is shared), so they run on one thread.
@@ -487,8 +495,13 @@ void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
             const double r = 1.0 + dr;
             drho[m] = dr;
             const double ru = p_.incompressible ? 1.0 : r;
-            ux[m] = (jx + 0.5 * (1.0 - b) * ru * gx_) / ru;
-            uy[m] = (jy + 0.5 * (1.0 - b) * ru * gy_) / ru;
+            double fx = (1.0 - b) * ru * gx_, fy = (1.0 - b) * ru * gy_;
+            if (hele_shaw_rate_ > 0) {
+                const double a_b = (1.0 - b) * hele_shaw_rate_;
+                hele_shaw::add_friction(a_b, hele_shaw::step_factor(a_b), jx, jy, fx, fy);
+            }
+            ux[m] = (jx + 0.5 * fx) / ru;
+            uy[m] = (jy + 0.5 * fy) / ru;
         }
 }
 

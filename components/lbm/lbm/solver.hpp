@@ -50,6 +50,9 @@ struct SolverParameters {
     // (m/s, ZouHeVelocity) on the west, east, south, north edges (south/north: pressure only).
     std::array<double, 4> edge_value = {0, 0, 0, 0};
     std::array<double, 2> body_acceleration = {0, 0}; // m/s^2, acts on the liquid (Guo)
+    // Hele-Shaw gap h (m) of the cell: through-thickness wall friction -12 mu u / h^2 on the
+    // liquid, integrated exactly over the step (forcing/hele_shaw.hpp). 0: off.
+    double hele_shaw_gap = 0;
     // He & Luo (1997) incompressible equilibrium: momentum rho0 u instead of rho u, so that the
     // viscous stress does not grow with the density (pressure) level; for channel flows with an
     // open outlet at lattice Mach > ~0.05.
@@ -73,6 +76,7 @@ class Solver {
     double tau() const { return units_.tau(); }
     long step_count() const { return step_; }
     double time() const { return static_cast<double>(step_) * units_.dt; } // s
+    double hele_shaw_rate() const { return hele_shaw_rate_; } // 12 nu dt / h^2 per step
 
     // --- geometry and state (SI) ---
     // solid_fraction [ny*nx] in [0, 1]; solid_velocity [ny*nx*2] m/s. Partially saturated
@@ -148,6 +152,7 @@ class Solver {
     std::vector<WallLink> links_;
     size_t active_count_ = 0;
     double gx_ = 0, gy_ = 0; // lattice acceleration
+    double hele_shaw_rate_ = 0; // 12 nu dt / h^2, per step
     long step_ = 0;
     bool mach_warned_ = false;
     bool use_avx2_ = false;

@@ -19,6 +19,8 @@ struct KernelArrays {
     double* force_x = nullptr; // momentum taken by the solid per step, lattice units
     double* force_y = nullptr;
     double gx = 0, gy = 0; // body acceleration, lattice units
+    // Hele-Shaw wall friction (forcing/hele_shaw.hpp): rate a per step, phi(a) at B = 0
+    double hele_shaw = 0, hele_shaw_phi = 1;
     double omega = 1;      // 1/tau (for the superposition operator)
     long stride = 0;       // padded row length
 };

@@ -13,6 +13,7 @@ mush::validation::Case taylor_green();
 mush::validation::Case permeability();
 mush::validation::Case moving_disk();
 mush::validation::Case cylinder_2d1();
+mush::validation::Case hele_shaw();
 
 // A water-like liquid on a 0.1 mm lattice with dt chosen to give relaxation time `tau`, so that
 // the cases state their lattice set-up while the solver still sees SI.

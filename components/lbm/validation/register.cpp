@@ -12,6 +12,7 @@ void register_validation(mush::validation::Registry& r) {
     r.add(permeability());
     r.add(moving_disk());
     r.add(cylinder_2d1());
+    r.add(hele_shaw());
 }
 
 } // namespace mush::lbm
