@@ -189,6 +189,8 @@ int run_command(int argc, char** argv) {
             p.dt = opts.get_real("dem.dt");
         if (opts.source("dem.damping") != "default")
             p.local_damping = opts.get_real("dem.damping");
+        // Not stored in snapshots: always the run's own value.
+        p.window_friction = opts.get_real("dem.window_friction");
         sim.set_parameters(p);
     }
     sim.on_bond_break([&](const std::string& m) { dir.log().line(m); });
