@@ -252,33 +252,34 @@ bool has_attr(hid_t obj, const std::string& name) {
 double read_attr_double(hid_t obj, const std::string& name) {
     quiet();
     if (!has_attr(obj, name))
-        throw InputError("missing attribute '" + name + "'");
+        throw InputError("HDF5 file '" + file_name(obj) + "' has no attribute '" + name + "'");
     Handle a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
     double v = 0;
     if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0)
-        throw InputError("unreadable attribute '" + name + "'");
+        throw InputError("HDF5 file '" + file_name(obj) + "': unreadable attribute '" + name + "'");
     return v;
 }
 
 int64_t read_attr_int(hid_t obj, const std::string& name) {
     quiet();
     if (!has_attr(obj, name))
-        throw InputError("missing attribute '" + name + "'");
+        throw InputError("HDF5 file '" + file_name(obj) + "' has no attribute '" + name + "'");
     Handle a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
     int64_t v = 0;
     if (H5Aread(a, H5T_NATIVE_INT64, &v) < 0)
-        throw InputError("unreadable attribute '" + name + "'");
+        throw InputError("HDF5 file '" + file_name(obj) + "': unreadable attribute '" + name + "'");
     return v;
 }
 
 std::string read_attr_string(hid_t obj, const std::string& name) {
     quiet();
     if (!has_attr(obj, name))
-        throw InputError("missing attribute '" + name + "'");
+        throw InputError("HDF5 file '" + file_name(obj) + "' has no attribute '" + name + "'");
     Handle a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
     Handle type(H5Aget_type(a));
     if (H5Tget_class(type) != H5T_STRING)
-        throw InputError("attribute '" + name + "' is not a string");
+        throw InputError("HDF5 file '" + file_name(obj) + "': attribute '" + name +
+                         "' is not a string");
     if (H5Tis_variable_str(type) > 0)
         throw InputError("attribute '" + name + "' is a variable-length string (unsupported)");
     size_t size = H5Tget_size(type);
@@ -288,7 +289,7 @@ std::string read_attr_string(hid_t obj, const std::string& name) {
     Handle mem(H5Tcopy(H5T_C_S1));
     H5Tset_size(mem, size);
     if (H5Aread(a, mem, buf.data()) < 0)
-        throw InputError("unreadable attribute '" + name + "'");
+        throw InputError("HDF5 file '" + file_name(obj) + "': unreadable attribute '" + name + "'");
     auto nul = buf.find('\0');
     if (nul != std::string::npos)
         buf.resize(nul);

@@ -1,5 +1,7 @@
 #include "schema.hpp"
 
+#include "node_kind.hpp"
+
 #include <sstream>
 
 namespace mush::exchange {
@@ -12,6 +14,22 @@ const char* dtype_name(DType t) {
     }
     return "?";
 }
+
+std::string range_text(const ValueRange& r) {
+    switch (r.kind) {
+    case ValueRange::Kind::Any: return "";
+    case ValueRange::Kind::Positive: return "> 0";
+    case ValueRange::Kind::UnitInterval: return "[0, 1]";
+    case ValueRange::Kind::IndexOf: return "index into " + r.of;
+    case ValueRange::Kind::Code: return "code 0-" + std::to_string(r.count - 1);
+    }
+    return "";
+}
+
+namespace {
+const ValueRange positive{ValueRange::Kind::Positive};
+const ValueRange body_index{ValueRange::Kind::IndexOf, "n_bodies"};
+} // namespace
 
 const DatasetSpec* MessageSpec::find(std::string_view dataset) const {
     for (const auto& d : datasets)
@@ -30,22 +48,34 @@ const MessageSpec& dem_state() {
             {"bodies/angle", DType::F64, {"n_bodies"}, "rad", "orientation"},
             {"bodies/velocity", DType::F64, {"n_bodies", "2"}, "m/s", "centroid velocity"},
             {"bodies/angular_velocity", DType::F64, {"n_bodies"}, "rad/s", "angular velocity"},
-            {"bodies/mass", DType::F64, {"n_bodies"}, "kg", "mass (for the DEM thickness)"},
+            {"bodies/mass",
+             DType::F64,
+             {"n_bodies"},
+             "kg",
+             "mass (for the DEM thickness)",
+             positive},
             {"bodies/inertia",
              DType::F64,
              {"n_bodies"},
              "kg m^2",
-             "moment of inertia about centroid"},
-            {"circles/body", DType::I64, {"n_circles"}, "-", "index into bodies of the owner"},
+             "moment of inertia about centroid",
+             positive},
+            {"circles/body",
+             DType::I64,
+             {"n_circles"},
+             "-",
+             "index into bodies of the owner",
+             body_index},
             {"circles/offset", DType::F64, {"n_circles", "2"}, "m", "centre in the body frame"},
-            {"circles/radius", DType::F64, {"n_circles"}, "m", "radius"},
+            {"circles/radius", DType::F64, {"n_circles"}, "m", "radius", positive},
             {"walls/endpoints", DType::F64, {"n_walls", "4"}, "m", "segment x0 y0 x1 y1"},
             {"walls/velocity", DType::F64, {"n_walls", "2"}, "m/s", "translation velocity"},
             {"membrane/body",
              DType::I64,
              {"n_membrane"},
              "-",
-             "membrane bodies in chain order (closed polygon)"},
+             "membrane bodies in chain order (closed polygon)",
+             body_index},
         }};
     return spec;
 }
@@ -55,13 +85,23 @@ const MessageSpec& lbm_input() {
         "lbm_input",
         "coupler -> lbm",
         {
-            {"solid_fraction", DType::F64, {"ny", "nx"}, "1", "solid area fraction per node"},
+            {"solid_fraction",
+             DType::F64,
+             {"ny", "nx"},
+             "1",
+             "solid area fraction per node",
+             {ValueRange::Kind::UnitInterval}},
             {"solid_velocity",
              DType::F64,
              {"ny", "nx", "2"},
              "m/s",
              "rigid-body velocity of the solid (or moving wall) at the node"},
-            {"node_kind", DType::U8, {"ny", "nx"}, "-", "mush::exchange::NodeKind code"},
+            {"node_kind",
+             DType::U8,
+             {"ny", "nx"},
+             "-",
+             "mush::exchange::NodeKind code",
+             {ValueRange::Kind::Code, "", node_kind_count}},
         }};
     return spec;
 }
@@ -119,13 +159,13 @@ std::string schema_markdown() {
        << "rewrite an image of the same layout in place and a reader can recognise one.\n\n";
     for (const auto* m : all_messages()) {
         os << "### `" << m->name << "` (" << m->direction << ")\n\n"
-           << "| dataset | dtype | shape | unit | meaning |\n|---|---|---|---|---|\n";
+           << "| dataset | dtype | shape | unit | values | meaning |\n|---|---|---|---|---|---|\n";
         for (const auto& d : m->datasets) {
             std::string shape;
             for (const auto& s : d.dims)
                 shape += (shape.empty() ? "" : ", ") + s;
             os << "| `" << d.name << "` | " << dtype_name(d.dtype) << " | [" << shape << "] | "
-               << d.unit << " | " << d.description << " |\n";
+               << d.unit << " | " << range_text(d.range) << " | " << d.description << " |\n";
         }
         os << "\n";
     }

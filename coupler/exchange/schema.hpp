@@ -19,13 +19,31 @@ inline constexpr int64_t schema_version = 2;
 enum class DType : uint8_t { F64, I64, U8 };
 const char* dtype_name(DType t);
 
+// What the values of a dataset must be, beyond finite (value_check.hpp checks it on receipt).
+struct ValueRange {
+    enum class Kind : uint8_t {
+        Any,          // any finite value
+        Positive,     // > 0 (a radius, a mass)
+        UnitInterval, // in [0, 1] (a fraction)
+        IndexOf,      // an integer in [0, n) where n is the symbolic dimension `of`
+        Code,         // an integer in [0, count) (an enumeration)
+    };
+    Kind kind = Kind::Any;
+    std::string of;    // IndexOf: the dimension indexed ("n_bodies")
+    int64_t count = 0; // Code: how many codes there are
+};
+
 struct DatasetSpec {
     std::string name; // HDF5 path inside the message image, e.g. "bodies/position"
     DType dtype;
     std::vector<std::string> dims; // symbolic ("n_bodies") or literal ("2")
     std::string unit;              // SI; "1" for dimensionless, "-" for identifiers and codes
     std::string description;
+    ValueRange range = {};
 };
+
+// "> 0", "[0, 1]", "index into n_bodies", "code 0-4" ("" for Any): for messages and the docs.
+std::string range_text(const ValueRange& r);
 
 struct MessageSpec {
     std::string name;      // "dem_state", ...

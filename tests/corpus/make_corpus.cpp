@@ -12,6 +12,7 @@
 #include "io/snapshot.hpp"
 #include "lbm/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -288,10 +289,10 @@ void exchange_corpus(const fs::path& dir, const fs::path& scratch) {
             replace(f, "bodies/mass", std::vector<double>(5, 1e-7), {5}, "kg");
         }));
     put("dem_state", "circle_body_out_of_range", edited(st, scratch, [](hid_t f) {
-            replace(f, "circles/body", std::vector<int64_t>{0, 1, 77}, {3});
+            replace(f, "circles/body", std::vector<int64_t>{0, 1, 77}, {3}, "-");
         }));
     put("dem_state", "negative_circle_body", edited(st, scratch, [](hid_t f) {
-            replace(f, "circles/body", std::vector<int64_t>{0, -1, 2}, {3});
+            replace(f, "circles/body", std::vector<int64_t>{0, -1, 2}, {3}, "-");
         }));
     put("dem_state", "nan_position", edited(st, scratch, [](hid_t f) {
             replace(f, "bodies/position", std::vector<double>{nan_value, 0, 1e-4, 1e-4, 2e-4, 2e-4},
@@ -300,11 +301,28 @@ void exchange_corpus(const fs::path& dir, const fs::path& scratch) {
     put("dem_state", "negative_radius", edited(st, scratch, [](hid_t f) {
             replace(f, "circles/radius", std::vector<double>{1e-4, -1e-4, 1e-4}, {3}, "m");
         }));
+    put("dem_state", "zero_radius", edited(st, scratch, [](hid_t f) {
+            replace(f, "circles/radius", std::vector<double>{1e-4, 1e-4, 0.0}, {3}, "m");
+        }));
+    put("dem_state", "negative_mass", edited(st, scratch, [](hid_t f) {
+            replace(f, "bodies/mass", std::vector<double>{1e-7, -1e-7, 1e-7}, {3}, "kg");
+        }));
+    put("dem_state", "zero_inertia", edited(st, scratch, [](hid_t f) {
+            replace(f, "bodies/inertia", std::vector<double>{0.0, 1e-15, 1e-15}, {3}, "kg m^2");
+        }));
+    put("dem_state", "negative_membrane_body", edited(st, scratch, [](hid_t f) {
+            replace(f, "membrane/body", std::vector<int64_t>{0, -2, 1}, {3}, "-");
+        }));
+    put("dem_state", "inf_wall_endpoint", edited(st, scratch, [](hid_t f) {
+            replace(f, "walls/endpoints",
+                    std::vector<double>{0, 0, std::numeric_limits<double>::infinity(), 0}, {1, 4},
+                    "m");
+        }));
     put("dem_state", "huge_bodies", edited(st, scratch, [](hid_t f) {
             huge_dataset(f, "bodies/position", hsize_t(1) << 33, 2);
         }));
     put("dem_state", "membrane_out_of_range", edited(st, scratch, [](hid_t f) {
-            replace(f, "membrane/body", std::vector<int64_t>{0, 1, 1000000}, {3});
+            replace(f, "membrane/body", std::vector<int64_t>{0, 1, 1000000}, {3}, "-");
         }));
     put("dem_state", "no_step", edited(st, scratch, [](hid_t f) {
             if (H5Aexists(f, "step") > 0)
@@ -313,7 +331,20 @@ void exchange_corpus(const fs::path& dir, const fs::path& scratch) {
                 H5Ldelete(f, "step", H5P_DEFAULT);
         }));
     put("lbm_input", "node_kind_200", edited(li, scratch, [](hid_t f) {
-            replace(f, "node_kind", std::vector<uint8_t>(24, 200), {4, 6});
+            replace(f, "node_kind", std::vector<uint8_t>(24, 200), {4, 6}, "-");
+        }));
+    put("lbm_input", "solid_fraction_1_5", edited(li, scratch, [](hid_t f) {
+            replace(f, "solid_fraction", std::vector<double>(24, 1.5), {4, 6});
+        }));
+    put("lbm_input", "solid_fraction_negative", edited(li, scratch, [](hid_t f) {
+            std::vector<double> v(24, 0.25);
+            v[7] = -0.5;
+            replace(f, "solid_fraction", v, {4, 6});
+        }));
+    put("lbm_input", "node_kind_5", edited(li, scratch, [](hid_t f) {
+            std::vector<uint8_t> v(24, 0);
+            v[23] = 5;
+            replace(f, "node_kind", v, {4, 6}, "-");
         }));
     put("lbm_input", "solid_fraction_nan", edited(li, scratch, [](hid_t f) {
             replace(f, "solid_fraction", std::vector<double>(24, nan_value), {4, 6});
@@ -350,6 +381,36 @@ void snapshot_corpus(const fs::path& dir, const fs::path& scratch) {
     spec.measurement_circles = 0;
     mush::dem::GenerationReport rep;
     auto sim = mush::dem::generate_sample(spec, rep);
+    if (sim.walls().empty()) {
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        for (const auto& p : sim.bodies().position) {
+            x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y());
+            x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+        }
+        const double e = 1e-3;
+        auto wall = [&](const char* name, double ax, double ay, double bx, double by, double nx,
+                        double ny) {
+            mush::dem::Wall w;
+            w.name = name;
+            w.a = {ax, ay};
+            w.b = {bx, by};
+            w.inward_normal = {nx, ny};
+            return w;
+        };
+        sim.add_wall(wall("left", x0 - e, y0 - e, x0 - e, y1 + e, 1, 0));
+        sim.add_wall(wall("right", x1 + e, y0 - e, x1 + e, y1 + e, -1, 0));
+        sim.add_wall(wall("bottom", x0 - e, y0 - e, x1 + e, y0 - e, 0, 1));
+        auto top = wall("top", x0 - e, y1 + e, x1 + e, y1 + e, 0, -1);
+        top.mode = mush::dem::WallMode::Servo;
+        top.target_stress = 1e-3;
+        top.span_wall_a = 0;
+        top.span_wall_b = 1;
+        sim.add_wall(top);
+    }
+    if (sim.bonds().empty()) {
+        const auto& cb = sim.bodies().circle_begin;
+        sim.add_bond(cb[0], cb[1]); // a circle of body 0 and one of body 1
+    }
     const fs::path base = scratch.parent_path() / "snapshot_base.h5";
     mush::dem::io::write_snapshot(sim, base);
     const std::string good = read_bytes(base);
@@ -411,6 +472,76 @@ void snapshot_corpus(const fs::path& dir, const fs::path& scratch) {
             w = shape[0];
         }
         replace(f, "walls/span_walls", std::vector<int64_t>(2 * w, 99), {w, 2});
+    });
+    put("wall_span_negative", [&](hid_t f) {
+        const auto w = static_cast<hsize_t>(sim.walls().size());
+        replace(f, "walls/span_walls", std::vector<int64_t>(2 * w, -7), {w, 2});
+    });
+    put("wall_mode_7", [&](hid_t f) {
+        const auto w = static_cast<hsize_t>(sim.walls().size());
+        replace(f, "walls/mode", std::vector<int64_t>(w, 7), {w});
+    });
+    put("wall_normal_zero", [&](hid_t f) {
+        const auto w = static_cast<hsize_t>(sim.walls().size());
+        replace(f, "walls/inward_normal", std::vector<double>(2 * w, 0.0), {w, 2});
+    });
+    put("wall_nan_endpoint", [&](hid_t f) {
+        const auto w = static_cast<hsize_t>(sim.walls().size());
+        std::vector<double> e(4 * w, 1e-3);
+        e[5] = nan_value;
+        replace(f, "walls/endpoints", e, {w, 4}, "m");
+    });
+    put("wall_endpoints_3_columns", [&](hid_t f) {
+        const auto w = static_cast<hsize_t>(sim.walls().size());
+        replace(f, "walls/endpoints", std::vector<double>(4 * w, 1e-3), {4 * w / 3, 3}, "m");
+    });
+    put("wall_velocity_short", [](hid_t f) {
+        replace(f, "walls/velocity", std::vector<double>(2, 0.0), {1, 2}, "m/s");
+    });
+    put("wall_servo_gain_negative", [&](hid_t f) {
+        const auto w = static_cast<hsize_t>(sim.walls().size());
+        replace(f, "walls/servo_gain", std::vector<double>(w, -0.5), {w});
+    });
+    put("wall_contact_names_wall_99", [&](hid_t f) {
+        replace(f, "history/wall_pair", std::vector<int64_t>{0, 99}, {1, 2});
+        replace(f, "history/wall_shear_force", std::vector<double>{0.0}, {1}, "N");
+        replace(f, "history/wall_rolling_moment", std::vector<double>{0.0}, {1}, "N m");
+    });
+    put("history_lengths_disagree", [&](hid_t f) {
+        replace(f, "history/pair", std::vector<int64_t>{0, 1}, {1, 2});
+        replace(f, "history/residual_overlap", std::vector<double>(40, 0.0), {40}, "m");
+        replace(f, "history/shear_force", std::vector<double>(40, 0.0), {40}, "N");
+        replace(f, "history/rolling_moment", std::vector<double>(40, 0.0), {40}, "N m");
+    });
+    put("bond_circle_out_of_range", [&](hid_t f) {
+        const auto nb = static_cast<hsize_t>(sim.bonds().size());
+        std::vector<int64_t> b(nb, 0);
+        b[0] = static_cast<int64_t>(m) + 1000;
+        replace(f, "bonds/circle_b", b, {nb});
+    });
+    put("bond_arrays_disagree", [&](hid_t f) {
+        const auto nb = static_cast<hsize_t>(sim.bonds().size());
+        replace(f, "bonds/normal_force", std::vector<double>(nb + 50, 0.0), {nb + 50}, "N");
+    });
+    put("bond_nan_moment", [&](hid_t f) {
+        const auto nb = static_cast<hsize_t>(sim.bonds().size());
+        replace(f, "bonds/moment", std::vector<double>(nb, nan_value), {nb}, "N m");
+    });
+    put("external_force_nan", [&](hid_t f) {
+        std::vector<double> v(2 * n, 0.0);
+        v[1] = nan_value;
+        replace(f, "bodies/external_force", v, {n, 2}, "N");
+    });
+    put("positions_one_column", [&](hid_t f) {
+        replace(f, "bodies/position", std::vector<double>(2 * n, 1e-3), {2 * n, 1}, "m");
+    });
+    put("negative_kn_elastic", [](hid_t f) {
+        h5::Handle g(H5Gopen2(f, "parameters", H5P_DEFAULT));
+        set_attr(g, "contact.kn_elastic", -4e-3);
+    });
+    put("inf_friction", [](hid_t f) {
+        h5::Handle g(H5Gopen2(f, "parameters", H5P_DEFAULT));
+        set_attr(g, "contact.friction", std::numeric_limits<double>::infinity());
     });
     put("negative_dt", [](hid_t f) {
         h5::Handle g(H5Gopen2(f, "parameters", H5P_DEFAULT));
@@ -489,6 +620,21 @@ void lbm_corpus(const fs::path& dir, const fs::path& scratch) {
     put("solid_velocity_short", [](hid_t f) {
         replace(f, "solid_velocity", std::vector<double>(4, 0.0), {1, 2, 2}, "m/s");
     });
+    put("population_transposed", [](hid_t f) {
+        std::vector<hsize_t> shape;
+        auto v = h5::read<double>(f, "populations/h2", &shape, 2);
+        replace(f, "populations/h2", v, {shape[1], shape[0]});
+    });
+    put("population_inf", [](hid_t f) {
+        std::vector<hsize_t> shape;
+        auto v = h5::read<double>(f, "populations/h3", &shape, 2);
+        v[v.size() / 2] = std::numeric_limits<double>::infinity();
+        replace(f, "populations/h3", v, shape);
+    });
+    put("solid_velocity_nan", [&](hid_t f) {
+        replace(f, "solid_velocity", std::vector<double>(2 * nodes, nan_value), {6, 8, 2}, "m/s");
+    });
+    put("body_acceleration_nan", [](hid_t f) { set_attr(f, "body_acceleration_x", nan_value); });
     put("missing_step", [](hid_t f) { H5Adelete(f, "step"); });
     put("negative_step", [](hid_t f) { set_attr(f, "step", int64_t{-5}); });
     put("huge_population", [](hid_t f) { huge_dataset(f, "populations/h1", hsize_t(1) << 31, 4); });

@@ -18,9 +18,13 @@ Message filled_message(const MessageSpec& spec, const std::map<std::string, size
             shape.push_back(v);
             n *= v;
         }
+        // Values inside the schema's range (value_check.hpp refuses the others on receipt).
+        const auto range = d.range.kind;
         switch (d.dtype) {
         case DType::F64: {
-            std::uniform_real_distribution<double> u(-1.0, 1.0);
+            const bool positive = range == ValueRange::Kind::Positive;
+            const bool fraction = range == ValueRange::Kind::UnitInterval;
+            std::uniform_real_distribution<double> u(positive ? 0.5 : fraction ? 0.0 : -1.0, 1.0);
             std::vector<double> v(n);
             for (auto& x : v)
                 x = u(rng);
@@ -29,8 +33,10 @@ Message filled_message(const MessageSpec& spec, const std::map<std::string, size
         }
         case DType::I64: {
             std::vector<int64_t> v(n);
+            const uint64_t limit =
+                range == ValueRange::Kind::IndexOf ? dims.at(d.range.of) : uint64_t{100000};
             for (size_t i = 0; i < n; ++i)
-                v[i] = static_cast<int64_t>(rng() % 100000);
+                v[i] = static_cast<int64_t>(rng() % limit);
             m.put(d.name, std::move(v), shape);
             break;
         }

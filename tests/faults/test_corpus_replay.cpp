@@ -33,14 +33,41 @@ fs::path corpus_dir() {
     return fs::path(MUSH_SOURCE_DIR_FOR_TESTS) / "tests" / "corpus";
 }
 
-// Inputs mush still accepts, known and listed in docs/reliability.md ("still short"): they must
-// not crash, but their refusal is not yet checked.
-bool known_accepted(const std::string& what) {
-    for (const char* k : {"exchange/dem_state__negative_radius.h5",
-                          "snapshot/snapshot__wall_span_out_of_range.h5"})
-        if (what.find(k) != std::string::npos)
-            return true;
-    return false;
+// Inputs whose refusal must name the very field that is wrong (not only some other problem the
+// edit caused, such as a unit attribute): the value-range checks of the exchange schema and of
+// the snapshot and checkpoint readers.
+const char* field_named(const std::string& what) {
+    static const std::pair<const char*, const char*> table[] = {
+        {"exchange/dem_state__negative_radius.h5", "'circles/radius' element 1 is -0.0001 m"},
+        {"exchange/dem_state__zero_radius.h5", "'circles/radius'"},
+        {"exchange/dem_state__negative_mass.h5", "'bodies/mass'"},
+        {"exchange/dem_state__zero_inertia.h5", "'bodies/inertia'"},
+        {"exchange/dem_state__circle_body_out_of_range.h5", "'circles/body' element 2 is 77"},
+        {"exchange/dem_state__negative_circle_body.h5", "'circles/body' element 1 is -1"},
+        {"exchange/dem_state__membrane_out_of_range.h5", "'membrane/body'"},
+        {"exchange/dem_state__negative_membrane_body.h5", "'membrane/body'"},
+        {"exchange/lbm_input__node_kind_200.h5", "'node_kind' element 0 is 200"},
+        {"exchange/lbm_input__node_kind_5.h5", "'node_kind' element 23 is 5"},
+        {"exchange/lbm_input__solid_fraction_1_5.h5", "'solid_fraction'"},
+        {"exchange/lbm_input__solid_fraction_negative.h5", "'solid_fraction' element 7"},
+        {"snapshot/snapshot__wall_span_out_of_range.h5", "'walls/span_walls' element 0 is 99"},
+        {"snapshot/snapshot__wall_span_negative.h5", "'walls/span_walls'"},
+        {"snapshot/snapshot__wall_mode_7.h5", "'walls/mode'"},
+        {"snapshot/snapshot__wall_normal_zero.h5", "'walls/inward_normal'"},
+        {"snapshot/snapshot__wall_velocity_short.h5", "'walls/velocity'"},
+        {"snapshot/snapshot__bond_circle_out_of_range.h5", "'bonds/circle_b'"},
+        {"snapshot/snapshot__bond_arrays_disagree.h5", "'bonds/normal_force'"},
+        {"snapshot/snapshot__history_lengths_disagree.h5", "'history/pair'"},
+        {"snapshot/snapshot__external_force_nan.h5", "'bodies/external_force'"},
+        {"snapshot/snapshot__negative_kn_elastic.h5", "'contact.kn_elastic'"},
+        {"lbm/checkpoint__population_nan.h5", "'populations/h0'"},
+        {"lbm/checkpoint__population_transposed.h5", "'populations/h2'"},
+        {"lbm/checkpoint__solid_velocity_nan.h5", "'solid_velocity'"},
+    };
+    for (const auto& [file, field] : table)
+        if (what.find(file) != std::string::npos)
+            return field;
+    return nullptr;
 }
 
 // What every refusal must look like.
@@ -50,11 +77,6 @@ void check_refused(const Outcome& o, const std::string& what, std::map<std::stri
     CHECK(WIFEXITED(o.status)); // not killed by a signal (a crash, an abort, a sanitizer)
     CHECK(o.output.find("runtime error") == std::string::npos); // UBSan
     CHECK(o.output.find("AddressSanitizer") == std::string::npos);
-    if (known_accepted(what) && WIFEXITED(o.status) && WEXITSTATUS(o.status) == 0) {
-        WARN("known to be accepted (docs/reliability.md): " << what);
-        ++exits["0 (known)"];
-        return;
-    }
     if (WIFEXITED(o.status)) {
         CHECK(WEXITSTATUS(o.status) != 0);
         CHECK(WEXITSTATUS(o.status) != 127); // the executable ran
@@ -62,6 +84,8 @@ void check_refused(const Outcome& o, const std::string& what, std::map<std::stri
     }
     CHECK((o.output.find("error: ") != std::string::npos ||
            o.output.find("failed: ") != std::string::npos));
+    if (const char* field = field_named(what))
+        CHECK(o.output.find(field) != std::string::npos);
     CHECK(o.output.find("runtime error") == std::string::npos); // UBSan
     CHECK(o.output.find("AddressSanitizer") == std::string::npos);
     CHECK(o.output.find("LeakSanitizer") == std::string::npos);

@@ -5,6 +5,9 @@
 #include "common/run_directory.hpp"
 #include "common/xdmf.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 namespace mush::dem::io {
 
 namespace h5 = mush::h5;
@@ -39,7 +42,67 @@ void wi(hid_t g, const std::string& name, const std::vector<int64_t>& v) {
     h5::write(g, name, v, {v.size()}, "1");
 }
 std::vector<Vec2> r2(hid_t g, const std::string& name) {
-    return unflat(h5::read<double>(g, name, nullptr, 2));
+    std::vector<hsize_t> shape;
+    auto v = h5::read<double>(g, name, &shape, 2);
+    if (shape[1] != 2)
+        throw InputError("dataset '" + name + "' in '" + h5::file_name(g) + "' is [" +
+                         std::to_string(shape[0]) + ", " + std::to_string(shape[1]) +
+                         "]; expected [n, 2] (x, y)");
+    return unflat(v);
+}
+
+std::string number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+
+// A snapshot is outside input: every array a loop will index, every code and every number is
+// checked here, naming the file, the dataset, the value and what is expected.
+struct SnapshotCheck {
+    std::string file;
+    [[noreturn]] void fail(const std::string& what) const {
+        throw InputError("snapshot '" + file + "': " + what);
+    }
+    void length(const std::string& dataset, size_t got, size_t want, const std::string& of) const {
+        if (got != want)
+            fail("'" + dataset + "' has " + std::to_string(got) + " entries; expected " +
+                 std::to_string(want) + " (" + of + ")");
+    }
+    void finite(const std::string& dataset, const std::vector<double>& v) const {
+        for (size_t k = 0; k < v.size(); ++k)
+            if (!std::isfinite(v[k]))
+                fail("'" + dataset + "' element " + std::to_string(k) + " is " + number(v[k]) +
+                     "; expected a finite number");
+    }
+    void finite(const std::string& dataset, const std::vector<Vec2>& v) const {
+        for (size_t k = 0; k < v.size(); ++k)
+            if (!std::isfinite(v[k].x()) || !std::isfinite(v[k].y()))
+                fail("'" + dataset + "' row " + std::to_string(k) + " is (" + number(v[k].x()) +
+                     ", " + number(v[k].y()) + "); expected finite numbers");
+    }
+    void at_least(const std::string& dataset, const std::vector<double>& v, double lo,
+                  const std::string& unit) const {
+        const std::string u = unit.empty() ? "" : " " + unit;
+        for (size_t k = 0; k < v.size(); ++k)
+            if (!(v[k] >= lo) || !std::isfinite(v[k]))
+                fail("'" + dataset + "' element " + std::to_string(k) + " is " + number(v[k]) + u +
+                     "; expected finite and >= " + number(lo) + u);
+    }
+    // Each value in [lo, hi) (an index or a code).
+    void index(const std::string& dataset, const std::vector<int64_t>& v, int64_t lo, int64_t hi,
+               const std::string& meaning) const {
+        for (size_t k = 0; k < v.size(); ++k)
+            if (v[k] < lo || v[k] >= hi)
+                fail("'" + dataset + "' element " + std::to_string(k) + " is " +
+                     std::to_string(v[k]) + "; expected " + meaning + " in [" + std::to_string(lo) +
+                     ", " + std::to_string(hi - 1) + "]");
+    }
+};
+
+// Parameters that may be negative (a direction, a signed force); every other one is >= 0.
+bool parameter_may_be_negative(const std::string& name) {
+    return name == "gravity_x" || name == "gravity_y" || name == "membrane_force";
 }
 
 // Every Parameters field as a named attribute (so a restart needs no INI file).
@@ -229,6 +292,7 @@ void write_snapshot(const Simulation& sim, const std::filesystem::path& path) {
 
 Simulation read_snapshot(const std::filesystem::path& path) {
     h5::Handle f = h5::open_file(path);
+    const SnapshotCheck check{path.string()};
     Parameters p;
     {
         h5::Handle g = h5::open_group(f, "parameters");
@@ -240,6 +304,10 @@ Simulation read_snapshot(const std::filesystem::path& path) {
                 return;
             }
             v = h5::read_attr_double(g, name);
+            if (!std::isfinite(v) || (v < 0 && !parameter_may_be_negative(name)))
+                check.fail("parameter '" + std::string(name) + "' is " + number(v) +
+                           (parameter_may_be_negative(name) ? "; expected a finite number"
+                                                            : "; expected finite and >= 0"));
             if (std::string(name) == "gravity_x")
                 gx = v;
             if (std::string(name) == "gravity_y")
@@ -267,7 +335,8 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         if (B.position.size() != n || B.angle.size() != n || B.velocity.size() != n ||
             B.mass.size() != n || B.inertia.size() != n || B.group.size() != n ||
             B.circle_begin.size() != n + 1)
-            throw InputError("snapshot '" + path.string() + "': /bodies datasets disagree in length");
+            throw InputError("snapshot '" + path.string() +
+                             "': /bodies datasets disagree in length");
     }
     {
         h5::Handle g = h5::open_group(f, "circles");
@@ -285,12 +354,15 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         h5::Handle g = h5::open_group(f, "bodies");
         ext_f = r2(g, "external_force");
         ext_t = h5::read<double>(g, "external_torque", nullptr, 1);
+        check.finite("bodies/external_force", ext_f);
+        check.finite("bodies/external_torque", ext_t);
     }
     sim.set_state(std::move(B), std::move(C));
     sim.set_external_loads(ext_f, ext_t);
     {
         h5::Handle g = h5::open_group(f, "walls");
-        const auto ends = h5::read<double>(g, "endpoints", nullptr, 2);
+        std::vector<hsize_t> ends_shape;
+        const auto ends = h5::read<double>(g, "endpoints", &ends_shape, 2);
         const auto vel = r2(g, "velocity");
         const auto normal = r2(g, "inward_normal");
         const auto mode = h5::read<int64_t>(g, "mode", nullptr, 1);
@@ -298,6 +370,29 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         const auto gain = h5::read<double>(g, "servo_gain", nullptr, 1);
         const auto vmax = h5::read<double>(g, "servo_max_speed", nullptr, 1);
         const auto spans = h5::read<int64_t>(g, "span_walls", nullptr, 2);
+        const size_t w = ends_shape[0];
+        const std::string per_wall = "one per wall of walls/endpoints";
+        check.length("walls/endpoints", ends_shape[1], 4, "columns: x0 y0 x1 y1");
+        check.length("walls/velocity", vel.size(), w, per_wall);
+        check.length("walls/inward_normal", normal.size(), w, per_wall);
+        check.length("walls/mode", mode.size(), w, per_wall);
+        check.length("walls/target_stress", target.size(), w, per_wall);
+        check.length("walls/servo_gain", gain.size(), w, per_wall);
+        check.length("walls/servo_max_speed", vmax.size(), w, per_wall);
+        check.length("walls/span_walls", spans.size(), 2 * w, "two per wall");
+        check.finite("walls/endpoints", ends);
+        check.finite("walls/velocity", vel);
+        check.finite("walls/inward_normal", normal);
+        check.finite("walls/target_stress", target);
+        check.at_least("walls/servo_gain", gain, 0, "");
+        check.at_least("walls/servo_max_speed", vmax, 0, "m/s");
+        check.index("walls/mode", mode, 0, 2, "a wall mode (0 prescribed, 1 servo)");
+        // -1: the wall's own length; otherwise the index of another wall.
+        check.index("walls/span_walls", spans, -1, static_cast<int64_t>(w), "-1 or a wall index");
+        for (size_t k = 0; k < w; ++k)
+            if (normal[k].norm() < 0.5)
+                check.fail("'walls/inward_normal' row " + std::to_string(k) + " has length " +
+                           number(normal[k].norm()) + "; expected a unit vector");
         for (size_t k = 0; k < vel.size(); ++k) {
             Wall w;
             w.a = {ends[4 * k], ends[4 * k + 1]};
@@ -327,6 +422,18 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         const auto fs = h5::read<double>(g, "shear_force", nullptr, 1);
         const auto m = h5::read<double>(g, "moment", nullptr, 1);
         const auto broken = h5::read<uint8_t>(g, "broken", nullptr, 1);
+        const std::string per_bond = "one per bond of bonds/circle_a";
+        check.length("bonds/circle_b", b.size(), a.size(), per_bond);
+        check.length("bonds/normal_force", fn.size(), a.size(), per_bond);
+        check.length("bonds/shear_force", fs.size(), a.size(), per_bond);
+        check.length("bonds/moment", m.size(), a.size(), per_bond);
+        check.length("bonds/broken", broken.size(), a.size(), per_bond);
+        check.finite("bonds/normal_force", fn);
+        check.finite("bonds/shear_force", fs);
+        check.finite("bonds/moment", m);
+        const auto circles = static_cast<int64_t>(sim.circles().size());
+        check.index("bonds/circle_a", a, 0, circles, "a circle index");
+        check.index("bonds/circle_b", b, 0, circles, "a circle index");
         for (size_t k = 0; k < a.size(); ++k) {
             sim.add_bond(int32_t(a[k]), int32_t(b[k]));
             auto& bd = sim.mutable_bonds().back();
@@ -344,6 +451,13 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         const auto res = h5::read<double>(g, "residual_overlap", nullptr, 1);
         const auto fs = h5::read<double>(g, "shear_force", nullptr, 1);
         const auto mr = h5::read<double>(g, "rolling_moment", nullptr, 1);
+        const std::string per_pair = "one per contact of history/pair";
+        check.length("history/pair", pair.size(), 2 * res.size(), "two circles per contact");
+        check.length("history/shear_force", fs.size(), res.size(), per_pair);
+        check.length("history/rolling_moment", mr.size(), res.size(), per_pair);
+        check.finite("history/residual_overlap", res);
+        check.finite("history/shear_force", fs);
+        check.finite("history/rolling_moment", mr);
         for (size_t k = 0; k < res.size(); ++k) {
             PairState s;
             s.pair = {int32_t(pair[2 * k]), int32_t(pair[2 * k + 1])};
@@ -355,8 +469,15 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         const auto wpair = h5::read<int64_t>(g, "wall_pair", nullptr, 2);
         const auto wfs = h5::read<double>(g, "wall_shear_force", nullptr, 1);
         const auto wmr = h5::read<double>(g, "wall_rolling_moment", nullptr, 1);
+        check.length("history/wall_pair", wpair.size(), 2 * wfs.size(),
+                     "circle and wall per wall contact");
+        check.length("history/wall_rolling_moment", wmr.size(), wfs.size(),
+                     "one per wall contact of history/wall_shear_force");
+        check.finite("history/wall_shear_force", wfs);
+        check.finite("history/wall_rolling_moment", wmr);
         for (size_t k = 0; k < wfs.size(); ++k)
-            wall_pairs.push_back({int32_t(wpair[2 * k]), int32_t(wpair[2 * k + 1]), wfs[k], wmr[k]});
+            wall_pairs.push_back(
+                {int32_t(wpair[2 * k]), int32_t(wpair[2 * k + 1]), wfs[k], wmr[k]});
     }
     sim.restore(h5::read_attr_double(f, "time"), h5::read_attr_int(f, "step"), std::move(pairs),
                 std::move(wall_pairs));
@@ -383,15 +504,15 @@ void XdmfSeries::add(const Simulation& sim, const std::string& h5_name) {
         b.xy_ref = f + "/bodies/position";
         b.attributes.push_back({"velocity", f + "/bodies/velocity", {e.n_bodies, 2}, true});
         b.attributes.push_back({"angle", f + "/bodies/angle", {e.n_bodies}});
-        b.attributes.push_back(
-            {"angular_velocity", f + "/bodies/angular_velocity", {e.n_bodies}});
+        b.attributes.push_back({"angular_velocity", f + "/bodies/angular_velocity", {e.n_bodies}});
         b.attributes.push_back({"group", f + "/bodies/group", {e.n_bodies}, false, "UChar", 1});
         bodies.add(b);
         mush::xdmf::SegmentSet s;
         s.time = e.time;
         s.n = e.n_contacts;
         s.xy_ref = f + "/contacts/segment_xy";
-        s.attributes.push_back({"force_magnitude", f + "/contacts/force_magnitude", {e.n_contacts}});
+        s.attributes.push_back(
+            {"force_magnitude", f + "/contacts/force_magnitude", {e.n_contacts}});
         s.attributes.push_back({"overlap", f + "/contacts/overlap", {e.n_contacts}});
         chains.add(s);
         mush::xdmf::SegmentSet w;

@@ -10,6 +10,29 @@
 
 namespace mush::lbm {
 
+namespace {
+// A checkpoint is outside input: each array is checked for its shape and for finite values
+// before the solver indexes or steps with it, naming the file, the dataset and the value.
+void check_array(const std::filesystem::path& file, const std::string& name,
+                 const std::vector<double>& v, const std::vector<hsize_t>& shape,
+                 const std::vector<hsize_t>& expected) {
+    auto dims = [](const std::vector<hsize_t>& s) {
+        std::string out;
+        for (auto d : s)
+            out += (out.empty() ? "" : " x ") + std::to_string(d);
+        return out;
+    };
+    if (shape != expected)
+        throw InputError("checkpoint " + file.string() + ": dataset '" + name + "' is " +
+                         dims(shape) + "; expected " + dims(expected));
+    for (size_t i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i]))
+            throw InputError("checkpoint " + file.string() + ": dataset '" + name + "' element " +
+                             std::to_string(i) + " is " + std::to_string(v[i]) +
+                             "; expected a finite number");
+}
+} // namespace
+
 void Solver::write_checkpoint(const std::filesystem::path& file) const {
     AtomicFile out(file);
     {
@@ -59,27 +82,36 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
                          " x " + std::to_string(p_.ny));
     const double tau = h5::read_attr_double(f, "tau");
     if (!(std::abs(tau - units_.tau()) <= 1e-12 * tau)) // NaN fails too
-        throw InputError("checkpoint " + file.string() + " was written with tau = " +
-                         std::to_string(tau) + "; this solver has tau = " +
-                         std::to_string(units_.tau()) + " (dx, dt, rho0 or viscosity differ)");
+        throw InputError("checkpoint " + file.string() +
+                         " was written with tau = " + std::to_string(tau) +
+                         "; this solver has tau = " + std::to_string(units_.tau()) +
+                         " (dx, dt, rho0 or viscosity differ)");
     std::vector<hsize_t> shape;
     const auto kinds = h5::read<uint8_t>(f, "node_kind", &shape, 2);
     const auto eps = h5::read<double>(f, "solid_fraction", &shape, 2);
+    check_array(file, "solid_fraction", eps, shape, {p_.ny, p_.nx});
     const auto us = h5::read<double>(f, "solid_velocity", &shape, 3);
+    check_array(file, "solid_velocity", us, shape, {p_.ny, p_.nx, 2});
     std::vector<exchange::NodeKind> k(kinds.size());
     for (size_t i = 0; i < k.size(); ++i)
         k[i] = static_cast<exchange::NodeKind>(kinds[i]);
     // Geometry first (it may initialise nodes), then the populations overwrite everything.
     set_solid(eps, us);
     set_node_kind(k);
-    set_body_acceleration(h5::read_attr_double(f, "body_acceleration_x"),
-                          h5::read_attr_double(f, "body_acceleration_y"));
+    const double gx = h5::read_attr_double(f, "body_acceleration_x"),
+                 gy = h5::read_attr_double(f, "body_acceleration_y");
+    if (!std::isfinite(gx) || !std::isfinite(gy))
+        throw InputError("checkpoint " + file.string() + ": body acceleration (" +
+                         std::to_string(gx) + ", " + std::to_string(gy) +
+                         ") m/s^2; expected finite numbers");
+    set_body_acceleration(gx, gy);
     h5::Handle g = h5::open_group(f, "populations");
     for (int i = 0; i < d2q9::q; ++i) {
         auto v = h5::read<double>(g, "h" + std::to_string(i), &shape, 2);
         if (v.size() != lat_.padded)
             throw InputError("checkpoint " + file.string() + ": population array h" +
                              std::to_string(i) + " has the wrong size");
+        check_array(file, "populations/h" + std::to_string(i), v, shape, {p_.ny + 2, p_.nx + 2});
         lat_.f[i] = std::move(v);
     }
     const int64_t step = h5::read_attr_int(f, "step");
