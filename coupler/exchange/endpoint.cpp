@@ -3,6 +3,8 @@
 #include "common/options.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 
 namespace mush::exchange {
@@ -32,15 +34,52 @@ void declare_coupling_options(Options& o) {
               "DEM steps per coupling step (set by mush-couple from coupling.n_sub)", 1, 100000000);
 }
 
+namespace {
+// The coupler's pid from the prefix it hands its components ("mush.<pid>"); 0 if not of that form.
+pid_t coupler_pid_of(const std::string& prefix) {
+    const auto dot = prefix.rfind('.');
+    if (dot == std::string::npos || dot + 1 >= prefix.size() ||
+        prefix.find_first_not_of("0123456789", dot + 1) != std::string::npos)
+        return 0;
+    return static_cast<pid_t>(std::stol(prefix.substr(dot + 1)));
+}
+
+// Opens a channel the coupler creates. If it never appears, says which process was waited
+// for (the coupler, its pid, whether it is still alive), for how long, and which component.
+Channel open_from_coupler(const std::string& prefix, const MessageSpec& m, Role role,
+                          double timeout_s, ComponentRole component) {
+    const std::string name = channel_name(prefix, m);
+    try {
+        return Channel::open(name, role, timeout_s);
+    } catch (const ChannelError& e) {
+        if (std::string(e.what()).find("did not appear") == std::string::npos)
+            throw;
+        const pid_t coupler = coupler_pid_of(prefix);
+        const bool alive = coupler > 0 && (::kill(coupler, 0) == 0 || errno == EPERM);
+        char waited[32];
+        std::snprintf(waited, sizeof waited, "%.3g s", timeout_s);
+        std::string who = coupler > 0 ? "the coupler (pid " + std::to_string(coupler) + ")"
+                                      : std::string("the coupler (prefix '" + prefix + "')");
+        std::string state = coupler <= 0 ? "is it running?"
+                            : alive      ? "it is running but has not created it"
+                                         : "it is no longer running (it died or was killed "
+                                           "before this component started waiting)";
+        throw ChannelError("channel '" + name + "' did not appear within " + waited +
+                           " (couple.timeout_s): this " +
+                           (component == ComponentRole::Dem ? "dem" : "lbm") +
+                           " component waited for " + who + ", which creates it; " + state +
+                           " [no coupling step received yet]");
+    }
+}
+} // namespace
+
 Endpoint::Endpoint(const std::string& prefix, ComponentRole role, double timeout_s,
                    double startup_timeout_s)
     : role_(role), wait_{timeout_s, {}, timeout_s}, startup_timeout_s_(startup_timeout_s),
-      in_(Channel::open(
-          channel_name(prefix, role == ComponentRole::Dem ? dem_input() : lbm_input()),
-          Role::Reader, timeout_s)),
-      out_(Channel::open(
-          channel_name(prefix, role == ComponentRole::Dem ? dem_state() : lbm_output()),
-          Role::Writer, timeout_s)) {}
+      in_(open_from_coupler(prefix, role == ComponentRole::Dem ? dem_input() : lbm_input(),
+                            Role::Reader, timeout_s, role)),
+      out_(open_from_coupler(prefix, role == ComponentRole::Dem ? dem_state() : lbm_output(),
+                             Role::Writer, timeout_s, role)) {}
 
 namespace {
 // A channel error seen by a component, with what the channel cannot know: which component and

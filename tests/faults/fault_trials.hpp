@@ -76,13 +76,19 @@ inline std::vector<pid_t> processes_mentioning(const std::string& needle) {
         std::string name = e.path().filename();
         if (name.find_first_not_of("0123456789") != std::string::npos)
             continue;
-        std::ifstream cl(e.path() / "cmdline");
-        std::string cmd((std::istreambuf_iterator<char>(cl)), std::istreambuf_iterator<char>());
-        if (cmd.find(needle) == std::string::npos)
+        // A process that exits between open and read makes the read fail with ESRCH, which
+        // libstdc++'s filebuf throws through istreambuf_iterator: such a process is gone.
+        std::string cmd, line;
+        try {
+            std::ifstream cl(e.path() / "cmdline");
+            cmd.assign(std::istreambuf_iterator<char>(cl), std::istreambuf_iterator<char>());
+            if (cmd.find(needle) == std::string::npos)
+                continue;
+            std::ifstream st(e.path() / "stat");
+            std::getline(st, line);
+        } catch (const std::ios_base::failure&) {
             continue;
-        std::ifstream st(e.path() / "stat");
-        std::string line;
-        std::getline(st, line);
+        }
         auto r = line.rfind(')');
         if (r != std::string::npos && r + 2 < line.size() && line[r + 2] == 'Z')
             continue;

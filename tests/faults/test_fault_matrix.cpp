@@ -11,12 +11,15 @@
 // coupler faults with the real components.
 #include "common/h5io.hpp"
 #include "exchange/channel.hpp"
+#include "exchange/endpoint.hpp"
 #include "fault_trials.hpp"
 
 #include <catch2/catch.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace mush::faults;
 
@@ -103,7 +106,12 @@ void check_trial(const Trial& t, Tally& tally) {
             if (console->find("did not appear within") != std::string::npos) {
                 // Killed at step 1 before this component opened its channels, and another
                 // trial's coupler start removed the dead coupler's segments meanwhile: the
-                // component gives up after its open timeout, saying so.
+                // component gives up after its open timeout, saying so: which coupler it
+                // waited for, for how long, and that the coupler is gone.
+                CHECK(console->find("the coupler (pid " + std::to_string(t.coupler) + ")") !=
+                      std::string::npos);
+                CHECK(console->find("it is no longer running") != std::string::npos);
+                CHECK(console->find("(couple.timeout_s)") != std::string::npos);
                 late_start = true;
                 continue;
             }
@@ -222,4 +230,41 @@ TEST_CASE("faults in the LBM: kill, stop, abort at random coupling steps, 20 tri
 TEST_CASE("faults in the coupler: kill, stop, abort at random coupling steps, 20 trials each",
           "[coupler]") {
     matrix_for("mush-couple", 303, 10);
+}
+
+// The rare trial above where a component never saw its channels (the coupler killed before it
+// created them, or its segments removed meanwhile): the component's message names the coupler it
+// waited for, its pid, whether it is alive, the channel and the timeout.
+TEST_CASE("a component whose channels never appear names the coupler it waited for", "[coupler]") {
+    pid_t gone = fork();
+    if (gone == 0)
+        _exit(0);
+    REQUIRE(gone > 0);
+    waitpid(gone, nullptr, 0); // a coupler pid that no longer runs
+    const std::string dead_prefix = "mush." + std::to_string(gone);
+    try {
+        mush::exchange::Endpoint e(dead_prefix, mush::exchange::ComponentRole::Lbm, 0.2, 1.0);
+        FAIL("opened channels nobody created");
+    } catch (const mush::exchange::ChannelError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK(what.find("channel '" + dead_prefix +
+                        ".lbm_input' did not appear within 0.2 s "
+                        "(couple.timeout_s)") != std::string::npos);
+        CHECK(what.find("lbm component waited for the coupler (pid " + std::to_string(gone) +
+                        ")") != std::string::npos);
+        CHECK(what.find("it is no longer running") != std::string::npos);
+    }
+    // A coupler that is alive (this process) but never creates them.
+    const std::string live_prefix = "mush.nochannels." + std::to_string(getpid());
+    try {
+        mush::exchange::Endpoint e(live_prefix, mush::exchange::ComponentRole::Dem, 0.2, 1.0);
+        FAIL("opened channels nobody created");
+    } catch (const mush::exchange::ChannelError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK(what.find("dem component waited for the coupler (pid " + std::to_string(getpid()) +
+                        ")") != std::string::npos);
+        CHECK(what.find("it is running but has not created it") != std::string::npos);
+    }
 }
