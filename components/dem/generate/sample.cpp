@@ -226,6 +226,8 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
         left_wall.mode = WallMode::Prescribed;
         left_wall.velocity = {0, 0};
         left_wall.name = "left side wall";
+        // Its span walls (the box's top and bottom, for the servo's stress length) are gone.
+        left_wall.span_wall_a = left_wall.span_wall_b = -1;
         sim.add_wall(left_wall);
     }
     for (auto& v : sim.mutable_bodies().velocity)
