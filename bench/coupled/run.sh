@@ -35,3 +35,14 @@ print(f"  exchange alone / wall: {100*exch/total:.1f} %")
 print(f"  in-process estimate (same mapping, no exchange): {total-exch:.2f} s "
       f"-> separate processes cost x{total/(total-exch):.3f}")
 PY
+# The mapping alone on a step recorded from the same case (bench_mapping), 1 and 2 threads.
+if [ -x "$bin/bench_mapping" ]; then
+  rec="$out-record"
+  rm -rf "$rec"
+  "$bin/mush-couple" "$root/workflows/examples/coupled_C_small.ini" --out="$rec" \
+    --dem:run.input="$sample" --lattice.nx=290 --lattice.ny=370 --lattice.origin_x=-8e-4 \
+    --lattice.origin_y=-8e-4 --coupling.steps=2 --record="$rec/record" > "$rec.log" 2>&1
+  for t in 1 2; do
+    OMP_NUM_THREADS=$t "$bin/bench_mapping" "$rec/record" 290 370 40e-6 -8e-4 -8e-4 50
+  done
+fi

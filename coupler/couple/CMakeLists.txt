@@ -6,6 +6,7 @@ add_library(mush_coupler
   ini_split.cpp
   coupled_run.cpp
   replay.cpp
+  omp_wait.cpp
 )
 target_include_directories(mush_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mush_coupler PUBLIC mush_exchange OpenMP::OpenMP_CXX)

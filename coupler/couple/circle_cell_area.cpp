@@ -69,16 +69,19 @@ void circle_grid_areas(double cx, double cy, double r, const std::vector<double>
     XC.resize(ny + 1);
     gm.resize(ny + 1);
     gp.resize(ny + 1);
+    // asin is most of the cost: lines outside the disc need none (g is 0 or the half-disc),
+    // and g(x) + g(-x) is the half-disc, so each chord needs one.
+    const double half_disc = 0.5 * M_PI * r * r;
     for (size_t k = 0; k <= nx; ++k) {
         X[k] = std::clamp(xs[k] - cx, -r, r);
-        gX[k] = g(X[k], r);
+        gX[k] = X[k] <= -r ? 0.0 : X[k] >= r ? half_disc : g(X[k], r);
     }
     for (size_t l = 0; l <= ny; ++l) {
         Y[l] = ys[l] - cy;
         double a = std::fabs(Y[l]);
         XC[l] = a >= r ? 0.0 : std::sqrt(r * r - a * a);
-        gm[l] = g(-XC[l], r);
-        gp[l] = g(XC[l], r);
+        gm[l] = a >= r ? 0.5 * half_disc : g(-XC[l], r);
+        gp[l] = half_disc - gm[l];
     }
     auto Gt = [&](size_t k, size_t l) {
         double x = X[k], y = Y[l], s = y >= 0 ? 1.0 : -1.0;

@@ -5,6 +5,7 @@
 #include "common/run_directory.hpp"
 #include "coupled_run.hpp"
 #include "ini_split.hpp"
+#include "omp_wait.hpp"
 #include "replay.hpp"
 
 #include <fstream>
@@ -240,5 +241,6 @@ int body(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
+    mush::coupler::apply_default_omp_wait(argv);
     return mush::run_main("mush-couple", body, argc, argv);
 }

@@ -10,7 +10,7 @@ namespace mush::coupler {
 
 namespace {
 constexpr size_t kParallelCircles = 4096; // circles mapped per step before threads help
-constexpr size_t kParallelNodes = 200000; // lattice nodes scanned for the solid zone
+constexpr size_t kParallelNodes = 50000; // lattice nodes scanned for the solid zone
 } // namespace
 
 using exchange::NodeKind;
@@ -47,24 +47,18 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         body_x_[b] = pos[2 * b];
         body_y_[b] = pos[2 * b + 1];
     }
-    // Each circle's candidate cells (its bounding box) get fixed slots, filled in parallel; a
-    // stable counting sort by node then orders the shares by (node, circle) whatever the thread
-    // count, so sums per node are bitwise reproducible.
+    // Each circle's candidate cells (its bounding box) get fixed slots in area_, filled in
+    // parallel; the sums below run over circles in order, so they do not depend on the threads.
     const size_t nc = cbody.size();
-    struct Box {
-        double cx, cy, r;
-        long i0, i1, j0, j1;
-        uint32_t body;
-    };
-    std::vector<Box> boxes(nc);
-    std::vector<size_t> first(nc + 1, 0);
+    boxes_.resize(nc);
+    first_.assign(nc + 1, 0);
     for (size_t c = 0; c < nc; ++c) {
         size_t b = static_cast<size_t>(cbody[c]);
         if (b >= n_bodies_)
             throw exchange::SchemaError("dem_state: circle " + std::to_string(c) + " names body " +
                                         std::to_string(b) + " of " + std::to_string(n_bodies_));
         double ca = std::cos(ang[b]), sa = std::sin(ang[b]);
-        Box& bx = boxes[c];
+        Box& bx = boxes_[c];
         bx.cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
         bx.cy = pos[2 * b + 1] + sa * coff[2 * c] + ca * coff[2 * c + 1];
         bx.r = crad[c] * o_.hydrodynamic_radius;
@@ -78,10 +72,9 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         size_t cells = (bx.i1 >= bx.i0 && bx.j1 >= bx.j0)
                            ? static_cast<size_t>((bx.i1 - bx.i0 + 1) * (bx.j1 - bx.j0 + 1))
                            : 0;
-        first[c + 1] = first[c] + cells;
+        first_[c + 1] = first_[c] + cells;
     }
-    std::vector<Share>& raw = raw_; // kept between steps: no fresh pages to fault in
-    raw.resize(first[nc]);
+    area_.resize(first_[nc]); // kept between steps: no fresh pages to fault in
     // Threads only pay off for large states: on a small one (the demo, a few hundred grains)
     // the team's fork and barrier cost more than the work, and far more when the two cores are
     // also running the solvers.
@@ -89,9 +82,9 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     {
         std::vector<double> xs, ys, areas;
         GridAreaScratch scratch;
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
         for (size_t c = 0; c < nc; ++c) {
-            const Box& bx = boxes[c];
+            const Box& bx = boxes_[c];
             if (bx.i1 < bx.i0 || bx.j1 < bx.j0)
                 continue;
             xs.clear();
@@ -101,38 +94,41 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             for (long j = bx.j0; j <= bx.j1 + 1; ++j)
                 ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
             circle_grid_areas(bx.cx, bx.cy, bx.r, xs, ys, areas, scratch);
-            size_t k = first[c], w = xs.size() - 1;
-            for (long j = bx.j0; j <= bx.j1; ++j)
-                for (long i = bx.i0; i <= bx.i1; ++i)
-                    raw[k++] = {
-                        static_cast<uint32_t>(static_cast<size_t>(j) * g_.nx +
-                                              static_cast<size_t>(i)),
-                        bx.body,
-                        areas[static_cast<size_t>(j - bx.j0) * w + static_cast<size_t>(i - bx.i0)]};
+            std::copy(areas.begin(), areas.end(),
+                      area_.begin() + static_cast<std::ptrdiff_t>(first_[c]));
         }
     }
-    std::vector<size_t>& per_node = per_node_;
-    per_node.assign(nn + 1, 0);
-    for (const auto& sh : raw)
-        if (sh.area > 0)
-            ++per_node[sh.node + 1];
-    for (size_t n = 0; n < nn; ++n)
-        per_node[n + 1] += per_node[n];
-    shares_.resize(per_node[nn]);
-    for (const auto& sh : raw)
-        if (sh.area > 0)
-            shares_[per_node[sh.node]++] = sh;
 
-    std::vector<double> frac(nn, 0.0), usol(2 * nn, 0.0);
+    // The message's arrays of the previous step are taken back: no allocation per step.
+    auto reuse = [&](const char* name, size_t n) {
+        std::vector<double> v;
+        if (out.has(name))
+            v = std::move(out.f64_mut(name));
+        v.assign(n, 0.0);
+        return v;
+    };
+    std::vector<double> frac = reuse("solid_fraction", nn), usol = reuse("solid_velocity", 2 * nn);
     std::vector<uint8_t> kind(nn, static_cast<uint8_t>(NodeKind::Liquid));
     node_area_.assign(nn, 0.0);
-    for (const auto& sh : shares_) {
-        node_area_[sh.node] += sh.area;
-        double x = g_.node_x(sh.node % g_.nx), y = g_.node_y(sh.node / g_.nx);
-        double rx = x - body_x_[sh.body], ry = y - body_y_[sh.body];
-        // rigid-body velocity at the node: v + omega x r
-        usol[2 * sh.node] += sh.area * (vel[2 * sh.body] - omg[sh.body] * ry);
-        usol[2 * sh.node + 1] += sh.area * (vel[2 * sh.body + 1] + omg[sh.body] * rx);
+    for (size_t c = 0; c < nc; ++c) {
+        const Box& bx = boxes_[c];
+        const size_t b = bx.body;
+        const double vx = vel[2 * b], vy = vel[2 * b + 1], w = omg[b];
+        const double* a = area_.data() + first_[c];
+        for (long j = bx.j0; j <= bx.j1; ++j) {
+            const double ry = g_.node_y(static_cast<size_t>(j)) - body_y_[b];
+            const size_t row = static_cast<size_t>(j) * g_.nx;
+            for (long i = bx.i0; i <= bx.i1; ++i, ++a) {
+                if (*a <= 0)
+                    continue;
+                const size_t n = row + static_cast<size_t>(i);
+                const double rx = g_.node_x(static_cast<size_t>(i)) - body_x_[b];
+                node_area_[n] += *a;
+                // rigid-body velocity at the node: v + omega x r
+                usol[2 * n] += *a * (vx - w * ry);
+                usol[2 * n + 1] += *a * (vy + w * rx);
+            }
+        }
     }
     for (size_t n = 0; n < nn; ++n) {
         if (node_area_[n] > 0) {
@@ -225,15 +221,30 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
         throw exchange::SchemaError("lbm_output: hydro_force has " + std::to_string(f.size() / 2) +
                                     " nodes, the lattice has " + std::to_string(g_.nodes()));
     std::vector<double> force(2 * n_bodies_, 0.0), torque(n_bodies_, 0.0);
-    for (const auto& sh : shares_) {
-        if (kind_[sh.node] != static_cast<uint8_t>(NodeKind::PartiallySaturated))
-            continue;
-        double w = sh.area / node_area_[sh.node];
-        double fx = w * f[2 * sh.node], fy = w * f[2 * sh.node + 1];
-        double x = g_.node_x(sh.node % g_.nx), y = g_.node_y(sh.node / g_.nx);
-        force[2 * sh.body] += fx;
-        force[2 * sh.body + 1] += fy;
-        torque[sh.body] += (x - body_x_[sh.body]) * fy - (y - body_y_[sh.body]) * fx;
+    const auto psm = static_cast<uint8_t>(NodeKind::PartiallySaturated);
+    for (size_t c = 0; c < boxes_.size(); ++c) {
+        const Box& bx = boxes_[c];
+        const size_t b = bx.body;
+        const double* a = area_.data() + first_[c];
+        double fx_b = 0, fy_b = 0, t_b = 0;
+        for (long j = bx.j0; j <= bx.j1; ++j) {
+            const double ry = g_.node_y(static_cast<size_t>(j)) - body_y_[b];
+            const size_t row = static_cast<size_t>(j) * g_.nx;
+            for (long i = bx.i0; i <= bx.i1; ++i, ++a) {
+                const size_t n = row + static_cast<size_t>(i);
+                if (*a <= 0 || kind_[n] != psm)
+                    continue;
+                const double w = *a / node_area_[n];
+                const double fx = w * f[2 * n], fy = w * f[2 * n + 1];
+                const double rx = g_.node_x(static_cast<size_t>(i)) - body_x_[b];
+                fx_b += fx;
+                fy_b += fy;
+                t_b += rx * fy - ry * fx;
+            }
+        }
+        force[2 * b] += fx_b;
+        force[2 * b + 1] += fy_b;
+        torque[b] += t_b;
     }
     dem_input.step = lbm_output.step;
     dem_input.time_s = lbm_output.time_s;

@@ -11,6 +11,8 @@
 //    paper, section 2.5), and walls are the DEM's own.
 // The contributions of every circle to every node are kept from to_lattice, so to_bodies is the
 // exact transpose of the mapping: momentum given to the liquid is momentum taken from the grains.
+// The areas are computed in parallel into fixed slots; the sums over circles run in circle order
+// on one thread, so the result is bitwise the same whatever the thread count.
 #include "exchange/message.hpp"
 #include "lattice_geometry.hpp"
 
@@ -35,16 +37,17 @@ class Mapping {
     const LatticeGeometry& geometry() const { return g_; }
 
   private:
-    struct Share {
-        uint32_t node;
+    // A circle's bounding box of cells; its areas lie in area_[first_[c]...] row by row.
+    struct Box {
+        double cx, cy, r; // m, the shrunk circle
+        long i0, i1, j0, j1;
         uint32_t body;
-        double area; // m^2 of this body's circles inside the node's cell
     };
     LatticeGeometry g_;
     MappingOptions o_;
-    std::vector<Share> shares_;     // sorted by node
-    std::vector<Share> raw_;        // per-circle candidate cells (scratch)
-    std::vector<size_t> per_node_;  // counting-sort offsets (scratch)
+    std::vector<Box> boxes_;        // per circle, from the last to_lattice
+    std::vector<size_t> first_;     // per circle, offset of its cells in area_
+    std::vector<double> area_;      // m^2 of each circle inside each cell of its box
     std::vector<double> node_area_; // total solid area per node (before clipping)
     std::vector<uint8_t> kind_;     // node kinds of the last to_lattice
     std::vector<double> body_x_, body_y_;
