@@ -12,6 +12,7 @@ add_library(mush_analysis
   dic/sequence.cpp
   dic/strain.cpp
   dic/subset_correlator.cpp
+  experiment/radiograph_experiment.cpp
   image/filters.cpp
   image/hdf5_stack.cpp
   normalize/normalize.cpp
@@ -64,6 +65,7 @@ endforeach()
 add_executable(mush-analyze
   cli/commands.cpp
   cli/dic_command.cpp
+  cli/experiment_command.cpp
   cli/main.cpp
   cli/paper_command.cpp
   cli/paper_compare_command.cpp

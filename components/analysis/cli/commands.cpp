@@ -4,6 +4,7 @@
 namespace mush::analysis::cli {
 
 void register_dic_command(SubcommandTable&);
+void register_experiment_command(SubcommandTable&);
 void register_paper_command(SubcommandTable&);
 void register_paper_compare_command(SubcommandTable&);
 void register_profile_command(SubcommandTable&);
@@ -13,6 +14,7 @@ void register_validate_command(SubcommandTable&);
 
 void register_all_commands(SubcommandTable& t) {
     register_dic_command(t);
+    register_experiment_command(t);
     register_paper_command(t);
     register_paper_compare_command(t);
     register_profile_command(t);

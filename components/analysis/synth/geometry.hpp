@@ -16,4 +16,14 @@ struct ImagingGeometry {
     double y_m(double j) const { return origin_y_m + (height - j - 0.5) * pixel_size_m; }
 };
 
+// Sample drift: the sample (stage, furnace) moves relative to the detector by (dx, dy) m per
+// frame, so frame k sees the scene shifted by k (dx, dy): the same as the field of view moving
+// the other way.
+inline ImagingGeometry drifted(ImagingGeometry g, double dx_m_per_frame, double dy_m_per_frame,
+                               int frame) {
+    g.origin_x_m -= dx_m_per_frame * frame;
+    g.origin_y_m -= dy_m_per_frame * frame;
+    return g;
+}
+
 } // namespace mush::analysis
