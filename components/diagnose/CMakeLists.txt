@@ -12,6 +12,11 @@ add_library(mush_diagnose
   diagnose/model.cpp
   diagnose/report.cpp
   diagnose/residual.cpp
+  grain_liquid/effects.cpp
+  grain_liquid/grain_liquid_model.cpp
+  grain_liquid/member.cpp
+  grain_liquid/setup.cpp
+  grain_liquid/synth_experiment.cpp
   imaging/black_body_background.cpp
   imaging/effects/beam_hardening.cpp
   imaging/effects/detector_offset.cpp
@@ -26,7 +31,10 @@ target_include_directories(mush_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mush_diagnose PUBLIC mush_analysis mush_exchange Eigen3::Eigen GSL::gsl
                       Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(mush_diagnose PRIVATE
-  MUSH_DIAGNOSE_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+  MUSH_DIAGNOSE_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
+  MUSH_GRAIN_LIQUID_BIN_DIR="$<TARGET_FILE_DIR:mush-dem>"
+  MUSH_GRAIN_LIQUID_WORKFLOW="${CMAKE_SOURCE_DIR}/workflows/experiments/grain_liquid/member.ini")
+target_link_libraries(mush_diagnose PUBLIC OpenMP::OpenMP_CXX Threads::Threads)
 
 add_library(mush_diagnose_validation
   validation/register.cpp

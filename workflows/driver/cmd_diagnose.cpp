@@ -6,7 +6,10 @@
 #ifdef MUSH_HAVE_DIAGNOSE
 namespace mush::diagnose {
 int diagnose_command(const std::vector<std::string>& args);
+namespace grain_liquid {
+int synth_experiment_command(const std::vector<std::string>& args);
 }
+} // namespace mush::diagnose
 #endif
 
 namespace mush::driver {
@@ -17,6 +20,16 @@ int cmd_diagnose(const std::vector<std::string>& args) {
 #else
     (void)args;
     throw InputError("this mush was built without components/diagnose (mush diagnose)");
+#endif
+}
+
+// `mush synth-experiment --truth FILE.ini --out DIR`: a synthetic grain-liquid experiment.
+int cmd_synth_experiment(const std::vector<std::string>& args) {
+#ifdef MUSH_HAVE_DIAGNOSE
+    return diagnose::grain_liquid::synth_experiment_command(args);
+#else
+    (void)args;
+    throw InputError("this mush was built without components/diagnose (mush synth-experiment)");
 #endif
 }
 

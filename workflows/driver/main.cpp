@@ -38,6 +38,8 @@ const char* usage =
     "  mush list                      the workflows shipped, one line each\n"
     "  mush diagnose --experiment DIR [--model FILE.ini] --out DIR\n"
     "                                 measured-data loop: residual, missing effect, report\n"
+    "  mush synth-experiment --truth FILE.ini --out DIR\n"
+    "                                 synthetic grain-liquid experiment (radiographs)\n"
     "  mush exchange dump SEGMENT FILE  write the message in a shared-memory channel as .h5\n"
     "  mush exchange schema           print the exchange schema (markdown)\n"
     "  mush exchange clean            remove stale mush segments of dead processes\n"
@@ -68,7 +70,9 @@ int body(int argc, char** argv) {
         return cmd_exchange(args);
     if (cmd == "diagnose")
         return cmd_diagnose(args);
-    throw InputError("unknown command '" + cmd + "'; commands: run, validate, list, exchange, diagnose");
+    if (cmd == "synth-experiment")
+        return cmd_synth_experiment(args);
+    throw InputError("unknown command '" + cmd + "'; commands: run, validate, list, exchange, diagnose, synth-experiment");
 }
 } // namespace
 } // namespace mush::driver

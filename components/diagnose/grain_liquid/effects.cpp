@@ -1,0 +1,64 @@
+#include "grain_liquid/effects.hpp"
+
+#include "common/error.hpp"
+
+#include <cmath>
+
+namespace mush::diagnose::grain_liquid {
+
+std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names, const Setup& s,
+                                           double pixel_size_m) {
+    const double mu = s.viscosity;
+    std::vector<EffectDefinition> all = {
+        {{"gravity_buoyancy",
+          "gravity on the grains' buoyant weight (rho_S - rho_L) V g along -y (dem.gravity, "
+          "dem.liquid_density)",
+          {{"g", "m/s^2", 0, 5.0, "gravitational acceleration"}}},
+         [](Knobs& k, const std::vector<double>& v) { k.gravity = v[0]; }},
+        {{"side_wall",
+          "a rigid wall at the sample's left edge (generate.keep_left_wall); presence 0..1, the "
+          "observables blended linearly between without and with it",
+          {{"presence", "1", 0, 1.0, "1: the wall is there"}}},
+         [](Knobs& k, const std::vector<double>& v) { k.side_wall = v[0] >= 0.5; }},
+        {{"hele_shaw",
+          "through-thickness wall friction on the liquid, -k u with k = 12 mu / h^2 "
+          "(lbm.hele_shaw_gap = h)",
+          {{"k", "Pa s/m^2", 0, 12 * mu / (200e-6 * 200e-6),
+            "friction coefficient 12 mu / h^2 (the step is h = 200 um)"}}},
+         [mu](Knobs& k, const std::vector<double>& v) {
+             k.hele_shaw_gap = v[0] > 0 ? std::sqrt(12 * mu / v[0]) : 0.0;
+         }},
+        {{"window_friction",
+          "grain-window friction F = -c A v of the liquid film between grains and windows "
+          "(dem.window_friction)",
+          {{"c", "Pa s/m", 0, 5000.0, "c = 2 mu_L / film thickness"}}},
+         [](Knobs& k, const std::vector<double>& v) { k.window_friction = v[0]; }},
+        {{"sample_drift",
+          "the sample drifts relative to the detector by (dx, dy) per frame (imaging)",
+          {{"dx", "m/frame", 0, 0.5 * pixel_size_m, "drift along x per frame"},
+           {"dy", "m/frame", 0, 0.5 * pixel_size_m, "drift along y (up) per frame"}}},
+         [](Knobs& k, const std::vector<double>& v) {
+             k.drift_x = v[0];
+             k.drift_y = v[1];
+         },
+         false, false},
+    };
+    std::vector<EffectDefinition> out;
+    for (const auto& n : names) {
+        bool found = false;
+        std::string known;
+        for (const auto& e : all) {
+            known += (known.empty() ? "" : ", ") + e.spec.name;
+            if (e.spec.name == n) {
+                out.push_back(e);
+                found = true;
+            }
+        }
+        if (!found)
+            throw InputError("grain_liquid.candidates: '" + n + "' is not a known effect (" +
+                             known + ")");
+    }
+    return out;
+}
+
+} // namespace mush::diagnose::grain_liquid

@@ -1,0 +1,394 @@
+#include "grain_liquid/grain_liquid_model.hpp"
+
+#include "common/error.hpp"
+#include "common/plot.hpp"
+#include "common/run_directory.hpp"
+#include "tiff/tiff_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace mush::diagnose::grain_liquid {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string num(double v, const char* f = "%.4g") {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+} // namespace
+
+void declare_grain_liquid_options(Options& o) {
+    analysis::declare_experiment_options(o, false);
+    declare_setup_options(o);
+}
+
+GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
+    if (o.config_files().empty())
+        throw InputError("grain_liquid: the experiment has no experiment.ini");
+    experiment_dir_ = fs::path(o.config_files().front()).parent_path();
+    frames_.decl = analysis::experiment_declaration(o);
+    const fs::path dir = experiment_dir_;
+    const analysis::ImageStack raw = analysis::read_tiff(dir / o.get_text("experiment.stack"));
+    const analysis::Image dark = analysis::read_tiff_image(dir / o.get_text("experiment.dark"));
+    const analysis::Image open =
+        analysis::read_tiff_image(dir / o.get_text("experiment.open_beam"));
+    frames_.width_px = raw.width();
+    frames_.height_px = raw.height();
+    frames_.frames = int(raw.size());
+    effects_ = make_effects(setup_.candidates, setup_, frames_.decl.pixel_size_m);
+    for (size_t e = 0; e < effects_.size(); ++e)
+        for (size_t p = 0; p < effects_[e].spec.parameters.size(); ++p)
+            unit_params_.push_back({int(e), int(p)});
+    fs::create_directories(setup_.cache);
+    own_log_ = Log(setup_.cache / "model_log.txt");
+
+    const double t0 = wall_seconds();
+    const analysis::ExperimentAnalysis ea =
+        analysis::analyse_experiment(raw, dark, open, frames_.decl, setup_.bins);
+    const double t_exp = wall_seconds() - t0;
+    experiment_delta_ = ea.delta_last.relative();
+
+    // The base ensemble: the model's prediction at the base and its spread (the noise floor).
+    Knobs k0;
+    k0.friction = setup_.friction_start;
+    std::vector<Job> jobs;
+    for (long s : setup_.seeds)
+        jobs.push_back({k0, s, uint64_t(1000 + s)});
+    const auto members = run_members(setup_, frames_, jobs, &own_log_);
+    const size_t n_all = ea.profiles.size();
+    for (const auto& m : members)
+        if (m.profiles.size() != n_all)
+            throw RuntimeFailure("grain_liquid: a member's profiles differ in size from the "
+                                 "experiment's");
+    for (size_t i = 0; i < n_all; ++i) {
+        bool ok = std::isfinite(ea.profiles.value[i]);
+        for (const auto& m : members)
+            ok = ok && std::isfinite(m.profiles.value[i]);
+        if (ok)
+            kept_.push_back(i);
+    }
+    if (kept_.size() < 8)
+        throw InputError("grain_liquid: only " + std::to_string(kept_.size()) +
+                         " profile points are defined in both experiment and model (DIC found "
+                         "too few valid points: check pixel size, grain size, field of view)");
+    const double N = double(members.size());
+    std::map<std::string, std::pair<double, int>> pooled; // group -> (sum of var, count)
+    std::vector<double> mean(kept_.size(), 0.0);
+    for (size_t q = 0; q < kept_.size(); ++q) {
+        const size_t i = kept_[q];
+        for (const auto& m : members)
+            mean[q] += m.profiles.value[i] / N;
+        double var = 0;
+        for (const auto& m : members)
+            var += std::pow(m.profiles.value[i] - mean[q], 2) / (N - 1);
+        auto& g = pooled[ea.profiles.group[i]];
+        g.first += var;
+        g.second += 1;
+    }
+    base_.obs = mean;
+    base_.delta.assign(experiment_delta_.size(), 0.0);
+    for (const auto& m : members) {
+        base_.member_obs.push_back({});
+        for (size_t i : kept_)
+            base_.member_obs.back().push_back(m.profiles.value[i]);
+        for (size_t y = 0; y < base_.delta.size() && y < m.delta_relative.size(); ++y)
+            base_.delta[y] += m.delta_relative[y] / N;
+        base_.run_wall_s += m.run_wall_s;
+        base_.imaging_wall_s += m.imaging_wall_s;
+    }
+    for (size_t q = 0; q < kept_.size(); ++q) {
+        const size_t i = kept_[q];
+        const auto& g = pooled[ea.profiles.group[i]];
+        const double sigma = std::sqrt(g.first / g.second) * std::sqrt(1 + 1 / N);
+        obs_.labels.push_back(ea.profiles.labels[i]);
+        obs_.values.push_back(ea.profiles.value[i]);
+        obs_.noise.push_back(std::max(sigma, 1e-6));
+        obs_.scale.push_back(1.0);
+        obs_.coordinate.push_back(ea.profiles.coordinate_m[i]);
+        obs_.group.push_back(ea.profiles.group[i]);
+    }
+    obs_.unit = "1";
+    obs_.coordinate_name = "position (x across, Y ahead of the plate)";
+    obs_.coordinate_unit = "m";
+    obs_.noise_source = "ensemble spread of " + std::to_string(members.size()) +
+                        " assemblies (generation seeds " + o.get_text("grain_liquid.seeds") +
+                        "), pooled per profile, x sqrt(1 + 1/N)";
+    obs_.error_metric = "RMS over the profile points of measured - model (displacements / "
+                        "push-plate displacement; eps_vol)";
+    facts_ = {{"experiment", fs::absolute(experiment_dir_).string()},
+              {"frames", frames_.frames},
+              {"field_of_view_px", {frames_.width_px, frames_.height_px}},
+              {"pixel_size_m", frames_.decl.pixel_size_m},
+              {"plate_displacement_last_m", ea.plate_displacement_m.back()},
+              {"experiment_g_S0", ea.g_S0},
+              {"experiment_L_alloy0_m", ea.L_alloy0_m},
+              {"experiment_dic_valid_fraction", ea.dic_valid_fraction},
+              {"dic_subset_px", ea.subset_px},
+              {"dic_step_px", ea.step_px},
+              {"experiment_analysis_wall_s", t_exp},
+              {"seeds", setup_.seeds},
+              {"observables_kept", kept_.size()},
+              {"observables_total", n_all},
+              {"e_norm_base_percent", e_norm_against_experiment(base_.delta)},
+              {"base_ensemble_wall_s", wall_seconds() - t0 - t_exp},
+              {"workflow", fs::absolute(setup_.workflow).string()},
+              {"cache", setup_.cache.string()}};
+}
+
+std::string GrainLiquidModel::name() const {
+    return "grain-liquid: coupled LBM-DEM ensemble of " + std::to_string(setup_.seeds.size()) +
+           " assemblies, imaged by XIP + DIC";
+}
+
+std::vector<ParameterSpec> GrainLiquidModel::base_parameters() const {
+    return {{"friction", "1", setup_.friction_start, setup_.friction_step,
+             "grain sliding friction (dem.friction; the paper calibrates it)"}};
+}
+
+std::vector<EffectSpec> GrainLiquidModel::candidate_effects() const {
+    std::vector<EffectSpec> out;
+    for (const auto& e : effects_)
+        out.push_back(e.spec);
+    return out;
+}
+
+Knobs GrainLiquidModel::knobs(const Configuration& c) const {
+    Knobs k;
+    k.friction = c.base.empty() ? setup_.friction_start : c.base[0];
+    for (size_t e = 0; e < effects_.size() && e < c.effects.size(); ++e) {
+        bool on = false;
+        for (size_t p = 0; p < c.effects[e].size(); ++p) {
+            const double off = effects_[e].spec.parameters[p].off_value;
+            on = on || (effects_[e].one_sided ? c.effects[e][p] > off : c.effects[e][p] != off);
+        }
+        if (on)
+            effects_[e].apply(k, c.effects[e]);
+    }
+    return k;
+}
+
+GrainLiquidModel::Ensemble GrainLiquidModel::run_ensemble(const Knobs& k) const {
+    std::vector<Job> jobs;
+    for (long s : setup_.seeds)
+        jobs.push_back({k, s, uint64_t(1000 + s)});
+    const auto members = run_members(setup_, frames_, jobs, &own_log_);
+    Ensemble en;
+    const double N = double(members.size());
+    en.obs.assign(kept_.size(), 0.0);
+    en.delta.assign(experiment_delta_.size(), 0.0);
+    for (const auto& m : members) {
+        en.member_obs.push_back({});
+        for (size_t q = 0; q < kept_.size(); ++q) {
+            double v = m.profiles.value.at(kept_[q]);
+            // A profile point this run could not measure (DIC lost it) keeps the base value.
+            if (!std::isfinite(v))
+                v = base_.obs[q];
+            en.obs[q] += v / N;
+            en.member_obs.back().push_back(v);
+        }
+        for (size_t y = 0; y < en.delta.size(); ++y) {
+            const double v = y < m.delta_relative.size() ? m.delta_relative[y] : NAN;
+            en.delta[y] += (std::isfinite(v) ? v : base_.delta[y]) / N;
+        }
+        en.run_wall_s += m.run_wall_s;
+        en.imaging_wall_s += m.imaging_wall_s;
+    }
+    return en;
+}
+
+void GrainLiquidModel::ensure_units(const std::vector<int>& units) const {
+    std::vector<int> missing;
+    {
+        std::lock_guard<std::mutex> g(mutex_);
+        for (int u : units)
+            if (!units_.count(u) && std::find(missing.begin(), missing.end(), u) == missing.end())
+                missing.push_back(u);
+    }
+    if (missing.empty())
+        return;
+    // All missing signature ensembles in one batch, so that they run concurrently.
+    std::vector<Job> jobs;
+    std::vector<Knobs> ks;
+    for (int u : missing) {
+        Configuration c = base_configuration();
+        if (u < 0)
+            c.base[0] += setup_.friction_step;
+        else {
+            const auto [e, p] = unit_params_[size_t(u)];
+            c.effects[size_t(e)][size_t(p)] += effects_[size_t(e)].spec.parameters[size_t(p)].step;
+        }
+        ks.push_back(knobs(c));
+        for (long s : setup_.seeds)
+            jobs.push_back({ks.back(), s, uint64_t(1000 + s)});
+    }
+    run_members(setup_, frames_, jobs, &own_log_); // fills the cache; read back below
+    for (size_t i = 0; i < missing.size(); ++i) {
+        Ensemble en = run_ensemble(ks[i]);
+        std::lock_guard<std::mutex> g(mutex_);
+        units_[missing[i]] = std::move(en);
+    }
+}
+
+const GrainLiquidModel::Ensemble& GrainLiquidModel::unit(int u) const {
+    std::lock_guard<std::mutex> g(mutex_);
+    return units_.at(u);
+}
+
+std::pair<std::vector<double>, std::vector<double>>
+GrainLiquidModel::combine(const Configuration& c) const {
+    std::vector<double> obs = base_.obs, delta = base_.delta;
+    auto add = [&](int u, double w) {
+        if (w == 0)
+            return;
+        const Ensemble& en = unit(u);
+        for (size_t q = 0; q < obs.size(); ++q)
+            obs[q] += w * (en.obs[q] - base_.obs[q]);
+        for (size_t y = 0; y < delta.size(); ++y)
+            delta[y] += w * (en.delta[y] - base_.delta[y]);
+    };
+    add(-1, (c.base.at(0) - setup_.friction_start) / setup_.friction_step);
+    for (size_t u = 0; u < unit_params_.size(); ++u) {
+        const auto [e, p] = unit_params_[u];
+        const ParameterSpec& s = effects_[size_t(e)].spec.parameters[size_t(p)];
+        double w = (c.effects.at(size_t(e)).at(size_t(p)) - s.off_value) / s.step;
+        // One-sided effects (gravity with the declared alloy's densities, a wall, a friction)
+        // have no negative amplitude: below off they predict what off does.
+        if (effects_[size_t(e)].one_sided)
+            w = std::max(0.0, w);
+        add(int(u), w);
+    }
+    return {obs, delta};
+}
+
+std::vector<std::vector<double>>
+GrainLiquidModel::predict_many(const std::vector<Configuration>& cs) const {
+    std::vector<int> needed;
+    for (const auto& c : cs) {
+        if (c.base.at(0) != setup_.friction_start)
+            needed.push_back(-1);
+        for (size_t u = 0; u < unit_params_.size(); ++u) {
+            const auto [e, p] = unit_params_[u];
+            if (c.effects.at(size_t(e)).at(size_t(p)) !=
+                effects_[size_t(e)].spec.parameters[size_t(p)].off_value)
+                needed.push_back(int(u));
+        }
+    }
+    ensure_units(needed);
+    std::vector<std::vector<double>> out;
+    for (const auto& c : cs)
+        out.push_back(combine(c).first);
+    return out;
+}
+
+std::vector<double> GrainLiquidModel::predict(const Configuration& c) const {
+    return predict_many({c}).front();
+}
+
+double GrainLiquidModel::e_norm_against_experiment(const std::vector<double>& delta) const {
+    double s = 0;
+    size_t n = 0;
+    for (size_t y = 0; y < delta.size() && y < experiment_delta_.size(); ++y)
+        if (std::isfinite(delta[y]) && std::isfinite(experiment_delta_[y])) {
+            s += std::fabs(delta[y] - experiment_delta_[y]);
+            ++n;
+        }
+    return n ? 100 * s / double(n) : NAN;
+}
+
+nlohmann::json GrainLiquidModel::describe() const {
+    nlohmann::json j = facts_;
+    nlohmann::json sig = nlohmann::json::object();
+    std::lock_guard<std::mutex> g(mutex_);
+    for (const auto& [u, en] : units_) {
+        double s2 = 0;
+        for (size_t q = 0; q < en.obs.size(); ++q)
+            s2 += std::pow((en.obs[q] - base_.obs[q]) / obs_.noise[q], 2);
+        const std::string name =
+            u < 0 ? "friction"
+                  : effects_[size_t(unit_params_[size_t(u)].first)].spec.name + "." +
+                        effects_[size_t(unit_params_[size_t(u)].first)]
+                            .spec.parameters[size_t(unit_params_[size_t(u)].second)]
+                            .name;
+        sig[name] = {{"signature_chi2_at_step", s2},
+                     {"run_wall_s", en.run_wall_s},
+                     {"imaging_wall_s", en.imaging_wall_s}};
+    }
+    j["signatures"] = sig;
+    return j;
+}
+
+std::string GrainLiquidModel::report_section() const {
+    std::ostringstream o;
+    o << "## Grain-liquid model\n\n"
+      << "Experiment: `" << facts_.value("experiment", "") << "`, " << frames_.frames
+      << " frames of " << frames_.width_px << " x " << frames_.height_px << " px ("
+      << num(frames_.decl.pixel_size_m * 1e6) << " um), plate travel "
+      << num(facts_.value("plate_displacement_last_m", 0.0) * 1e6) << " um. Ensemble: "
+      << setup_.seeds.size() << " assemblies, workflow `" << setup_.workflow.string()
+      << "`; every member is rendered with the detector and analysed by the same XIP + DIC "
+         "pipeline as the experiment.\n\n"
+      << "e_norm (Eq. 11) of the base ensemble against the experiment: **"
+      << num(facts_.value("e_norm_base_percent", NAN)) << " %**.\n\n"
+      << "The prediction is linearised: base ensemble plus each signature ensemble (its "
+         "parameter at its step) scaled; `verification.json` holds one ensemble of the real "
+         "model at the final configuration.\n\n"
+      << "| signature | chi2 of (step - base) / noise | run s (sum over members) |\n|---|---|---|\n";
+    const auto d = describe();
+    for (const auto& [name, s] : d["signatures"].items())
+        o << "| " << name << " | " << num(s.value("signature_chi2_at_step", 0.0)) << " | "
+          << num(s.value("run_wall_s", 0.0)) << " |\n";
+    return o.str();
+}
+
+void GrainLiquidModel::write_artifacts(const fs::path& dir, const Configuration& base,
+                                       const Configuration& final_fit) const {
+    const auto [base_obs, base_delta] = combine(base);
+    const auto [fin_obs, fin_delta] = combine(final_fit);
+    nlohmann::json v = {{"e_norm_base_percent", e_norm_against_experiment(base_delta)},
+                        {"e_norm_final_linearised_percent", e_norm_against_experiment(fin_delta)}};
+    // One ensemble of the real coupled model at the final configuration.
+    const Knobs k = knobs(final_fit);
+    std::vector<double> ver_obs;
+    if (knobs(base).gravity != k.gravity || knobs(base).side_wall != k.side_wall ||
+        knobs(base).hele_shaw_gap != k.hele_shaw_gap ||
+        knobs(base).window_friction != k.window_friction || knobs(base).drift_x != k.drift_x ||
+        knobs(base).drift_y != k.drift_y || knobs(base).friction != k.friction) {
+        const double t0 = wall_seconds();
+        const Ensemble en = run_ensemble(k);
+        double s2 = 0, n2 = 0;
+        for (size_t q = 0; q < en.obs.size(); ++q) {
+            s2 += std::pow(obs_.values[q] - en.obs[q], 2);
+            n2 += std::pow(obs_.noise[q], 2);
+        }
+        ver_obs = en.obs;
+        v["verification_error"] = std::sqrt(s2 / double(en.obs.size()));
+        v["noise_floor"] = std::sqrt(n2 / double(en.obs.size()));
+        v["e_norm_final_run_percent"] = e_norm_against_experiment(en.delta);
+        v["verification_wall_s"] = wall_seconds() - t0;
+    }
+    write_file_atomic(dir / "verification.json", v.dump(2));
+    std::ostringstream csv;
+    csv << "label,group,coordinate_m,measured,noise,base,final,final_run\n";
+    for (size_t q = 0; q < obs_.size(); ++q)
+        csv << obs_.labels[q] << "," << obs_.group[q] << "," << obs_.coordinate[q] << ","
+            << obs_.values[q] << "," << obs_.noise[q] << "," << base_obs[q] << "," << fin_obs[q]
+            << "," << (ver_obs.empty() ? NAN : ver_obs[q]) << "\n";
+    write_file_atomic(dir / "grain_liquid_profiles.csv", csv.str());
+    std::ostringstream dat;
+    dat << "# Y_m experiment base final (delta/u_p, Eq. 11 scan)\n";
+    for (size_t y = 0; y < experiment_delta_.size(); y += 10)
+        dat << frames_.decl.mean_grain_size_m + 1e-6 * double(y) << " " << experiment_delta_[y]
+            << " " << base_delta[y] << " " << fin_delta[y] << "\n";
+    write_file_atomic(dir / "delta_profile.dat", dat.str());
+    draw_plot(dir, "delta_profile",
+              gnuplot_preamble("delta_profile") +
+                  "set xlabel 'Y ahead of the plate [m]'\nset ylabel 'delta / u_p'\n"
+                  "plot 'delta_profile.dat' u 1:2 w l lw 2 t 'experiment', '' u 1:3 w l t "
+                  "'base model', '' u 1:4 w l t 'final model'\n");
+}
+
+} // namespace mush::diagnose::grain_liquid

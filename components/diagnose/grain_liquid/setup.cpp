@@ -1,0 +1,129 @@
+#include "grain_liquid/setup.hpp"
+
+#include "common/error.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace mush::diagnose::grain_liquid {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<std::string> split(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string t;
+    while (std::getline(ss, t, ',')) {
+        t.erase(0, t.find_first_not_of(" \t"));
+        t.erase(t.find_last_not_of(" \t") + 1);
+        if (!t.empty())
+            out.push_back(t);
+    }
+    return out;
+}
+} // namespace
+
+fs::path default_bin_dir() {
+    if (const char* d = std::getenv("MUSH_BIN_DIR"))
+        return d;
+    return MUSH_GRAIN_LIQUID_BIN_DIR;
+}
+
+double ini_value(const std::string& text, const std::string& section, const std::string& key,
+                 double fallback) {
+    std::istringstream in(text);
+    std::string line, current;
+    double value = fallback;
+    while (std::getline(in, line)) {
+        line = line.substr(0, line.find('#'));
+        const auto b = line.find_first_not_of(" \t\r");
+        if (b == std::string::npos)
+            continue;
+        line = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
+        if (line.front() == '[') {
+            current = line.substr(1, line.size() - 2);
+            continue;
+        }
+        const auto eq = line.find('=');
+        if (current == section && eq != std::string::npos) {
+            std::string k = line.substr(0, eq);
+            k = k.substr(0, k.find_last_not_of(" \t") + 1);
+            if (k == key)
+                value = std::stod(line.substr(line.find_first_not_of(" \t", eq + 1)));
+        }
+    }
+    return value;
+}
+
+void declare_setup_options(Options& o) {
+    o.text("grain_liquid.workflow", MUSH_GRAIN_LIQUID_WORKFLOW,
+           "`mush run` workflow every ensemble member runs (stages generate, shear); its "
+           "[lbm] rho0, viscosity, thickness and [dem] thickness are the liquid and cell");
+    o.text("grain_liquid.seeds", "11,12,13",
+           "generation seeds of the ensemble (one assembly each; at least 3)");
+    o.integer("grain_liquid.jobs", 2, "1", "ensemble members run at once", 1, 64);
+    o.text("grain_liquid.cache", "mush-grain-liquid-cache",
+           "folder of the member runs, reused by fingerprint");
+    o.text("grain_liquid.bin_dir", "", "folder holding `mush` (empty: $MUSH_BIN_DIR or the build)");
+    o.integer("grain_liquid.bins", 8, "1", "points per profile", 2, 100);
+    o.text("grain_liquid.candidates",
+           "gravity_buoyancy,side_wall,hele_shaw,window_friction,sample_drift",
+           "candidate effects, comma-separated");
+    o.real("grain_liquid.friction", 0.05, "1",
+           "base parameter: grain sliding friction dem.friction, start value", 0, 10);
+    o.real("grain_liquid.friction_step", 0.05, "1", "its finite-difference step", 0, 10, true);
+    o.real("render.mu_cell", 2400, "1/m", "absorption of the cell windows", 0);
+    o.real("render.cell_thickness", 300e-6, "m", "both windows together", 0);
+    o.real("render.incident_counts", 30000, "counts", "I_0 per pixel per exposure", 0, 1e9, true);
+    o.real("render.blur_sigma", 1.0, "px", "detector blur", 0, 100);
+    o.flag("render.poisson", true, "photon noise");
+    o.real("render.read_noise", 5, "counts", "read noise RMS", 0);
+    o.real("render.dark_counts", 200, "counts", "dark current", 0);
+    o.real("render.flat_amplitude", 0.03, "1", "flat-field pattern amplitude", 0, 0.9);
+    o.integer("render.supersample", 2, "1", "sub-samples per pixel side on grain edges", 1, 16);
+}
+
+Setup make_setup(const Options& o) {
+    Setup s;
+    s.workflow = o.get_text("grain_liquid.workflow");
+    std::ifstream in(s.workflow);
+    if (!in)
+        throw InputError("grain_liquid.workflow: cannot read '" + s.workflow.string() + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    s.workflow_text = ss.str();
+    for (const auto& t : split(o.get_text("grain_liquid.seeds")))
+        s.seeds.push_back(std::stol(t));
+    if (s.seeds.size() < 3)
+        throw InputError("grain_liquid.seeds: an ensemble needs at least 3 seeds, got '" +
+                         o.get_text("grain_liquid.seeds") + "'");
+    s.jobs = int(o.get_integer("grain_liquid.jobs"));
+    s.cache = fs::absolute(o.get_text("grain_liquid.cache"));
+    s.bin_dir = o.get_text("grain_liquid.bin_dir").empty()
+                    ? default_bin_dir()
+                    : fs::path(o.get_text("grain_liquid.bin_dir"));
+    s.bins = int(o.get_integer("grain_liquid.bins"));
+    s.candidates = split(o.get_text("grain_liquid.candidates"));
+    s.friction_start = o.get_real("grain_liquid.friction");
+    s.friction_step = o.get_real("grain_liquid.friction_step");
+    s.liquid_density = ini_value(s.workflow_text, "lbm", "rho0", 2787);
+    s.viscosity = ini_value(s.workflow_text, "lbm", "viscosity", 1.7e-3);
+    s.cell_thickness = ini_value(s.workflow_text, "lbm", "thickness", 180e-6);
+    s.dem_thickness = ini_value(s.workflow_text, "dem", "thickness", 1.0);
+    s.coupling_dt = ini_value(s.workflow_text, "coupling", "dt", 6.66e-4);
+    s.n_sub = int(ini_value(s.workflow_text, "coupling", "n_sub", 10));
+    s.sample.mu_cell_per_m = o.get_real("render.mu_cell");
+    s.sample.cell_thickness_m = o.get_real("render.cell_thickness");
+    s.sample.incident_counts = o.get_real("render.incident_counts");
+    s.detector.blur_sigma_px = o.get_real("render.blur_sigma");
+    s.detector.poisson = o.get_flag("render.poisson");
+    s.detector.read_noise_counts = o.get_real("render.read_noise");
+    s.detector.dark_counts = o.get_real("render.dark_counts");
+    s.detector.flat_amplitude = o.get_real("render.flat_amplitude");
+    s.supersample = int(o.get_integer("render.supersample"));
+    return s;
+}
+
+} // namespace mush::diagnose::grain_liquid
