@@ -28,6 +28,7 @@ add_library(mush_lbm_validation
   validation/moving_disk.cpp
   validation/cylinder_2d1.cpp
   validation/hele_shaw.cpp
+  validation/mrt.cpp
 )
 target_link_libraries(mush_lbm_validation PUBLIC mush_lbm)
 

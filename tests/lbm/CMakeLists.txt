@@ -2,10 +2,11 @@
 mush_add_catch_test(test_lbm_units test_units.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
 mush_add_catch_test(test_lbm_mass test_mass.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
 mush_add_catch_test(test_lbm_solver test_solver.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
+mush_add_catch_test(test_lbm_mrt test_mrt.cpp LIBS mush_lbm LABELS lbm TIMEOUT 60)
 
 # The validation cases run through the `mush validate` driver once it exists (workflows/); until
 # then through a small runner over the same registry, so ctest covers them either way.
-set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green lbm.permeability lbm.moving_disk lbm.cylinder_2d1 lbm.hele_shaw)
+set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green lbm.permeability lbm.moving_disk lbm.cylinder_2d1 lbm.hele_shaw lbm.mrt)
 add_executable(lbm_validate_runner validate_runner.cpp)
 target_link_libraries(lbm_validate_runner PRIVATE mush_lbm_validation)
 if(TARGET mush)

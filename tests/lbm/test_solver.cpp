@@ -124,7 +124,7 @@ TEST_CASE("the AVX2 and baseline builds of the sweep agree bit for bit") {
     std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
     add_disk({20 * p.dx, 18 * p.dx, 7.7 * p.dx, 2e-5, -1e-5, 3.0}, n, n, p.dx, true, false, eps,
              us);
-    for (CollisionModel c : {CollisionModel::TRT, CollisionModel::BGK}) {
+    for (CollisionModel c : {CollisionModel::TRT, CollisionModel::BGK, CollisionModel::MRT}) {
         p.collision = c;
         Solver fast(p);
         setenv("MUSH_LBM_NO_AVX2", "1", 1);

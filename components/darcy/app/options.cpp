@@ -13,8 +13,10 @@ namespace {
 const std::vector<std::string> edge_choices = {"wall", "periodic", "outflow", "zou-he-pressure",
                                                "zou-he-velocity"};
 // Keys of mush-lbm that have no meaning for a Darcy liquid.
-const std::vector<std::string> lbm_only = {"lbm.collision", "lbm.trt_magic", "lbm.incompressible",
-                                           "lbm.psm_weighting", "lbm.solid_operator"};
+const std::vector<std::string> lbm_only = {"lbm.collision",     "lbm.trt_magic",
+                                           "lbm.mrt_s_e",       "lbm.mrt_s_eps",
+                                           "lbm.incompressible", "lbm.psm_weighting",
+                                           "lbm.solid_operator"};
 } // namespace
 
 Options declare() {
@@ -38,9 +40,13 @@ Options declare() {
         .real("lbm.thickness", 180e-6, "m", "out-of-plane thickness t (forces per node for it)", 0,
               1e3, true)
         .text("lbm.collision", "trt", "mush-lbm only: collision operator (not used here)",
-              {"bgk", "trt"})
+              {"bgk", "trt", "mrt"})
         .real("lbm.trt_magic", 3.0 / 16.0, "1", "mush-lbm only: TRT magic parameter (not used)", 0,
               10, true)
+        .real("lbm.mrt_s_e", 1.64, "1/step", "mush-lbm only: MRT energy rate (not used)", 0, 2,
+              true)
+        .real("lbm.mrt_s_eps", 1.54, "1/step", "mush-lbm only: MRT energy-square rate (not used)",
+              0, 2, true)
         .flag("lbm.incompressible", false,
               "mush-lbm only: He & Luo equilibrium (not used; see darcy.storage)")
         .text("lbm.psm_weighting", "noble-torczynski", "mush-lbm only: PSM weighting (not used)",

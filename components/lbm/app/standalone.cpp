@@ -42,8 +42,14 @@ Options declare() {
         .real("lbm.viscosity", 1.99e-3, "Pa s", "dynamic viscosity", 0, 1e6, true)
         .real("lbm.thickness", 180e-6, "m", "out-of-plane thickness t (forces per node for it)",
               0, 1e3, true)
-        .text("lbm.collision", "trt", "collision operator", {"bgk", "trt"})
-        .real("lbm.trt_magic", 3.0 / 16.0, "1", "TRT magic parameter Lambda", 0, 10, true)
+        .text("lbm.collision", "trt", "collision operator", {"bgk", "trt", "mrt"})
+        .real("lbm.trt_magic", 3.0 / 16.0, "1",
+              "TRT magic parameter Lambda (MRT: sets the flux moments' rate the same way)", 0, 10,
+              true)
+        .real("lbm.mrt_s_e", 1.64, "1/step",
+              "MRT rate of the energy moment e (bulk viscosity c_s^2 (1/s_e - 1/2))", 0, 2, true)
+        .real("lbm.mrt_s_eps", 1.54, "1/step", "MRT rate of the energy-square moment eps", 0, 2,
+              true)
         .flag("lbm.incompressible", false,
               "He & Luo incompressible equilibrium (stress independent of the density level)")
         .text("lbm.psm_weighting", "noble-torczynski", "PSM weighting B(eps, tau)",
@@ -107,6 +113,8 @@ SolverParameters parameters(const Options& o, Log& log) {
     p.thickness = o.get_real("lbm.thickness");
     p.collision = parse_collision(o.get_text("lbm.collision"));
     p.trt_magic = o.get_real("lbm.trt_magic");
+    p.mrt_s_e = o.get_real("lbm.mrt_s_e");
+    p.mrt_s_eps = o.get_real("lbm.mrt_s_eps");
     p.incompressible = o.get_flag("lbm.incompressible");
     p.psm_weighting = parse_psm_weighting(o.get_text("lbm.psm_weighting"));
     p.solid_operator = parse_solid_operator(o.get_text("lbm.solid_operator"));

@@ -41,7 +41,9 @@ CollisionModel parse_collision(const std::string& n) {
         return CollisionModel::BGK;
     if (n == "trt")
         return CollisionModel::TRT;
-    throw InputError("LBM collision '" + n + "' unknown; expected bgk or trt");
+    if (n == "mrt")
+        return CollisionModel::MRT;
+    throw InputError("LBM collision '" + n + "' unknown; expected bgk, trt or mrt");
 }
 PsmWeighting parse_psm_weighting(const std::string& n) {
     if (n == "noble-torczynski")
@@ -95,7 +97,12 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
             throw InputError(std::string("LBM edges: Zou-He velocity edges are available on west "
                                          "and east only, not ") +
                              edge_name(e));
-    if (p_.collision == CollisionModel::TRT && !(p_.trt_magic > 0))
+    if (p_.collision == CollisionModel::MRT)
+        for (auto [name, s] : {std::pair{"lbm.mrt_s_e", p_.mrt_s_e}, {"lbm.mrt_s_eps", p_.mrt_s_eps}})
+            if (!(s > 0 && s < 2))
+                throw InputError(std::string(name) + " = " + std::to_string(s) +
+                                 ": an MRT relaxation rate must lie in (0, 2)");
+    if (p_.collision != CollisionModel::BGK && !(p_.trt_magic > 0))
         throw InputError("TRT magic parameter must be positive, got " +
                          std::to_string(p_.trt_magic));
     lat_ = Lattice(p_.nx, p_.ny);
@@ -438,6 +445,9 @@ void Solver::sweep() {
     st.nx = static_cast<long>(p_.nx);
     st.ny = static_cast<long>(p_.ny);
     st.trt = p_.collision == CollisionModel::TRT;
+    st.mrt = p_.collision == CollisionModel::MRT;
+    st.mrt_s_e = p_.mrt_s_e;
+    st.mrt_s_eps = p_.mrt_s_eps;
     st.tau = units_.tau();
     st.trt_magic = p_.trt_magic;
     st.solid_operator = p_.solid_operator;

@@ -31,7 +31,7 @@
 
 namespace mush::lbm {
 
-enum class CollisionModel { BGK, TRT };
+enum class CollisionModel { BGK, TRT, MRT };
 
 struct SolverParameters {
     size_t nx = 0, ny = 0;      // nodes
@@ -42,6 +42,9 @@ struct SolverParameters {
     double thickness = 1.0;     // out-of-plane depth t of the 2D liquid, m (forces scale with it)
     CollisionModel collision = CollisionModel::TRT;
     double trt_magic = 3.0 / 16.0; // Lambda; 3/16 places bounce-back walls exactly half-way
+    // MRT: rates of the energy e (bulk viscosity) and energy-square eps moments (Lallemand & Luo
+    // 2000); the stress moments relax at 1/tau, the fluxes at the rate TRT's Lambda gives.
+    double mrt_s_e = 1.64, mrt_s_eps = 1.54;
     PsmWeighting psm_weighting = PsmWeighting::NobleTorczynski;
     SolidOperator solid_operator = SolidOperator::Original;
     // What lies beyond the west, east, south, north edges.
@@ -159,7 +162,7 @@ class Solver {
     std::function<double(size_t, size_t, int)> wall_fraction_;
 };
 
-CollisionModel parse_collision(const std::string& name);     // "bgk" | "trt"
+CollisionModel parse_collision(const std::string& name);     // "bgk" | "trt" | "mrt"
 PsmWeighting parse_psm_weighting(const std::string& name);   // "noble-torczynski" | "eps"
 SolidOperator parse_solid_operator(const std::string& name); // "original" | "superposition" | "modified"
 // "wall" | "periodic" | "outflow" | "zou-he-pressure" | "zou-he-velocity"

@@ -37,7 +37,9 @@ struct SweepSetup {
     const uint32_t* row_first_run = nullptr; // runs of row y: [row_first_run[y], [y + 1])
     long nx = 0, ny = 0;
     bool trt = true;
+    bool mrt = false; // wins over trt
     double tau = 1.0, trt_magic = 3.0 / 16.0;
+    double mrt_s_e = 1.64, mrt_s_eps = 1.54;
     SolidOperator solid_operator = SolidOperator::Original;
     bool force = false;
     bool incompressible = false; // He & Luo equilibrium

@@ -1,6 +1,7 @@
 // The body of the row sweep, included once per instruction set by sweep_<isa>.cpp with
 // MUSH_LBM_ISA and MUSH_LBM_SWEEP_NAME defined (no include guard on purpose).
 #include "lbm/collision/bgk.hpp"
+#include "lbm/collision/mrt.hpp"
 #include "lbm/collision/trt.hpp"
 #include "lbm/kernel.hpp"
 
@@ -58,7 +59,9 @@ void sweep_model(const C& col, const SweepSetup& s) {
 } // namespace
 
 void MUSH_LBM_SWEEP_NAME(const SweepSetup& s) {
-    if (s.trt)
+    if (s.mrt)
+        sweep_model(MrtCollision::from_tau(s.tau, s.trt_magic, s.mrt_s_e, s.mrt_s_eps), s);
+    else if (s.trt)
         sweep_model(TrtCollision::from_tau(s.tau, s.trt_magic), s);
     else
         sweep_model(BgkCollision::from_tau(s.tau), s);

@@ -14,6 +14,13 @@ mush::validation::Case permeability();
 mush::validation::Case moving_disk();
 mush::validation::Case cylinder_2d1();
 mush::validation::Case hele_shaw();
+mush::validation::Case mrt();
+
+// Shared by the cases that run them with several collision operators.
+// Body-force channel 4 x n between half-way walls, steady state: L2 relative velocity error.
+double poiseuille_l2_error(size_t n, double magic, CollisionModel model, double tau);
+// Taylor-Green vortex on n x n: relative error of the fitted decay rate.
+double taylor_green_decay_error(size_t n, double tau, CollisionModel model);
 
 // A water-like liquid on a 0.1 mm lattice with dt chosen to give relaxation time `tau`, so that
 // the cases state their lattice set-up while the solver still sees SI.

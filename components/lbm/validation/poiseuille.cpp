@@ -53,6 +53,10 @@ Result run_channel(size_t n, double magic, CollisionModel model, double tau) {
 }
 } // namespace
 
+double poiseuille_l2_error(size_t n, double magic, CollisionModel model, double tau) {
+    return run_channel(n, magic, model, tau).l2;
+}
+
 mush::validation::Case poiseuille() {
     return {"lbm.poiseuille",
             "body-force channel flow between bounce-back walls (TRT): L2 error and order",

@@ -13,6 +13,7 @@ void register_validation(mush::validation::Registry& r) {
     r.add(moving_disk());
     r.add(cylinder_2d1());
     r.add(hele_shaw());
+    r.add(mrt());
 }
 
 } // namespace mush::lbm

@@ -10,8 +10,9 @@
 namespace mush::lbm::validation_cases {
 
 namespace {
-double decay_rate_error(size_t n, double tau) {
+double decay_rate_error(size_t n, double tau, CollisionModel model = CollisionModel::TRT) {
     SolverParameters p = water_lattice(n, n, tau);
+    p.collision = model;
     p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
     Solver s(p);
     const Units& u = s.units();
@@ -49,6 +50,10 @@ double decay_rate_error(size_t n, double tau) {
     return (measured - rate) / rate;
 }
 } // namespace
+
+double taylor_green_decay_error(size_t n, double tau, CollisionModel model) {
+    return decay_rate_error(n, tau, model);
+}
 
 mush::validation::Case taylor_green() {
     return {"lbm.taylor_green", "decaying Taylor-Green vortex: decay rate and its convergence", [] {
