@@ -27,8 +27,8 @@ std::string range_text(const ValueRange& r) {
 }
 
 namespace {
-const ValueRange positive{ValueRange::Kind::Positive};
-const ValueRange body_index{ValueRange::Kind::IndexOf, "n_bodies"};
+const ValueRange positive{ValueRange::Kind::Positive, "", 0};
+const ValueRange body_index{ValueRange::Kind::IndexOf, "n_bodies", 0};
 } // namespace
 
 const DatasetSpec* MessageSpec::find(std::string_view dataset) const {
@@ -90,7 +90,7 @@ const MessageSpec& lbm_input() {
              {"ny", "nx"},
              "1",
              "solid area fraction per node",
-             {ValueRange::Kind::UnitInterval}},
+             {ValueRange::Kind::UnitInterval, "", 0}},
             {"solid_velocity",
              DType::F64,
              {"ny", "nx", "2"},

@@ -25,8 +25,13 @@ namespace {
 
 using Outcome = mush::test::RunResult;
 
+// Under the sanitizer build (debug preset), LeakSanitizer reports the small blocks libhdf5 1.10
+// itself leaks while it refuses some damaged files (~56 bytes, its own mallocs); they are
+// suppressed (tests/fuzz/lsan.supp), any other leak is not.
 Outcome run(const std::vector<std::string>& args, const fs::path& log, double limit_s = 20) {
-    return mush::test::run_logged(args, log, limit_s);
+    static const std::string lsan = "suppressions=" + std::string(MUSH_SOURCE_DIR_FOR_TESTS) +
+                                    "/tests/fuzz/lsan.supp:print_suppressions=0";
+    return mush::test::run_logged(args, log, limit_s, {{"LSAN_OPTIONS", lsan}});
 }
 
 fs::path corpus_dir() {
