@@ -87,7 +87,7 @@ nlohmann::json figures_json(const mush::bench::PackFigures& f) {
             {"coordination", f.coordination}};
 }
 
-double rel(double a, double b) {
+[[maybe_unused]] double rel(double a, double b) {
     return b != 0 ? a / b - 1 : 0;
 }
 
