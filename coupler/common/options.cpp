@@ -173,6 +173,14 @@ void Options::parse_text(const std::string& text, const std::string& path) {
     } catch (const po::unknown_option& e) {
         throw InputError("file '" + path + "': unknown key '" + e.get_option_name() + "'; see " +
                          program_ + " --help for the keys");
+    } catch (const po::invalid_config_file_syntax& e) {
+        // Not e.what(): Boost substitutes %tokens% into its template until none is left, and a
+        // line that itself holds "%invalid_line%" never ends (found by fuzz_ini).
+        std::string line = e.tokens();
+        if (line.size() > 80)
+            line = line.substr(0, 80) + "...";
+        throw InputError("file '" + path + "': the line '" + line + "' is not 'key = value', " +
+                         "'[section]' or a '#' comment");
     } catch (const po::error& e) {
         throw InputError("file '" + path + "': " + e.what());
     }
