@@ -16,19 +16,27 @@ const char* dtype_name(DType t) {
 }
 
 std::string range_text(const ValueRange& r) {
+    std::string t;
     switch (r.kind) {
-    case ValueRange::Kind::Any: return "";
-    case ValueRange::Kind::Positive: return "> 0";
-    case ValueRange::Kind::UnitInterval: return "[0, 1]";
-    case ValueRange::Kind::IndexOf: return "index into " + r.of;
-    case ValueRange::Kind::Code: return "code 0-" + std::to_string(r.count - 1);
+    case ValueRange::Kind::Any: break;
+    case ValueRange::Kind::Positive: t = "> 0"; break;
+    case ValueRange::Kind::UnitInterval: t = "[0, 1]"; break;
+    case ValueRange::Kind::IndexOf: t = "index into " + r.of; break;
+    case ValueRange::Kind::Code: t = "code 0-" + std::to_string(r.count - 1); break;
     }
-    return "";
+    if (r.max_abs > 0) {
+        std::ostringstream b;
+        b << "|x| <= " << r.max_abs;
+        t += (t.empty() ? "" : ", ") + b.str();
+    }
+    return t;
 }
 
 namespace {
-const ValueRange positive{ValueRange::Kind::Positive, "", 0};
-const ValueRange body_index{ValueRange::Kind::IndexOf, "n_bodies", 0};
+const ValueRange positive{ValueRange::Kind::Positive, "", 0, 0};
+const ValueRange length{ValueRange::Kind::Any, "", 0, max_sample_length_m};
+const ValueRange positive_length{ValueRange::Kind::Positive, "", 0, max_sample_length_m};
+const ValueRange body_index{ValueRange::Kind::IndexOf, "n_bodies", 0, 0};
 } // namespace
 
 const DatasetSpec* MessageSpec::find(std::string_view dataset) const {
@@ -44,7 +52,7 @@ const MessageSpec& dem_state() {
         "dem -> coupler",
         {
             {"bodies/id", DType::I64, {"n_bodies"}, "-", "body identifier (stable over the run)"},
-            {"bodies/position", DType::F64, {"n_bodies", "2"}, "m", "centroid position"},
+            {"bodies/position", DType::F64, {"n_bodies", "2"}, "m", "centroid position", length},
             {"bodies/angle", DType::F64, {"n_bodies"}, "rad", "orientation"},
             {"bodies/velocity", DType::F64, {"n_bodies", "2"}, "m/s", "centroid velocity"},
             {"bodies/angular_velocity", DType::F64, {"n_bodies"}, "rad/s", "angular velocity"},
@@ -66,9 +74,14 @@ const MessageSpec& dem_state() {
              "-",
              "index into bodies of the owner",
              body_index},
-            {"circles/offset", DType::F64, {"n_circles", "2"}, "m", "centre in the body frame"},
-            {"circles/radius", DType::F64, {"n_circles"}, "m", "radius", positive},
-            {"walls/endpoints", DType::F64, {"n_walls", "4"}, "m", "segment x0 y0 x1 y1"},
+            {"circles/offset",
+             DType::F64,
+             {"n_circles", "2"},
+             "m",
+             "centre in the body frame",
+             length},
+            {"circles/radius", DType::F64, {"n_circles"}, "m", "radius", positive_length},
+            {"walls/endpoints", DType::F64, {"n_walls", "4"}, "m", "segment x0 y0 x1 y1", length},
             {"walls/velocity", DType::F64, {"n_walls", "2"}, "m/s", "translation velocity"},
             {"membrane/body",
              DType::I64,
@@ -90,7 +103,7 @@ const MessageSpec& lbm_input() {
              {"ny", "nx"},
              "1",
              "solid area fraction per node",
-             {ValueRange::Kind::UnitInterval, "", 0}},
+             {ValueRange::Kind::UnitInterval, "", 0, 0}},
             {"solid_velocity",
              DType::F64,
              {"ny", "nx", "2"},
@@ -101,7 +114,7 @@ const MessageSpec& lbm_input() {
              {"ny", "nx"},
              "-",
              "mush::exchange::NodeKind code",
-             {ValueRange::Kind::Code, "", node_kind_count}},
+             {ValueRange::Kind::Code, "", node_kind_count, 0}},
         }};
     return spec;
 }

@@ -29,9 +29,14 @@ struct ValueRange {
         Code,         // an integer in [0, count) (an enumeration)
     };
     Kind kind = Kind::Any;
-    std::string of;    // IndexOf: the dimension indexed ("n_bodies")
-    int64_t count = 0; // Code: how many codes there are
+    std::string of;     // IndexOf: the dimension indexed ("n_bodies")
+    int64_t count = 0;  // Code: how many codes there are
+    double max_abs = 0; // if > 0: |value| <= max_abs as well (a length in a sample, in m)
 };
+
+// Lengths of a DEM sample (positions, offsets, radii, wall ends) are within 1 km: beyond that a
+// value is a unit error or a blown-up state, and turning it into lattice indices overflows.
+inline constexpr double max_sample_length_m = 1e3;
 
 struct DatasetSpec {
     std::string name; // HDF5 path inside the message image, e.g. "bodies/position"
@@ -42,7 +47,8 @@ struct DatasetSpec {
     ValueRange range = {};
 };
 
-// "> 0", "[0, 1]", "index into n_bodies", "code 0-4" ("" for Any): for messages and the docs.
+// "> 0", "[0, 1]", "index into n_bodies", "code 0-4", "|x| <= 1000" ("" for none): for messages
+// and the docs.
 std::string range_text(const ValueRange& r);
 
 struct MessageSpec {

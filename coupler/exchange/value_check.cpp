@@ -29,7 +29,8 @@ void check_f64(const std::string& name, const DatasetSpec& d, const std::vector<
                               " is " + std::to_string(x) +
                               " (not finite: the sender's state has blown up)");
         if ((kind == ValueRange::Kind::Positive && !(x > 0)) ||
-            (kind == ValueRange::Kind::UnitInterval && !(x >= 0 && x <= 1)))
+            (kind == ValueRange::Kind::UnitInterval && !(x >= 0 && x <= 1)) ||
+            (d.range.max_abs > 0 && !(std::abs(x) <= d.range.max_abs)))
             throw SchemaError(bad(name, d, i, number(x) + (d.unit == "1" ? "" : " " + d.unit),
                                   range_text(d.range) + (d.unit == "1" ? "" : " " + d.unit)));
     }

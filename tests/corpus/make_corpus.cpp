@@ -4,7 +4,9 @@
 // Run by tests/corpus/make_corpus.sh; the files are checked in, so the replay test
 // (tests/faults, faults.corpus.*) needs neither this program nor a generator at test time.
 //
-//   mush-make-corpus OUT_DIR
+//   mush-make-corpus OUT_DIR [GOOD_DIR]
+// GOOD_DIR receives the unbroken file of each kind (tests/fuzz/base: the bases the edit fuzzers
+// start from).
 #include "common/h5io.hpp"
 #include "exchange/message.hpp"
 #include "exchange/schema.hpp"
@@ -33,6 +35,14 @@ namespace {
 
 const double nan_value = std::numeric_limits<double>::quiet_NaN();
 int written = 0;
+fs::path good_dir; // where the unbroken files go (the edit fuzzers' bases), if given
+
+void keep_good(const std::string& name, const std::string& bytes) {
+    if (good_dir.empty())
+        return;
+    fs::create_directories(good_dir);
+    std::ofstream(good_dir / name, std::ios::binary) << bytes;
+}
 
 void write_bytes(const fs::path& p, const std::string& bytes) {
     fs::create_directories(p.parent_path());
@@ -113,6 +123,8 @@ void ini_corpus(const fs::path& dir) {
                                      15)});
         cases.push_back({exe, "long_line", "[x" + std::string(20000, 'y') + "]\nkey = 1\n"});
         cases.push_back({exe, "only_brackets", "[]\n=\n"});
+        // Boost's error text substitutes %tokens% until none is left: this line hung (fuzz_ini).
+        cases.push_back({exe, "percent_token_line", "[lbm]\nx%invalid_line%\n"});
         cases.push_back({exe, "utf8_key",
                          "[sample]\n\xc3\xa9"
                          "chelle = 1\n"});
@@ -266,6 +278,10 @@ void exchange_corpus(const fs::path& dir, const fs::path& scratch) {
     const std::string li = image_of(lbm_input_message(6, 4));
     const std::string lo = image_of(lbm_output_message(6, 4));
     const std::string di = image_of(dem_input_message(3));
+    keep_good("dem_state.h5", st);
+    keep_good("lbm_input.h5", li);
+    keep_good("lbm_output.h5", lo);
+    keep_good("dem_input.h5", di);
     // The file name says which message the reader expects: <message>__<fault>.h5.
     auto put = [&](const char* msg, const char* name, const std::string& bytes) {
         write_bytes(out / (std::string(msg) + "__" + name + ".h5"), bytes);
@@ -317,6 +333,13 @@ void exchange_corpus(const fs::path& dir, const fs::path& scratch) {
             replace(f, "walls/endpoints",
                     std::vector<double>{0, 0, std::numeric_limits<double>::infinity(), 0}, {1, 4},
                     "m");
+        }));
+    put("dem_state", "wall_endpoint_1e308", edited(st, scratch, [](hid_t f) {
+            replace(f, "walls/endpoints", std::vector<double>{-1e308, 0, 1e308, 0}, {1, 4}, "m");
+        }));
+    put("dem_state", "position_2_km", edited(st, scratch, [](hid_t f) {
+            replace(f, "bodies/position", std::vector<double>{2e3, 0, 1e-4, 1e-4, 2e-4, 2e-4},
+                    {3, 2}, "m");
         }));
     put("dem_state", "huge_bodies", edited(st, scratch, [](hid_t f) {
             huge_dataset(f, "bodies/position", hsize_t(1) << 33, 2);
@@ -414,6 +437,7 @@ void snapshot_corpus(const fs::path& dir, const fs::path& scratch) {
     const fs::path base = scratch.parent_path() / "snapshot_base.h5";
     mush::dem::io::write_snapshot(sim, base);
     const std::string good = read_bytes(base);
+    keep_good("snapshot.h5", good);
     const size_t n = sim.bodies().size(), m = sim.circles().radius.size();
     const fs::path out = dir / "snapshot";
     auto put = [&](const char* name, const std::function<void(hid_t)>& edit) {
@@ -543,6 +567,14 @@ void snapshot_corpus(const fs::path& dir, const fs::path& scratch) {
         h5::Handle g(H5Gopen2(f, "parameters", H5P_DEFAULT));
         set_attr(g, "contact.friction", std::numeric_limits<double>::infinity());
     });
+    put("position_1e308", [&](hid_t f) {
+        std::vector<double> p(2 * n, 1e-3);
+        p[0] = -1e308;
+        p[2] = 1e308;
+        replace(f, "bodies/position", p, {n, 2}, "m");
+    });
+    put("step_int64_max",
+        [](hid_t f) { set_attr(f, "step", std::numeric_limits<int64_t>::max()); });
     put("negative_dt", [](hid_t f) {
         h5::Handle g(H5Gopen2(f, "parameters", H5P_DEFAULT));
         set_attr(g, "dt", -1e-7);
@@ -580,6 +612,7 @@ void lbm_corpus(const fs::path& dir, const fs::path& scratch) {
     const fs::path base = scratch.parent_path() / "lbm_base.h5";
     s.write_checkpoint(base);
     const std::string good = read_bytes(base);
+    keep_good("checkpoint.h5", good);
     const size_t nodes = 48;
     const fs::path out = dir / "lbm";
     auto put = [&](const char* name, const std::function<void(hid_t)>& edit) {
@@ -635,6 +668,8 @@ void lbm_corpus(const fs::path& dir, const fs::path& scratch) {
         replace(f, "solid_velocity", std::vector<double>(2 * nodes, nan_value), {6, 8, 2}, "m/s");
     });
     put("body_acceleration_nan", [](hid_t f) { set_attr(f, "body_acceleration_x", nan_value); });
+    put("step_int64_max",
+        [](hid_t f) { set_attr(f, "step", std::numeric_limits<int64_t>::max()); });
     put("missing_step", [](hid_t f) { H5Adelete(f, "step"); });
     put("negative_step", [](hid_t f) { set_attr(f, "step", int64_t{-5}); });
     put("huge_population", [](hid_t f) { huge_dataset(f, "populations/h1", hsize_t(1) << 31, 4); });
@@ -787,10 +822,12 @@ void tiff_corpus(const fs::path& dir) {
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: mush-make-corpus OUT_DIR\n");
+    if (argc != 2 && argc != 3) {
+        std::fprintf(stderr, "usage: mush-make-corpus OUT_DIR [GOOD_DIR]\n");
         return 2;
     }
+    if (argc == 3)
+        good_dir = argv[2];
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const fs::path dir = argv[1];
     const fs::path scratch = fs::temp_directory_path() / "mush-corpus-scratch" / "edit.h5";

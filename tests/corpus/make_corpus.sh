@@ -4,6 +4,7 @@
 # (tests/corpus/found/, copied in by hand from a fuzz run's crash-* / slow-unit-* files, each
 # renamed <kind>__<what>.<ext> and moved to its kind's folder).
 #   tests/corpus/make_corpus.sh [BUILD_DIR]     (default build/release)
+# Also writes the unbroken file of each kind to tests/fuzz/base (the edit fuzzers' bases).
 set -e
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$root/build/release}
@@ -11,4 +12,4 @@ cmake --build "$build" --target mush-make-corpus
 for kind in ini exchange snapshot lbm tiff; do
   rm -f "$root/tests/corpus/$kind"/*__*
 done
-"$build/bin/mush-make-corpus" "$root/tests/corpus"
+"$build/bin/mush-make-corpus" "$root/tests/corpus" "$root/tests/fuzz/base"

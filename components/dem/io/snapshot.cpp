@@ -89,6 +89,22 @@ struct SnapshotCheck {
                 fail("'" + dataset + "' element " + std::to_string(k) + " is " + number(v[k]) + u +
                      "; expected finite and >= " + number(lo) + u);
     }
+    // Lengths of a sample in metres: within 1 km (beyond that a unit error or a blown-up state,
+    // and the neighbour grid's cell indices overflow).
+    static constexpr double max_length_m = 1e3;
+    void length_m(const std::string& dataset, const std::vector<double>& v) const {
+        for (size_t k = 0; k < v.size(); ++k)
+            if (!(std::abs(v[k]) <= max_length_m))
+                fail("'" + dataset + "' element " + std::to_string(k) + " is " + number(v[k]) +
+                     " m; expected |x| <= " + number(max_length_m) + " m");
+    }
+    void length_m(const std::string& dataset, const std::vector<Vec2>& v) const {
+        for (size_t k = 0; k < v.size(); ++k)
+            if (!(std::abs(v[k].x()) <= max_length_m) || !(std::abs(v[k].y()) <= max_length_m))
+                fail("'" + dataset + "' row " + std::to_string(k) + " is (" + number(v[k].x()) +
+                     ", " + number(v[k].y()) + ") m; expected |x|, |y| <= " + number(max_length_m) +
+                     " m");
+    }
     // Each value in [lo, hi) (an index or a code).
     void index(const std::string& dataset, const std::vector<int64_t>& v, int64_t lo, int64_t hi,
                const std::string& meaning) const {
@@ -347,6 +363,10 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         if (C.offset.size() != C.body.size() || C.radius.size() != C.body.size() ||
             size_t(B.circle_begin.back()) != C.body.size())
             throw InputError("snapshot '" + path.string() + "': /circles datasets disagree");
+        check.length_m("bodies/position", B.position);
+        check.length_m("circles/offset", C.offset);
+        check.length_m("circles/position", C.position);
+        check.length_m("circles/radius", C.radius);
     }
     std::vector<Vec2> ext_f;
     std::vector<double> ext_t;
@@ -381,6 +401,7 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         check.length("walls/servo_max_speed", vmax.size(), w, per_wall);
         check.length("walls/span_walls", spans.size(), 2 * w, "two per wall");
         check.finite("walls/endpoints", ends);
+        check.length_m("walls/endpoints", ends);
         check.finite("walls/velocity", vel);
         check.finite("walls/inward_normal", normal);
         check.finite("walls/target_stress", target);
@@ -479,8 +500,10 @@ Simulation read_snapshot(const std::filesystem::path& path) {
             wall_pairs.push_back(
                 {int32_t(wpair[2 * k]), int32_t(wpair[2 * k + 1]), wfs[k], wmr[k]});
     }
-    sim.restore(h5::read_attr_double(f, "time"), h5::read_attr_int(f, "step"), std::move(pairs),
-                std::move(wall_pairs));
+    const int64_t step = h5::read_attr_int(f, "step");
+    if (step < 0 || step > (int64_t{1} << 53)) // time counts in steps of dt in a double
+        check.fail("step " + std::to_string(step) + "; expected in [0, 2^53]");
+    sim.restore(h5::read_attr_double(f, "time"), step, std::move(pairs), std::move(wall_pairs));
     return sim;
 }
 

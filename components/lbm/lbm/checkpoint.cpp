@@ -115,9 +115,12 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
         lat_.f[i] = std::move(v);
     }
     const int64_t step = h5::read_attr_int(f, "step");
-    if (step < 0)
+    // Time is step * dt in a double: beyond 2^53 steps it no longer counts (and step + 1
+    // overflows at the end of int64, found by fuzz_lbm_checkpoint_edits).
+    constexpr int64_t max_step = int64_t{1} << 53;
+    if (step < 0 || step > max_step)
         throw InputError("checkpoint " + file.string() + ": step " + std::to_string(step) +
-                         " is negative");
+                         "; expected in [0, 2^53]");
     step_ = step;
     prepare();
 }
