@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # mush quick start:
 #   ./mush.sh demo   install what is missing, build, run the main job on its embedded default
-#   ./mush.sh test   install what is missing, build, run every test
-# Also: ./mush.sh build [release|debug], ./mush.sh bench
+#   ./mush.sh test   install what is missing, build, run every test, then fuzz the input
+#                    readers for a bounded time (tests/fuzz/run.sh: clang, ASan + UBSan)
+# Also: ./mush.sh build [release|debug], ./mush.sh bench, ./mush.sh fuzz
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 root="$(pwd)"
@@ -44,6 +45,14 @@ case "$cmd" in
       echo "== all other tests (gating):"
     fi
     ctest --preset "$preset" -LE known_short "$@"
+    if [ $# -eq 0 ]; then
+      echo "== bounded fuzzing of the input readers (tests/fuzz/run.sh):"
+      bash tests/fuzz/run.sh
+    fi
+    ;;
+  fuzz)
+    install_deps
+    bash tests/fuzz/run.sh
     ;;
   build)
     install_deps

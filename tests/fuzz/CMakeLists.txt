@@ -6,6 +6,7 @@
 #       -DMUSH_FUZZ=ON -DMUSH_SANITIZE=ON -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link
 #   cmake --build build/fuzz --target mush_fuzzers
 #   build/fuzz/bin/fuzz_ini -max_total_time=20 tests/corpus/ini     (and so on, see docs/reliability.md)
+# or all of it, bounded (what ./mush.sh test runs): tests/fuzz/run.sh
 #
 # The replay of the checked-in corpus (tests/corpus) through the normal build is in
 # tests/faults (faults.corpus.*), so the gcc build exercises every input without libFuzzer.
@@ -35,3 +36,15 @@ mush_add_fuzzer(fuzz_message fuzz_message.cpp mush_exchange)
 mush_add_fuzzer(fuzz_snapshot fuzz_snapshot.cpp mush_dem)
 mush_add_fuzzer(fuzz_lbm_checkpoint fuzz_lbm_checkpoint.cpp mush_lbm)
 mush_add_fuzzer(fuzz_tiff fuzz_tiff.cpp mush_analysis)
+
+# Structure-aware: the input is a list of edits to a good file (h5_edits.hpp), so the files stay
+# well-formed HDF5 and what is fuzzed is mush's validation, not libhdf5's parser.
+function(mush_add_edit_fuzzer name src)
+  mush_add_fuzzer(${name} ${src} ${ARGN})
+  target_sources(${name} PRIVATE h5_edits.cpp)
+  target_compile_definitions(${name} PRIVATE MUSH_FUZZ_BASE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/base")
+endfunction()
+mush_add_edit_fuzzer(fuzz_snapshot_edits fuzz_snapshot_edits.cpp mush_dem)
+mush_add_edit_fuzzer(fuzz_lbm_checkpoint_edits fuzz_lbm_checkpoint_edits.cpp mush_lbm)
+mush_add_edit_fuzzer(fuzz_message_edits fuzz_message_edits.cpp mush_coupler)
+target_include_directories(fuzz_message_edits PRIVATE ${CMAKE_SOURCE_DIR}/coupler/couple)
