@@ -178,8 +178,8 @@ PairKind Simulation::kind_of(int32_t ci, int32_t cj) const {
 void Simulation::update_circle_positions() {
     // Per body: its rotation once for all its circles (a clump's two circles shared one cos/sin
     // pair computed twice), and none for a circle on the centroid (a disk), where rotating the
-    // zero offset adds zero. The same numbers as rotate() per circle, a third less time per step
-    // on a disk pack.
+    // zero offset adds zero. The same numbers as rotate() per circle; bench_dem_pack: 4-5% less
+    // time per step on the clump pack and on the disk pack.
     const auto nb = int64_t(bodies_.size());
 #pragma omp parallel for schedule(static) if (nb >= kParallelMin)
     for (int64_t bi = 0; bi < nb; ++bi) {
