@@ -43,6 +43,7 @@ void Simulation::set_parameters(const Parameters& p) {
                          std::to_string(p.dt));
     params_ = p;
     gravity_mass_.clear();
+    critical_dt_ = 0;
     const auto& c = p.contact;
     std::shared_ptr<const NormalLaw> grain;
     if (c.plastic)
@@ -87,6 +88,7 @@ int32_t Simulation::add_body(const std::vector<CircleShape>& world, double densi
     ext_force_.push_back({0, 0});
     ext_torque_.push_back(0);
     gravity_mass_.clear();
+    critical_dt_ = 0;
     need_rebuild_ = true;
     return b;
 }
@@ -115,6 +117,7 @@ void Simulation::add_bond(int32_t a, int32_t b) {
     bond.radius = s.radius;
     bonds_.push_back(bond);
     bond_sections_.push_back(s);
+    critical_dt_ = 0;
     bonds_changed_ = true;
 }
 
@@ -166,7 +169,9 @@ double Simulation::critical_timestep() const {
 double Simulation::dt() const {
     if (params_.dt > 0)
         return params_.dt;
-    return params_.dt_safety * critical_timestep();
+    if (!(critical_dt_ > 0))
+        critical_dt_ = critical_timestep();
+    return params_.dt_safety * critical_dt_;
 }
 
 PairKind Simulation::kind_of(int32_t ci, int32_t cj) const {
@@ -723,6 +728,7 @@ void Simulation::set_state(Bodies b, Circles c) {
     ext_force_.assign(bodies_.size(), {0, 0});
     ext_torque_.assign(bodies_.size(), 0);
     gravity_mass_.clear();
+    critical_dt_ = 0;
     need_rebuild_ = true;
     bonds_changed_ = true;
 }
@@ -755,6 +761,7 @@ void Simulation::restore(double time, int64_t step, std::vector<PairState> pairs
     wall_pairs_.clear();
     need_rebuild_ = true;
     bonds_changed_ = true;
+    critical_dt_ = 0;
     bond_sections_.clear();
     for (const auto& b : bonds_)
         bond_sections_.push_back(bond_section(params_.bond, circles_.radius[size_t(b.circle_a)],

@@ -146,9 +146,18 @@ class Simulation {
 
     // --- restart ------------------------------------------------------------------------------
     // Raw state access for snapshots (io/snapshot.cpp): everything a bit-for-bit restart needs.
-    Bodies& mutable_bodies() { return bodies_; }
-    Circles& mutable_circles() { return circles_; }
-    std::vector<ParallelBond>& mutable_bonds() { return bonds_; }
+    Bodies& mutable_bodies() {
+        critical_dt_ = 0; // masses, inertias or circles may change
+        return bodies_;
+    }
+    Circles& mutable_circles() {
+        critical_dt_ = 0;
+        return circles_;
+    }
+    std::vector<ParallelBond>& mutable_bonds() {
+        critical_dt_ = 0;
+        return bonds_;
+    }
     std::vector<PairState> pair_states() const;     // touching or history-carrying pairs
     std::vector<WallPairState> wall_pair_states() const;
     void restore(double time, int64_t step, std::vector<PairState> pairs,
@@ -215,6 +224,11 @@ class Simulation {
     // The lightest body (kg) and the smallest circle (m), for the blow-up guard's bound; set with
     // gravity_mass_ (the same events change them).
     double lightest_body_ = 0, smallest_radius_ = 0;
+    // critical_timestep() as last computed (s; 0: not known). dt() needs it several times a
+    // step when dem.dt = 0 (the generation), and it is a pass over every body; bodies, circles,
+    // bonds and parameters change only through add_body, add_bond, set_parameters, set_state,
+    // restore and the mutable accessors, which clear it.
+    mutable double critical_dt_ = 0;
     Energy energy_;
     double time_ = 0;
     int64_t step_ = 0;
