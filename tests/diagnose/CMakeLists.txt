@@ -5,3 +5,19 @@ mush_add_catch_test(test_diagnose_imaging_effects test_imaging_effects.cpp LIBS 
                     LABELS diagnose TIMEOUT 60)
 mush_add_catch_test(test_diagnose_step_detection test_step_detection.cpp LIBS mush_diagnose
                     LABELS diagnose TIMEOUT 60)
+
+# The grain-liquid fixtures (synthetic experiments with a known undeclared effect, coupled
+# ensemble runs through `mush`): one ctest entry per fixture, one at a time (they share the run
+# cache), the first one pays for the base and signature ensembles.
+add_executable(test_diagnose_grain_liquid test_grain_liquid.cpp)
+target_link_libraries(test_diagnose_grain_liquid PRIVATE mush_catch_main mush_diagnose)
+target_compile_definitions(test_diagnose_grain_liquid PRIVATE
+  MUSH_GRAIN_LIQUID_TRUTH_DIR="${CMAKE_SOURCE_DIR}/workflows/experiments/grain_liquid"
+  MUSH_GRAIN_LIQUID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/grain_liquid_cache")
+foreach(fixture null gravity outside)
+  add_test(NAME diagnose.grain_liquid.${fixture}
+           COMMAND test_diagnose_grain_liquid "[${fixture}]")
+  set_tests_properties(diagnose.grain_liquid.${fixture} PROPERTIES
+    LABELS "unit;diagnose" TIMEOUT 240 RESOURCE_LOCK grain_liquid_cache
+    ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endforeach()

@@ -11,15 +11,17 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
     const double mu = s.viscosity;
     std::vector<EffectDefinition> all = {
         {{"gravity_buoyancy",
-          "gravity on the grains' buoyant weight (rho_S - rho_L) V g along -y (dem.gravity, "
-          "dem.liquid_density)",
-          {{"g", "m/s^2", 0, 5.0, "gravitational acceleration"}}},
+          "gravity in the sample plane on the grains' buoyant weight (rho_S - rho_L) V g "
+          "along -y (dem.gravity, dem.liquid_density)",
+          {{"g", "m/s^2", 0, 0.5,
+            "in-plane gravity: 9.81 m/s^2 x sin(inclination of the cell from horizontal)"}}},
          [](Knobs& k, const std::vector<double>& v) { k.gravity = v[0]; }},
         {{"side_wall",
           "a rigid wall at the sample's left edge (generate.keep_left_wall); presence 0..1, the "
           "observables blended linearly between without and with it",
           {{"presence", "1", 0, 1.0, "1: the wall is there"}}},
-         [](Knobs& k, const std::vector<double>& v) { k.side_wall = v[0] >= 0.5; }},
+         [](Knobs& k, const std::vector<double>& v) { k.side_wall = v[0] >= 0.5; }, true, true,
+         false},
         {{"hele_shaw",
           "through-thickness wall friction on the liquid, -k u with k = 12 mu / h^2 "
           "(lbm.hele_shaw_gap = h)",

@@ -28,6 +28,9 @@ struct EffectDefinition {
     std::function<void(Knobs&, const std::vector<double>&)> apply;
     bool needs_run = true; // false: imaging only (the base run is re-imaged)
     bool one_sided = true; // amplitudes below the off value act as off
+    // Piecewise linear through runs at 1, 2, 4, ... steps; false: linear in the one signature
+    // (side_wall: presence is on/off, its runs beyond 1 would be the same wall).
+    bool piecewise = true;
 };
 
 // The definitions named in `names`, in that order; InputError names an unknown one.

@@ -5,6 +5,7 @@
 #include "common/run_directory.hpp"
 #include "tiff/tiff_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -76,19 +77,10 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
                          " profile points are defined in both experiment and model (DIC found "
                          "too few valid points: check pixel size, grain size, field of view)");
     const double N = double(members.size());
-    std::map<std::string, std::pair<double, int>> pooled; // group -> (sum of var, count)
     std::vector<double> mean(kept_.size(), 0.0);
-    for (size_t q = 0; q < kept_.size(); ++q) {
-        const size_t i = kept_[q];
+    for (size_t q = 0; q < kept_.size(); ++q)
         for (const auto& m : members)
-            mean[q] += m.profiles.value[i] / N;
-        double var = 0;
-        for (const auto& m : members)
-            var += std::pow(m.profiles.value[i] - mean[q], 2) / (N - 1);
-        auto& g = pooled[ea.profiles.group[i]];
-        g.first += var;
-        g.second += 1;
-    }
+            mean[q] += m.profiles.value[kept_[q]] / N;
     base_.obs = mean;
     base_.delta.assign(experiment_delta_.size(), 0.0);
     for (const auto& m : members) {
@@ -100,16 +92,77 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         base_.run_wall_s += m.run_wall_s;
         base_.imaging_wall_s += m.imaging_wall_s;
     }
-    for (size_t q = 0; q < kept_.size(); ++q) {
-        const size_t i = kept_[q];
-        const auto& g = pooled[ea.profiles.group[i]];
+    // Observables: per profile its mean and each point's deviation from it. Assemblies differ
+    // most in how far the whole pack moves (a common mode of every point of a profile); as
+    // separate observables with their own spread, that common mode counts once, not once per
+    // point as it would with independent noise on the raw points.
+    std::vector<std::string> groups;
+    for (size_t i : kept_)
+        if (std::find(groups.begin(), groups.end(), ea.profiles.group[i]) == groups.end())
+            groups.push_back(ea.profiles.group[i]);
+    std::vector<std::string> row_label, row_group;
+    std::vector<double> row_coord;
+    std::vector<bool> row_is_mean;
+    for (const auto& g : groups) {
+        std::vector<size_t> in;
+        for (size_t q = 0; q < kept_.size(); ++q)
+            if (ea.profiles.group[kept_[q]] == g)
+                in.push_back(q);
+        std::vector<std::pair<size_t, double>> mrow;
+        double c = 0;
+        for (size_t q : in) {
+            mrow.push_back({q, 1.0 / double(in.size())});
+            c += ea.profiles.coordinate_m[kept_[q]] / double(in.size());
+        }
+        rows_.push_back(mrow);
+        row_label.push_back(g + " mean");
+        row_group.push_back(g + " mean");
+        row_coord.push_back(c);
+        row_is_mean.push_back(true);
+        if (in.size() < 2)
+            continue;
+        for (size_t q : in) {
+            std::vector<std::pair<size_t, double>> r;
+            for (size_t q2 : in)
+                r.push_back({q2, (q2 == q ? 1.0 : 0.0) - 1.0 / double(in.size())});
+            rows_.push_back(r);
+            row_label.push_back(ea.profiles.labels[kept_[q]] + " - mean");
+            row_group.push_back(g);
+            row_coord.push_back(ea.profiles.coordinate_m[kept_[q]]);
+            row_is_mean.push_back(false);
+        }
+    }
+    // Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or
+    // over all profile means (means), times (1 + 1/N).
+    std::vector<std::vector<double>> tm;
+    for (const auto& mo : base_.member_obs)
+        tm.push_back(transform(mo));
+    const std::vector<double> tmean = transform(base_.obs);
+    std::map<std::string, std::pair<double, int>> pooled;
+    for (size_t r = 0; r < rows_.size(); ++r) {
+        double var = 0;
+        for (const auto& t : tm)
+            var += std::pow(t[r] - tmean[r], 2) / (N - 1);
+        auto& g = pooled[row_is_mean[r] ? std::string("means") : row_group[r]];
+        g.first += var;
+        g.second += 1;
+    }
+    std::vector<double> exp_kept;
+    for (size_t i : kept_)
+        exp_kept.push_back(ea.profiles.value[i]);
+    const std::vector<double> exp_t = transform(exp_kept);
+    for (size_t r = 0; r < rows_.size(); ++r) {
+        const auto& g = pooled[row_is_mean[r] ? std::string("means") : row_group[r]];
         const double sigma = std::sqrt(g.first / g.second) * std::sqrt(1 + 1 / N);
-        obs_.labels.push_back(ea.profiles.labels[i]);
-        obs_.values.push_back(ea.profiles.value[i]);
+        obs_.labels.push_back(row_label[r]);
+        obs_.values.push_back(exp_t[r]);
         obs_.noise.push_back(std::max(sigma, 1e-6));
-        obs_.scale.push_back(1.0);
-        obs_.coordinate.push_back(ea.profiles.coordinate_m[i]);
-        obs_.group.push_back(ea.profiles.group[i]);
+        // The error is measured in units of each observable's noise: the profiles' means and
+        // their deviations differ in spread by a factor of 3, and an unweighted RMS would be
+        // the noisiest observables' alone.
+        obs_.scale.push_back(std::max(sigma, 1e-6));
+        obs_.coordinate.push_back(row_coord[r]);
+        obs_.group.push_back(row_group[r]);
     }
     obs_.unit = "1";
     obs_.coordinate_name = "position (x across, Y ahead of the plate)";
@@ -117,8 +170,8 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     obs_.noise_source = "ensemble spread of " + std::to_string(members.size()) +
                         " assemblies (generation seeds " + o.get_text("grain_liquid.seeds") +
                         "), pooled per profile, x sqrt(1 + 1/N)";
-    obs_.error_metric = "RMS over the profile points of measured - model (displacements / "
-                        "push-plate displacement; eps_vol)";
+    obs_.error_metric = "RMS over the observables of (measured - model) / noise (profile means "
+                        "and deviations of displacement / push-plate displacement and eps_vol)";
     facts_ = {{"experiment", fs::absolute(experiment_dir_).string()},
               {"frames", frames_.frames},
               {"field_of_view_px", {frames_.width_px, frames_.height_px}},
@@ -200,26 +253,38 @@ GrainLiquidModel::Ensemble GrainLiquidModel::run_ensemble(const Knobs& k) const 
     return en;
 }
 
-void GrainLiquidModel::ensure_units(const std::vector<int>& units) const {
+namespace {
+// Signature ensembles: friction (key -1) at its step; effect parameter u at 2^octave steps
+// (key u * 8 + octave, octaves 0..max_octave).
+constexpr int max_octave = 4;
+int unit_key(int u, int octave) { return u < 0 ? -1 : u * 8 + octave; }
+// The octave whose run bounds w (in steps) from above: 0 for w <= 1, ceil(log2 w) beyond.
+int octave_for(double w) {
+    return w <= 1 ? 0 : std::min(max_octave, int(std::ceil(std::log2(w) - 1e-12)));
+}
+} // namespace
+
+void GrainLiquidModel::ensure_units(const std::vector<int>& keys) const {
     std::vector<int> missing;
     {
         std::lock_guard<std::mutex> g(mutex_);
-        for (int u : units)
-            if (!units_.count(u) && std::find(missing.begin(), missing.end(), u) == missing.end())
-                missing.push_back(u);
+        for (int k : keys)
+            if (!units_.count(k) && std::find(missing.begin(), missing.end(), k) == missing.end())
+                missing.push_back(k);
     }
     if (missing.empty())
         return;
     // All missing signature ensembles in one batch, so that they run concurrently.
     std::vector<Job> jobs;
     std::vector<Knobs> ks;
-    for (int u : missing) {
+    for (int key : missing) {
         Configuration c = base_configuration();
-        if (u < 0)
+        if (key < 0)
             c.base[0] += setup_.friction_step;
         else {
-            const auto [e, p] = unit_params_[size_t(u)];
-            c.effects[size_t(e)][size_t(p)] += effects_[size_t(e)].spec.parameters[size_t(p)].step;
+            const auto [e, p] = unit_params_[size_t(key / 8)];
+            c.effects[size_t(e)][size_t(p)] +=
+                effects_[size_t(e)].spec.parameters[size_t(p)].step * std::pow(2.0, key % 8);
         }
         ks.push_back(knobs(c));
         for (long s : setup_.seeds)
@@ -233,33 +298,73 @@ void GrainLiquidModel::ensure_units(const std::vector<int>& units) const {
     }
 }
 
-const GrainLiquidModel::Ensemble& GrainLiquidModel::unit(int u) const {
+const GrainLiquidModel::Ensemble& GrainLiquidModel::unit(int key) const {
     std::lock_guard<std::mutex> g(mutex_);
-    return units_.at(u);
+    return units_.at(key);
 }
 
 std::pair<std::vector<double>, std::vector<double>>
 GrainLiquidModel::combine(const Configuration& c) const {
+    auto [obs, delta] = combine_raw(c);
+    return {transform(obs), delta};
+}
+
+std::vector<double> GrainLiquidModel::transform(const std::vector<double>& kept) const {
+    std::vector<double> out;
+    for (const auto& row : rows_) {
+        double v = 0;
+        for (const auto& [q, w] : row)
+            v += w * kept[q];
+        out.push_back(v);
+    }
+    return out;
+}
+
+std::pair<std::vector<double>, std::vector<double>>
+GrainLiquidModel::combine_raw(const Configuration& c) const {
     std::vector<double> obs = base_.obs, delta = base_.delta;
-    auto add = [&](int u, double w) {
+    // Adds w x (a - b) of two ensembles (b: the base when null).
+    auto add = [&](double w, const Ensemble& a, const Ensemble* b) {
         if (w == 0)
             return;
-        const Ensemble& en = unit(u);
+        const Ensemble& bb = b ? *b : base_;
         for (size_t q = 0; q < obs.size(); ++q)
-            obs[q] += w * (en.obs[q] - base_.obs[q]);
+            obs[q] += w * (a.obs[q] - bb.obs[q]);
         for (size_t y = 0; y < delta.size(); ++y)
-            delta[y] += w * (en.delta[y] - base_.delta[y]);
+            delta[y] += w * (a.delta[y] - bb.delta[y]);
     };
-    add(-1, (c.base.at(0) - setup_.friction_start) / setup_.friction_step);
+    const double wf = (c.base.at(0) - setup_.friction_start) / setup_.friction_step;
+    if (wf != 0)
+        add(wf, unit(-1), nullptr);
     for (size_t u = 0; u < unit_params_.size(); ++u) {
         const auto [e, p] = unit_params_[u];
         const ParameterSpec& s = effects_[size_t(e)].spec.parameters[size_t(p)];
         double w = (c.effects.at(size_t(e)).at(size_t(p)) - s.off_value) / s.step;
+        if (!effects_[size_t(e)].one_sided) {
+            if (w != 0)
+                add(w, unit(unit_key(int(u), 0)), nullptr); // two-sided: linear in its step
+            continue;
+        }
         // One-sided effects (gravity with the declared alloy's densities, a wall, a friction)
-        // have no negative amplitude: below off they predict what off does.
-        if (effects_[size_t(e)].one_sided)
-            w = std::max(0.0, w);
-        add(int(u), w);
+        // have no negative amplitude: below off they predict what off does. Above, the
+        // prediction is piecewise linear through the runs at 1, 2, 4, ... steps (each run at
+        // a larger amplitude is made when the fit first asks beyond the last one), so a fitted
+        // amplitude is bracketed by real runs, not extrapolated from the first step.
+        w = std::max(0.0, w);
+        if (w == 0)
+            continue;
+        if (!effects_[size_t(e)].piecewise) {
+            add(w, unit(unit_key(int(u), 0)), nullptr);
+            continue;
+        }
+        const int k = octave_for(w);
+        const double lo = k == 0 ? 0.0 : std::pow(2.0, k - 1), hi = std::pow(2.0, k);
+        const Ensemble& a = unit(unit_key(int(u), k));
+        const Ensemble* b = k == 0 ? nullptr : &unit(unit_key(int(u), k - 1));
+        // base + (b - base) + (w - lo) / (hi - lo) (a - b)
+        if (b)
+            add(1.0, *b, nullptr);
+        add((w - lo) / (hi - lo), a, b);
     }
     return {obs, delta};
 }
@@ -272,9 +377,14 @@ GrainLiquidModel::predict_many(const std::vector<Configuration>& cs) const {
             needed.push_back(-1);
         for (size_t u = 0; u < unit_params_.size(); ++u) {
             const auto [e, p] = unit_params_[u];
-            if (c.effects.at(size_t(e)).at(size_t(p)) !=
-                effects_[size_t(e)].spec.parameters[size_t(p)].off_value)
-                needed.push_back(int(u));
+            const ParameterSpec& s = effects_[size_t(e)].spec.parameters[size_t(p)];
+            const double w = (c.effects.at(size_t(e)).at(size_t(p)) - s.off_value) / s.step;
+            if (w == 0 || (effects_[size_t(e)].one_sided && w < 0))
+                continue;
+            const int k =
+                effects_[size_t(e)].one_sided && effects_[size_t(e)].piecewise ? octave_for(w) : 0;
+            for (int o = std::max(0, k - 1); o <= k; ++o)
+                needed.push_back(unit_key(int(u), o));
         }
     }
     ensure_units(needed);
@@ -305,14 +415,17 @@ nlohmann::json GrainLiquidModel::describe() const {
     std::lock_guard<std::mutex> g(mutex_);
     for (const auto& [u, en] : units_) {
         double s2 = 0;
-        for (size_t q = 0; q < en.obs.size(); ++q)
-            s2 += std::pow((en.obs[q] - base_.obs[q]) / obs_.noise[q], 2);
+        const auto a = transform(en.obs), b = transform(base_.obs);
+        for (size_t q = 0; q < a.size(); ++q)
+            s2 += std::pow((a[q] - b[q]) / obs_.noise[q], 2);
+        const int up = u < 0 ? -1 : u / 8;
         const std::string name =
             u < 0 ? "friction"
-                  : effects_[size_t(unit_params_[size_t(u)].first)].spec.name + "." +
-                        effects_[size_t(unit_params_[size_t(u)].first)]
-                            .spec.parameters[size_t(unit_params_[size_t(u)].second)]
-                            .name;
+                  : effects_[size_t(unit_params_[size_t(up)].first)].spec.name + "." +
+                        effects_[size_t(unit_params_[size_t(up)].first)]
+                            .spec.parameters[size_t(unit_params_[size_t(up)].second)]
+                            .name +
+                        " x" + std::to_string(1 << (u % 8));
         sig[name] = {{"signature_chi2_at_step", s2},
                      {"run_wall_s", en.run_wall_s},
                      {"imaging_wall_s", en.imaging_wall_s}};
@@ -360,13 +473,13 @@ void GrainLiquidModel::write_artifacts(const fs::path& dir, const Configuration&
         const double t0 = wall_seconds();
         const Ensemble en = run_ensemble(k);
         double s2 = 0, n2 = 0;
-        for (size_t q = 0; q < en.obs.size(); ++q) {
-            s2 += std::pow(obs_.values[q] - en.obs[q], 2);
-            n2 += std::pow(obs_.noise[q], 2);
+        ver_obs = transform(en.obs);
+        for (size_t q = 0; q < ver_obs.size(); ++q) {
+            s2 += std::pow((obs_.values[q] - ver_obs[q]) / obs_.scale[q], 2);
+            n2 += std::pow(obs_.noise[q] / obs_.scale[q], 2);
         }
-        ver_obs = en.obs;
-        v["verification_error"] = std::sqrt(s2 / double(en.obs.size()));
-        v["noise_floor"] = std::sqrt(n2 / double(en.obs.size()));
+        v["verification_error"] = std::sqrt(s2 / double(ver_obs.size()));
+        v["noise_floor"] = std::sqrt(n2 / double(ver_obs.size()));
         v["e_norm_final_run_percent"] = e_norm_against_experiment(en.delta);
         v["verification_wall_s"] = wall_seconds() - t0;
     }

@@ -58,7 +58,13 @@ class GrainLiquidModel final : public Model {
     // Unit runs of the linearisation: -1 friction, else (effect, parameter) flattened.
     const Ensemble& unit(int u) const;
     void ensure_units(const std::vector<int>& units) const;
+    // (observables, Eq. 11 scan) of the linearised model; combine_raw in profile points.
     std::pair<std::vector<double>, std::vector<double>> combine(const Configuration& c) const;
+    std::pair<std::vector<double>, std::vector<double>>
+    combine_raw(const Configuration& c) const;
+    // Profile points -> observables (per profile its mean and the deviations from it).
+    std::vector<double> transform(const std::vector<double>& kept) const;
+    std::vector<std::vector<std::pair<size_t, double>>> rows_;
 
     Setup setup_;
     Frames frames_;

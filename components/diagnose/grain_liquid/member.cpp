@@ -139,6 +139,7 @@ fs::path snapshot_path(const fs::path& run, long step) {
 std::string observables_key(const Setup& s, const Frames& f, const Knobs& k, uint64_t noise) {
     std::ostringstream o;
     o << "drift " << num(k.drift_x) << " " << num(k.drift_y) << " dose " << num(k.dose_decay)
+      << " magnification " << num(k.magnification_drift)
       << " noise " << noise << " bins " << s.bins << " fov " << f.width_px << "x" << f.height_px
       << " p " << num(f.decl.pixel_size_m) << " plate " << num(f.decl.plate_x_min_m) << " "
       << num(f.decl.plate_x_max_m) << " " << num(f.decl.plate_y_m) << " rows "
@@ -146,7 +147,7 @@ std::string observables_key(const Setup& s, const Frames& f, const Knobs& k, uin
       << num(f.decl.mu_liquid_per_m) << " " << num(f.decl.mu_solid_per_m) << " det "
       << num(s.detector.blur_sigma_px) << s.detector.poisson << num(s.detector.read_noise_counts)
       << num(s.detector.dark_counts) << num(s.detector.flat_amplitude) << " ss " << s.supersample
-      << " I0 " << num(s.sample.incident_counts) << " v2";
+      << " I0 " << num(s.sample.incident_counts) << " pipeline 3";
     return o.str();
 }
 
@@ -257,7 +258,16 @@ Rendered render_run(const Setup& s, const Frames& f, const fs::path& run, const 
             throw RuntimeFailure("grain_liquid: run " + run.string() + " has no " +
                                  file.filename().string() + " (frame " + std::to_string(fr) + ")");
         const analysis::GrainState g = analysis::read_dem_snapshot(file);
-        const auto gk = analysis::drifted(geo, k.drift_x, k.drift_y, fr);
+        auto gk = analysis::drifted(geo, k.drift_x, k.drift_y, fr);
+        if (k.magnification_drift != 0) {
+            // The sample-detector distance drifts: the scene is magnified by (1 + m)^k about the
+            // field of view's centre, i.e. each pixel sees (1 + m)^-k of its size.
+            const double cx = gk.origin_x_m + 0.5 * gk.width * gk.pixel_size_m;
+            const double cy = gk.origin_y_m + 0.5 * gk.height * gk.pixel_size_m;
+            gk.pixel_size_m /= std::pow(1 + k.magnification_drift, fr);
+            gk.origin_x_m = cx - 0.5 * gk.width * gk.pixel_size_m;
+            gk.origin_y_m = cy - 0.5 * gk.height * gk.pixel_size_m;
+        }
         const Image ls = analysis::solid_path_length(g, gk, sm);
         r.raw.push(analysis::expose(analysis::transmitted_intensity(ls, sm), det, fr),
                    analysis::FrameInfo{f.decl.frame_interval_s * fr, file.filename().string()});

@@ -24,6 +24,7 @@ struct Knobs {
     double window_friction = 0;    // Pa s/m, dem.window_friction
     double drift_x = 0, drift_y = 0; // m per frame, sample drift (imaging)
     double dose_decay = 0;         // relative dose change per frame (imaging)
+    double magnification_drift = 0; // relative change of the magnification per frame (imaging)
     // Further `mush run` overrides, space-separated (synth-experiment: an effect outside the
     // candidate library).
     std::string extra_overrides;

@@ -52,6 +52,9 @@ int synth_experiment_command(const std::vector<std::string>& args) {
     o.real("truth.drift_y", 0, "m/frame", "sample drift along y per frame");
     o.real("truth.dose_decay", 0, "1", "relative dose change per frame (-0.002: 0.2% decay)",
            -0.5, 0.5);
+    o.real("truth.magnification_drift", 0, "1",
+           "relative magnification change per frame (sample-detector distance drift; no "
+           "candidate models it)", -0.1, 0.1);
     o.text("truth.extra", "",
            "further `mush run` overrides for the experiment only (an effect outside the "
            "library, e.g. --dem.rolling=2), space-separated");
@@ -98,6 +101,7 @@ int synth_experiment_command(const std::vector<std::string>& args) {
     k.drift_x = o.get_real("truth.drift_x");
     k.drift_y = o.get_real("truth.drift_y");
     k.dose_decay = o.get_real("truth.dose_decay");
+    k.magnification_drift = o.get_real("truth.magnification_drift");
     k.extra_overrides = o.get_text("truth.extra");
     const long seed = o.get_integer("truth.seed");
     bool reused = false;

@@ -1,0 +1,106 @@
+// The grain-liquid diagnosis on synthetic experiments whose truth is known: each fixture is made
+// by `mush synth-experiment` from a truth file in workflows/experiments/grain_liquid (one
+// assembly, its radiographs with detector noise; the experiment directory names no effect),
+// then diagnosed by the loop with the ensemble model (3 other assemblies). The member runs are
+// cached in MUSH_GRAIN_LIQUID_TEST_CACHE (the environment variable, else a folder of the build;
+// shared by the fixtures: the base and signature
+// ensembles are the same for all; ctest runs them one at a time, RESOURCE_LOCK).
+// Run one: test_diagnose_grain_liquid "[gravity]".
+#include "diagnose/experiment.hpp"
+#include "diagnose/loop.hpp"
+#include "grain_liquid/grain_liquid_model.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+using namespace mush::diagnose;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+    Diagnosis d;
+    std::vector<EffectSpec> effects;
+    std::string first; // the top-ranked single candidate of step 1
+};
+
+fs::path test_cache() {
+    if (const char* c = std::getenv("MUSH_GRAIN_LIQUID_TEST_CACHE"))
+        return c;
+    return MUSH_GRAIN_LIQUID_TEST_CACHE;
+}
+
+Outcome diagnose_fixture(const std::string& name) {
+    const fs::path src = MUSH_GRAIN_LIQUID_TRUTH_DIR;
+    const fs::path cache = test_cache();
+    const fs::path dir = cache / ("experiment_" + name);
+    const std::string c = "--grain_liquid.cache=" + cache.string();
+    REQUIRE(grain_liquid::synth_experiment_command(
+                {"--truth", (src / ("truth_" + name + ".ini")).string(), "--out", dir.string(),
+                 c}) == 0);
+    // The experiment directory declares no effect.
+    REQUIRE(fs::exists(dir / "experiment.ini"));
+    OpenedExperiment e = open_experiment(dir, "", {c}, default_data_dir());
+    Outcome o;
+    o.d = run_loop(*e.model, e.settings);
+    o.effects = e.model->candidate_effects();
+    if (!o.d.steps.empty() && !o.d.steps.front().candidates.empty())
+        o.first = o.d.steps.front().candidates.front().name;
+    std::printf("%s: verdict '%s', error before %.4g after %.4g, noise floor %.4g, first %s\n",
+                name.c_str(), o.d.verdict.c_str(), o.d.base.error, o.d.final.error,
+                o.d.base.noise_floor, o.first.c_str());
+    for (size_t k = 0; k < o.d.final_fit.names.size(); ++k)
+        std::printf("  %s = %.4g +- %.2g %s\n", o.d.final_fit.names[k].c_str(),
+                    o.d.final_fit.values[k], o.d.final_fit.uncertainty[k],
+                    o.d.final_fit.units[k].c_str());
+    return o;
+}
+
+double fitted(const Outcome& o, const std::string& name) {
+    for (size_t k = 0; k < o.d.final_fit.names.size(); ++k)
+        if (o.d.final_fit.names[k] == name)
+            return o.d.final_fit.values[k];
+    FAIL("no fitted parameter " << name);
+    return NAN;
+}
+
+void require_found(const Outcome& o, const std::string& effect, const std::string& parameter,
+                   double truth) {
+    CHECK(o.first == effect);
+    REQUIRE(o.d.added.size() >= 1);
+    CHECK(o.effects[size_t(o.d.added.front())].name == effect);
+    CHECK(fitted(o, effect + "." + parameter) == Approx(truth).epsilon(0.25));
+    CHECK(o.d.final.error <= 0.5 * o.d.base.error);
+    CHECK(o.d.final.error <= 1.5 * o.d.base.noise_floor);
+    CHECK(o.d.verdict == verdict_explained);
+}
+
+} // namespace
+
+TEST_CASE("grain-liquid null fixture: nothing undeclared, nothing added", "[grain_liquid][null]") {
+    const Outcome o = diagnose_fixture("null");
+    CHECK(o.d.added.empty());
+    CHECK(o.d.verdict == verdict_explained);
+    CHECK(o.d.base_model_sufficient);
+}
+
+TEST_CASE("grain-liquid fixture with gravity and buoyancy", "[grain_liquid][gravity]") {
+    require_found(diagnose_fixture("gravity"), "gravity_buoyancy", "g", 1.0);
+}
+
+TEST_CASE("grain-liquid fixture with an effect outside the library", "[grain_liquid][outside]") {
+    const Outcome o = diagnose_fixture("outside");
+    CHECK(o.d.verdict == verdict_unexplained);
+}
+
+TEST_CASE("grain-liquid fixture with a side wall", "[grain_liquid][side_wall]") {
+    require_found(diagnose_fixture("side_wall"), "side_wall", "presence", 1.0);
+}
+
+TEST_CASE("grain-liquid fixture with Hele-Shaw wall friction", "[grain_liquid][hele_shaw]") {
+    // k = 12 mu / h^2, mu = 1.7e-3 Pa s, h = 200 um.
+    require_found(diagnose_fixture("hele_shaw"), "hele_shaw", "k", 12 * 1.7e-3 / (200e-6 * 200e-6));
+}
