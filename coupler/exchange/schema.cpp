@@ -26,7 +26,7 @@ std::string range_text(const ValueRange& r) {
     }
     if (r.max_abs > 0) {
         std::ostringstream b;
-        b << "|x| <= " << r.max_abs;
+        b << "magnitude <= " << r.max_abs;
         t += (t.empty() ? "" : ", ") + b.str();
     }
     return t;

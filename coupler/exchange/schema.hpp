@@ -47,8 +47,8 @@ struct DatasetSpec {
     ValueRange range = {};
 };
 
-// "> 0", "[0, 1]", "index into n_bodies", "code 0-4", "|x| <= 1000" ("" for none): for messages
-// and the docs.
+// "> 0", "[0, 1]", "index into n_bodies", "code 0-4", "magnitude <= 1000" ("" for none): for
+// messages and the docs.
 std::string range_text(const ValueRange& r);
 
 struct MessageSpec {

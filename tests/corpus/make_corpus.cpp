@@ -575,6 +575,17 @@ void snapshot_corpus(const fs::path& dir, const fs::path& scratch) {
     });
     put("step_int64_max",
         [](hid_t f) { set_attr(f, "step", std::numeric_limits<int64_t>::max()); });
+    put("sparse_800_m", [&](hid_t f) { // grains 1e-4 m wide, 800 m apart (fuzz_snapshot_edits)
+        std::vector<double> p(2 * n, 1e-3);
+        p[0] = -400.0;
+        p[2] = 400.0;
+        replace(f, "bodies/position", p, {n, 2}, "m");
+        std::vector<hsize_t> shape;
+        auto c = h5::read<double>(f, "circles/position", &shape, 2);
+        c[0] = -400.0;
+        c[2] = 400.0;
+        replace(f, "circles/position", c, shape, "m");
+    });
     put("negative_dt", [](hid_t f) {
         h5::Handle g(H5Gopen2(f, "parameters", H5P_DEFAULT));
         set_attr(g, "dt", -1e-7);

@@ -69,6 +69,7 @@ const char* field_named(const std::string& what) {
         {"exchange/dem_state__position_2_km.h5", "'bodies/position' element 0 is 2000 m"},
         {"snapshot/snapshot__position_1e308.h5", "'bodies/position' row 0"},
         {"snapshot/snapshot__step_int64_max.h5", "step 9223372036854775807"},
+        {"snapshot/snapshot__sparse_800_m.h5", "contact-search cells"},
         {"lbm/checkpoint__step_int64_max.h5", "step 9223372036854775807"},
         {"__percent_token_line.ini", "the line 'x%invalid_line%'"},
         {"lbm/checkpoint__population_nan.h5", "'populations/h0'"},

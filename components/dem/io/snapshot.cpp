@@ -5,6 +5,7 @@
 #include "common/run_directory.hpp"
 #include "common/xdmf.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -104,6 +105,32 @@ struct SnapshotCheck {
                 fail("'" + dataset + "' row " + std::to_string(k) + " is (" + number(v[k].x()) +
                      ", " + number(v[k].y()) + ") m; expected |x|, |y| <= " + number(max_length_m) +
                      " m");
+    }
+    // The contact search bins circles in cells as wide as the largest diameter (or more): a
+    // sample spread far wider than its grains would need more cells than memory holds (found by
+    // fuzz_snapshot_edits: 870 GB for circles 1e-4 m wide spread over 1 km).
+    void sparse(const Bodies& b, const Circles& c) const {
+        if (c.radius.size() < 2 || b.position.empty())
+            return;
+        double r_max = 0, reach = 0;
+        for (size_t k = 0; k < c.radius.size(); ++k) {
+            r_max = std::max(r_max, c.radius[k]);
+            reach = std::max(reach, c.offset[k].norm());
+        }
+        Vec2 lo = b.position[0], hi = b.position[0];
+        for (const auto& p : b.position)
+            lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        for (const auto& p : c.position)
+            lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        const double cell = 2 * r_max;
+        const double cells =
+            ((hi.x() - lo.x() + 2 * reach) / cell + 1) * ((hi.y() - lo.y() + 2 * reach) / cell + 1);
+        const double allowed = std::max(double(1 << 24), 64.0 * double(c.radius.size()));
+        if (!(cells <= allowed))
+            fail("the circles span " + number(hi.x() - lo.x()) + " m x " + number(hi.y() - lo.y()) +
+                 " m, " + number(cells) + " contact-search cells of their largest diameter " +
+                 number(cell) + " m; expected at most " + number(allowed) +
+                 " (a sample this sparse is a unit error or a blown-up state)");
     }
     // Each value in [lo, hi) (an index or a code).
     void index(const std::string& dataset, const std::vector<int64_t>& v, int64_t lo, int64_t hi,
@@ -367,6 +394,7 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         check.length_m("circles/offset", C.offset);
         check.length_m("circles/position", C.position);
         check.length_m("circles/radius", C.radius);
+        check.sparse(B, C);
     }
     std::vector<Vec2> ext_f;
     std::vector<double> ext_t;
