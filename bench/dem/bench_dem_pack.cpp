@@ -79,12 +79,9 @@ DiskState disk_state(const Simulation& s) {
 }
 
 nlohmann::json figures_json(const mush::bench::PackFigures& f) {
-    return {{"kinetic_energy_J", f.kinetic_energy},
-            {"disk_contacts", f.disk_contacts},
-            {"wall_contacts", f.wall_contacts},
-            {"mean_overlap_m", f.mean_overlap},
-            {"mean_normal_force_N", f.mean_normal_force},
-            {"coordination", f.coordination}};
+    return {{"kinetic_energy_J", f.kinetic_energy},       {"disk_contacts", f.disk_contacts},
+            {"wall_contacts", f.wall_contacts},           {"mean_overlap_m", f.mean_overlap},
+            {"mean_normal_force_N", f.mean_normal_force}, {"coordination", f.coordination}};
 }
 
 [[maybe_unused]] double rel(double a, double b) {

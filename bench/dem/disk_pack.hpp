@@ -14,27 +14,27 @@
 namespace mush::bench {
 
 struct DiskPackSpec {
-    std::vector<double> radii;           // m, one disk each
-    double density = 2625;               // kg/m^3 (mass = rho pi r^2 t)
-    double thickness = 1;                // m, out of plane (PFC2D's 1 m)
-    double target_stress = 500;          // N/m on each wall at the end of compression
-    double kn_generation = 1e4;          // N/m, grain-grain during compression
-    double friction_generation = 0.1;    // mu during compression
-    double servo_max_speed = 0.05;       // m/s
-    int64_t max_steps = 30000;           // compression steps at most
-    double settle_speed = 1e-4;          // m/s: compression ends when slower and walls on target
+    std::vector<double> radii;        // m, one disk each
+    double density = 2625;            // kg/m^3 (mass = rho pi r^2 t)
+    double thickness = 1;             // m, out of plane (PFC2D's 1 m)
+    double target_stress = 500;       // N/m on each wall at the end of compression
+    double kn_generation = 1e4;       // N/m, grain-grain during compression
+    double friction_generation = 0.1; // mu during compression
+    double servo_max_speed = 0.05;    // m/s
+    int64_t max_steps = 30000;        // compression steps at most
+    double settle_speed = 1e-4;       // m/s: compression ends when slower and walls on target
     // The timed run: linear law (no plasticity, no rolling resistance), fixed walls.
     mush::dem::Parameters timed;
-    double shake_speed = 1e-4;           // m/s, each velocity component uniform in [-s, s]
+    double shake_speed = 1e-4; // m/s, each velocity component uniform in [-s, s]
     uint64_t seed = 7;
 };
 
 struct DiskPackReport {
-    int64_t steps = 0;        // compression steps run
+    int64_t steps = 0; // compression steps run
     bool settled = false;
-    double seconds = 0;       // wall time of the compression
-    double box_width = 0, box_height = 0; // m, between the walls
-    double packing = 0;       // disk area / box area
+    double seconds = 0;                              // wall time of the compression
+    double box_width = 0, box_height = 0;            // m, between the walls
+    double packing = 0;                              // disk area / box area
     double wall_stress_min = 0, wall_stress_max = 0; // N/m at the end of compression
 };
 

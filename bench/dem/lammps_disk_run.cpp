@@ -105,8 +105,7 @@ LammpsDiskRun run_lammps_disks(const mush::dem::Simulation& pack, long warmup, l
     lmp.command("run " + std::to_string(steps) + " pre no post no");
     out.seconds = mush::wall_seconds() - t0;
     out.steps = steps;
-    out.neighbour_builds =
-        long(lammps_get_thermo(h, const_cast<char*>("nbuild")) - builds0 + 0.5);
+    out.neighbour_builds = long(lammps_get_thermo(h, const_cast<char*>("nbuild")) - builds0 + 0.5);
     out.particle_steps_per_s = double(n) * double(steps) / out.seconds;
 
     lammps_gather_atoms(h, const_cast<char*>("x"), 1, 3, x.data());

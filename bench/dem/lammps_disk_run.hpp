@@ -13,13 +13,13 @@
 namespace mush::bench {
 
 struct LammpsDiskRun {
-    double seconds = 0;           // wall time of the timed steps
+    double seconds = 0; // wall time of the timed steps
     long steps = 0;
     double particle_steps_per_s = 0;
-    long contacts = 0;            // touching disk pairs by LAMMPS's compute contact/atom
-    long neighbour_builds = 0;    // LAMMPS neighbour-list builds in the timed steps
-    int version = 0;              // LAMMPS version date
-    DiskState state;              // after warm-up + timed steps, body order
+    long contacts = 0;              // touching disk pairs by LAMMPS's compute contact/atom
+    long neighbour_builds = 0;      // LAMMPS neighbour-list builds in the timed steps
+    int version = 0;                // LAMMPS version date
+    DiskState state;                // after warm-up + timed steps, body order
     std::vector<std::string> input; // every LAMMPS command given (an in.lammps for its users)
 };
 

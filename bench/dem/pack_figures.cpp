@@ -18,13 +18,13 @@ PackFigures pack_figures(const DiskState& s, const std::vector<double>& radius,
     c.offset.assign(n, {0, 0});
     for (size_t k = 0; k < n; ++k) {
         c.body[k] = int32_t(k);
-        f.kinetic_energy += 0.5 * mass[k] * s.velocity[k].squaredNorm() +
-                            0.25 * mass[k] * radius[k] * radius[k] * s.angular_velocity[k] *
-                                s.angular_velocity[k];
+        f.kinetic_energy +=
+            0.5 * mass[k] * s.velocity[k].squaredNorm() +
+            0.25 * mass[k] * radius[k] * radius[k] * s.angular_velocity[k] * s.angular_velocity[k];
         const auto& x = s.position[k];
         const double r = radius[k];
-        f.wall_contacts += (x.x() - w.left < r) + (w.right - x.x() < r) +
-                           (x.y() - w.bottom < r) + (w.top - x.y() < r);
+        f.wall_contacts += (x.x() - w.left < r) + (w.right - x.x() < r) + (x.y() - w.bottom < r) +
+                           (w.top - x.y() < r);
     }
     double overlap_sum = 0;
     for (const auto& p : mush::dem::find_circle_pairs(c, 0.0)) {

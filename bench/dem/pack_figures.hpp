@@ -19,12 +19,12 @@ struct BoxWalls {
 };
 
 struct PackFigures {
-    double kinetic_energy = 0; // J, translation + rotation (I = m r^2 / 2)
-    long disk_contacts = 0;    // touching disk pairs
-    long wall_contacts = 0;    // disks touching a wall
-    double mean_overlap = 0;   // m, over touching disk pairs
+    double kinetic_energy = 0;    // J, translation + rotation (I = m r^2 / 2)
+    long disk_contacts = 0;       // touching disk pairs
+    long wall_contacts = 0;       // disks touching a wall
+    double mean_overlap = 0;      // m, over touching disk pairs
     double mean_normal_force = 0; // N, k_n times the mean overlap
-    double coordination = 0;   // 2 * disk_contacts / disks
+    double coordination = 0;      // 2 * disk_contacts / disks
 };
 
 PackFigures pack_figures(const DiskState& state, const std::vector<double>& radius,
