@@ -32,8 +32,9 @@ fi
 t0=$(date +%s)
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
-if [ ! -f "$build/build.ninja" ]; then
-  flags="-O1 -gline-tables-only -fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined"
+flags="-O1 -gline-tables-only -fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined"
+# (Re)configure a fresh tree, or one configured by hand with other flags.
+if [ ! -f "$build/build.ninja" ] || ! grep -q -- "-fno-sanitize-recover=undefined" "$build/CMakeCache.txt"; then
   if ! CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None \
       -DMUSH_FUZZ=ON -DMUSH_SANITIZE=ON "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
       >"$log" 2>&1; then
