@@ -14,17 +14,22 @@ target_link_libraries(test_diagnose_grain_liquid PRIVATE mush_catch_main mush_di
 target_compile_definitions(test_diagnose_grain_liquid PRIVATE
   MUSH_GRAIN_LIQUID_TRUTH_DIR="${CMAKE_SOURCE_DIR}/workflows/experiments/grain_liquid"
   MUSH_GRAIN_LIQUID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/grain_liquid_cache")
-foreach(fixture null side_wall gravity outside hele_shaw)
-  add_test(NAME diagnose.grain_liquid.${fixture}
-           COMMAND test_diagnose_grain_liquid "[${fixture}]")
-  set_tests_properties(diagnose.grain_liquid.${fixture} PROPERTIES
-    LABELS "unit;diagnose" TIMEOUT 300 RESOURCE_LOCK grain_liquid_cache
-    ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
-endforeach()
-# Measured short (docs/diagnose.md, grain-liquid fixtures): reported, not gating.
-mush_mark_known_short(diagnose.grain_liquid.gravity
-  "gravity ranks first and is added, but g = 0.65 +- 0.11 m/s^2 against 1.0 and 1.7 x the floor")
-mush_mark_known_short(diagnose.grain_liquid.outside
-  "the outside effect (rolling resistance 0.05) stays within the noise floor: explained")
-mush_mark_known_short(diagnose.grain_liquid.hele_shaw
-  "Hele-Shaw friction of a 200 um gap moves the displacement fields less than the noise floor")
+# A cold cache costs about 4 minutes for the first fixture and 1-2 for each other one on the
+# shared 2-core machine: more than the CI budget, so ctest runs them only when asked:
+#   cmake --preset release -DMUSH_GRAIN_LIQUID_FIXTURES=ON && ctest --preset release -R grain_liquid
+# or directly: test_diagnose_grain_liquid "[null],[side_wall],[outside_magnification]"
+option(MUSH_GRAIN_LIQUID_FIXTURES "ctest runs the grain-liquid fixtures (minutes)" OFF)
+if(MUSH_GRAIN_LIQUID_FIXTURES)
+  foreach(fixture null side_wall outside_magnification gravity hele_shaw)
+    add_test(NAME diagnose.grain_liquid.${fixture}
+             COMMAND test_diagnose_grain_liquid "[${fixture}]")
+    set_tests_properties(diagnose.grain_liquid.${fixture} PROPERTIES
+      LABELS "diagnose;grain_liquid" TIMEOUT 900 RESOURCE_LOCK grain_liquid_cache
+      ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  endforeach()
+  # Measured short (docs/diagnose.md, grain-liquid fixtures): reported, not gating.
+  mush_mark_known_short(diagnose.grain_liquid.gravity
+    "gravity ranks first and is added, but g = 0.65 +- 0.11 m/s^2 against 1.0, 1.78 x the floor")
+  mush_mark_known_short(diagnose.grain_liquid.hele_shaw
+    "Hele-Shaw friction of a 200 um gap moves the displacement fields less than the noise floor")
+endif()

@@ -91,9 +91,12 @@ TEST_CASE("grain-liquid fixture with gravity and buoyancy", "[grain_liquid][grav
     require_found(diagnose_fixture("gravity"), "gravity_buoyancy", "g", 1.0);
 }
 
-TEST_CASE("grain-liquid fixture with an effect outside the library", "[grain_liquid][outside]") {
-    const Outcome o = diagnose_fixture("outside");
+TEST_CASE("grain-liquid fixture with an effect outside the library",
+          "[grain_liquid][outside_magnification]") {
+    // A magnification drift of 2% per frame (sample-detector distance): no candidate has it.
+    const Outcome o = diagnose_fixture("outside_magnification");
     CHECK(o.d.verdict == verdict_unexplained);
+    CHECK(o.d.final.error > 1.5 * o.d.base.noise_floor);
 }
 
 TEST_CASE("grain-liquid fixture with a side wall", "[grain_liquid][side_wall]") {
