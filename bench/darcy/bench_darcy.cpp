@@ -2,7 +2,11 @@
 // the same lattice, the same moving grains (disks of 3.25 dx diameter seen at 0.8 of their size,
 // as sample C at the paper's 40 um spacing) inside a solid zone frame, with a push plate; the
 // ratio is measured in the same run. A plain timed executable:
-//   bench_darcy [nx ny steps]       (default: the demo lattice 68 x 86, then 500 x 400)
+//   bench_darcy [nx ny steps [mode...]]   modes: auto direct cg (default: auto direct cg)
+// default: the demo lattice 68 x 86 (400 steps), the case C lattice at scale 1 (260 x 300, 100
+// steps) and 500 x 400 (20 steps). Prints ms per step of each, darcy/lbm, and the solver's
+// work: mean CG iterations and the number of factorisations over the timed steps. Exits 1 when
+// mush-darcy auto is slower per step than mush-lbm on any lattice (the floor).
 #include "darcy/solver.hpp"
 #include "lbm/solver.hpp"
 
@@ -11,6 +15,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 using mush::exchange::NodeKind;
@@ -75,22 +81,43 @@ Scene scene(size_t nx, size_t ny, double dx, double t) {
     return s;
 }
 
+struct Timing {
+    double seconds_per_step = 0;
+    double mean_iterations = 0;
+    int factorisations = 0;
+    std::string method;
+};
+
+// The geometry is rebuilt every step, as the coupler sends it; its cost is not timed. One
+// untimed step first (allocation, pattern, first factorisation), as a coupled run amortises them.
 template <class S>
-double seconds_per_step(S& solver, size_t nx, size_t ny, double dx, double dt, int steps) {
-    // the geometry is rebuilt every step, as the coupler sends it; its cost is not timed
+Timing time_steps(S& solver, size_t nx, size_t ny, double dx, double dt, int steps) {
+    Timing r;
     double total = 0;
-    for (int k = 0; k < steps; ++k) {
+    for (int k = 0; k <= steps; ++k) {
         Scene sc = scene(nx, ny, dx, k * dt);
         const auto t0 = std::chrono::steady_clock::now();
         solver.set_node_kind(sc.kind);
         solver.set_solid(sc.eps, sc.us);
         solver.step();
-        total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (k == 0)
+            continue;
+        total += t;
+        if constexpr (std::is_same_v<S, mush::darcy::Solver>) {
+            r.mean_iterations += solver.last_solve().iterations;
+            r.factorisations += solver.last_solve().factorised;
+            r.method = solver.last_solve().method;
+        }
     }
-    return total / steps;
+    r.seconds_per_step = total / steps;
+    r.mean_iterations /= steps;
+    return r;
 }
 
-void compare(size_t nx, size_t ny, int steps) {
+// Returns the largest darcy auto / lbm ratio seen.
+double compare(size_t nx, size_t ny, int steps, const std::vector<std::string>& modes) {
     const double dx = 40e-6, dt = 6.66e-4;
     mush::lbm::SolverParameters lp;
     lp.nx = nx;
@@ -112,31 +139,52 @@ void compare(size_t nx, size_t ny, int steps) {
     dp.thickness = 180e-6;
     dp.bulk_modulus = dp.rho0 * dx * dx / (3 * dt * dt); // the LBM's, as mush-darcy's default
     dp.liquid_permeability = dx * dx / 12;
-    const double t_lbm = seconds_per_step(lbm, nx, ny, dx, dt, steps);
-    for (auto [solver, name] :
-         {std::pair{mush::darcy::LinearSolver::Direct, "direct (LDLT)"},
-          std::pair{mush::darcy::LinearSolver::ConjugateGradient, "cg (IC)"}}) {
-        dp.linear_solver = solver;
+    dp.face_mean = mush::darcy::FaceMean::Arithmetic; // mush-darcy's default
+    if (const char* t = std::getenv("BENCH_DARCY_TOL"))
+        dp.cg_tolerance = std::atof(t);
+    const Timing t_lbm = time_steps(lbm, nx, ny, dx, dt, steps);
+    double worst = 0;
+    for (const std::string& name : modes) {
+        dp.linear_solver = mush::darcy::parse_linear_solver(name);
         mush::darcy::Solver darcy(dp);
-        const double t_darcy = seconds_per_step(darcy, nx, ny, dx, dt, steps);
-        std::printf("%5zu x %-5zu  %6d steps  mush-lbm %10.3f ms/step  mush-darcy %-13s %10.3f "
-                    "ms/step (%zu unknowns, %d CG iterations last step)  darcy/lbm = %.3g\n",
-                    nx, ny, steps, 1e3 * t_lbm, name, 1e3 * t_darcy, darcy.unknowns(),
-                    darcy.last_iterations(), t_darcy / t_lbm);
+        const Timing t = time_steps(darcy, nx, ny, dx, dt, steps);
+        const double ratio = t.seconds_per_step / t_lbm.seconds_per_step;
+        if (name == "auto")
+            worst = std::max(worst, ratio);
+        std::printf(
+            "%5zu x %-5zu %5d steps  mush-lbm %9.3f ms/step  mush-darcy %-6s %9.3f ms/step  "
+            "darcy/lbm = %-6.3g (%s, %zu unknowns, %.1f CG iterations/step, %d "
+            "factorisations)\n",
+            nx, ny, steps, 1e3 * t_lbm.seconds_per_step, name.c_str(), 1e3 * t.seconds_per_step,
+            ratio, t.method.c_str(), darcy.unknowns(), t.mean_iterations, t.factorisations);
     }
+    return worst;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     std::printf("wall time per coupling step, same lattice, same moving solid (one LBM step = one "
-                "coupling step)\n");
-    if (argc == 4) {
-        compare(std::strtoul(argv[1], nullptr, 10), std::strtoul(argv[2], nullptr, 10),
-                std::atoi(argv[3]));
-        return 0;
+                "coupling step), OMP_NUM_THREADS threads\n");
+    double worst = 0;
+    if (argc >= 4) {
+        std::vector<std::string> modes;
+        for (int i = 4; i < argc; ++i)
+            modes.emplace_back(argv[i]);
+        if (modes.empty())
+            modes = {"auto", "direct", "cg"};
+        worst = compare(std::strtoul(argv[1], nullptr, 10), std::strtoul(argv[2], nullptr, 10),
+                        std::atoi(argv[3]), modes);
+    } else {
+        worst = std::max(worst, compare(68, 86, 400, {"auto", "direct", "cg"}));
+        worst = std::max(worst, compare(260, 300, 100, {"auto", "cg"}));
+        worst = std::max(worst, compare(500, 400, 20, {"auto", "cg"}));
     }
-    compare(68, 86, 200);
-    compare(500, 400, 20);
+    if (worst > 1.0) {
+        std::printf("FAIL: mush-darcy (auto) is %.3g times slower per step than mush-lbm\n", worst);
+        return 1;
+    }
+    std::printf("mush-darcy (auto) per step <= mush-lbm on every lattice (worst darcy/lbm %.3g)\n",
+                worst);
     return 0;
 }

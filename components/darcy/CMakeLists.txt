@@ -4,10 +4,11 @@
 add_library(mush_darcy
   darcy/permeability.cpp
   darcy/solver.cpp
+  darcy/pressure_system.cpp
   darcy/checkpoint.cpp
 )
 target_include_directories(mush_darcy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # "darcy/solver.hpp"
-target_link_libraries(mush_darcy PUBLIC mush_exchange Eigen3::Eigen GSL::gsl)
+target_link_libraries(mush_darcy PUBLIC mush_exchange Eigen3::Eigen GSL::gsl OpenMP::OpenMP_CXX)
 target_compile_definitions(mush_darcy PUBLIC
   MUSH_DARCY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_sources(mush_darcy PRIVATE darcy/disk_fraction.cpp)

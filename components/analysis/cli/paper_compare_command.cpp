@@ -7,6 +7,7 @@
 #include "paper/paper_compare.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 namespace mush::analysis::cli {
@@ -21,6 +22,10 @@ int run_paper_compare(int argc, char** argv) {
               "markdown table (compare.md).");
     o.text("names", "", "comma-separated labels, one per DIR (default: the directory names)");
     o.text("out", "paper_compare", "output directory");
+    o.flag("difference", false,
+           "two runs of one case (e.g. mush-lbm and mush-darcy): also the plate stress, eps_vol "
+           "and mean dp curves side by side with their differences (difference.png, "
+           "difference_*.dat, summary.json 'difference', compare.md)");
     if (!parse_options(o, rest))
         return 0;
     if (pos.empty())
@@ -49,9 +54,28 @@ int run_paper_compare(int argc, char** argv) {
                 c = '_';
         runs.push_back(paper::load_analysed_run(p, label));
     }
+    const bool difference = o.get_flag("difference");
+    if (difference && runs.size() != 2)
+        throw InputError("--difference compares exactly two runs, got " +
+                         std::to_string(runs.size()));
     RunDirectory rd(o.get_text("out"));
-    const auto fig = paper::compare_runs(runs, rd);
+    auto fig = paper::compare_runs(runs, rd);
     std::printf("%s", paper::compare_table(runs).c_str());
+    if (difference) {
+        const auto metrics = paper::difference_runs(runs[0], runs[1], rd);
+        const std::string table = paper::difference_table(runs[0], runs[1], metrics);
+        fig["difference"] = metrics;
+        Summary s;
+        s.program("mush-analyze paper-compare");
+        for (auto it = fig.begin(); it != fig.end(); ++it)
+            s.set(it.key(), it.value());
+        s.write(rd);
+        std::ifstream md(rd.file("compare.md"));
+        std::stringstream all;
+        all << md.rdbuf() << table;
+        rd.write_text("compare.md", all.str());
+        std::printf("%s", table.c_str());
+    }
     if (!fig["csl_lambda"].is_null())
         std::printf("CSL across runs: e = %.5g - %.5g ln p'\n", fig["csl_gamma"].get<double>(),
                     fig["csl_lambda"].get<double>());

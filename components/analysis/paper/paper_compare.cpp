@@ -4,6 +4,9 @@
 #include "common/plot.hpp"
 #include "paper/critical_state_fit.hpp"
 
+#include <gsl/gsl_interp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -191,6 +194,218 @@ nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& 
         s.set(it.key(), it.value());
     s.write(rd);
     return fig;
+}
+
+namespace {
+
+struct Curve {
+    std::vector<double> x, y;
+};
+
+// Columns xcol, ycol (1-based) of a whitespace data file, '#' lines skipped, x increasing (a
+// repeated x keeps its last value; non-finite values are dropped).
+Curve read_curve(const fs::path& file, int xcol, int ycol) {
+    Curve c;
+    std::ifstream in(file);
+    if (!in)
+        return c;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        std::istringstream ls(line);
+        std::vector<double> v;
+        std::string tok;
+        while (ls >> tok) {
+            try {
+                v.push_back(std::stod(tok));
+            } catch (const std::exception&) {
+                v.push_back(NAN);
+            }
+        }
+        if (static_cast<int>(v.size()) < std::max(xcol, ycol))
+            continue;
+        const double x = v[static_cast<size_t>(xcol - 1)], y = v[static_cast<size_t>(ycol - 1)];
+        if (!std::isfinite(x) || !std::isfinite(y))
+            continue;
+        if (!c.x.empty() && x <= c.x.back()) {
+            if (x == c.x.back())
+                c.y.back() = y;
+            continue;
+        }
+        c.x.push_back(x);
+        c.y.push_back(y);
+    }
+    return c;
+}
+
+// Running mean over a window of `width` in x (centred), on the curve's own points.
+std::vector<double> smooth(const Curve& c, double width) {
+    std::vector<double> out(c.x.size());
+    size_t lo = 0, hi = 0;
+    double sum = 0;
+    for (size_t i = 0; i < c.x.size(); ++i) {
+        while (hi < c.x.size() && c.x[hi] <= c.x[i] + width / 2)
+            sum += c.y[hi++];
+        while (c.x[lo] < c.x[i] - width / 2)
+            sum -= c.y[lo++];
+        out[i] = sum / double(hi - lo);
+    }
+    return out;
+}
+
+// b at the points xs (inside b's range), linear interpolation (GSL).
+std::vector<double> interpolate(const Curve& b, const std::vector<double>& xs) {
+    std::vector<double> out(xs.size(), NAN);
+    if (b.x.size() < 2)
+        return out;
+    gsl_interp* it = gsl_interp_alloc(gsl_interp_linear, b.x.size());
+    gsl_interp_accel* acc = gsl_interp_accel_alloc();
+    gsl_interp_init(it, b.x.data(), b.y.data(), b.x.size());
+    for (size_t i = 0; i < xs.size(); ++i)
+        out[i] = gsl_interp_eval(it, b.x.data(), b.y.data(), xs[i], acc);
+    gsl_interp_accel_free(acc);
+    gsl_interp_free(it);
+    return out;
+}
+
+struct Quantity {
+    const char* key;   // summary key and file suffix
+    const char* file;  // analysis data file
+    int xcol, ycol;    // 1-based
+    const char* label; // y axis
+};
+constexpr Quantity quantities[] = {
+    {"plate_stress", "plate_stress.dat", 1, 2, "push-plate normal stress [N/m]"},
+    {"eps_vol", "dem_series.dat", 4, 9, "{/Symbol e}_{vol} = ln(A_{def}/A)"},
+    {"mean_dp", "liquid_series.dat", 4, 5, "mean liquid pressure change [Pa]"},
+};
+
+} // namespace
+
+nlohmann::json difference_runs(const AnalysedRun& a, const AnalysedRun& b, RunDirectory& rd) {
+    nlohmann::json metrics = nlohmann::json::object();
+    std::string top, bottom;
+    int panels = 0;
+    for (const Quantity& q : quantities) {
+        const Curve ca = read_curve(a.analysis / q.file, q.xcol, q.ycol);
+        const Curve cb = read_curve(b.analysis / q.file, q.xcol, q.ycol);
+        if (ca.x.size() < 2 || cb.x.size() < 2) {
+            metrics[q.key] = {{"note", std::string("fewer than 2 points in ") + q.file +
+                                           " of one run: not compared"}};
+            continue;
+        }
+        const double lo = std::max(ca.x.front(), cb.x.front());
+        const double hi = std::min(ca.x.back(), cb.x.back());
+        std::vector<double> xs, ya;
+        const bool noisy = std::string(q.key) == "plate_stress";
+        const std::vector<double> sa = smooth(ca, 0.5);
+        Curve cbs{cb.x, smooth(cb, 0.5)};
+        std::vector<double> ya_s;
+        for (size_t i = 0; i < ca.x.size(); ++i)
+            if (ca.x[i] >= lo && ca.x[i] <= hi) {
+                xs.push_back(ca.x[i]);
+                ya.push_back(ca.y[i]);
+                ya_s.push_back(sa[i]);
+            }
+        if (xs.empty())
+            continue;
+        const std::vector<double> yb = interpolate(cb, xs);
+        const std::vector<double> yb_s = interpolate(cbs, xs);
+        std::ostringstream dat;
+        dat << "# " << q.key << ": u_over_d " << a.name << ' ' << b.name << ' ' << b.name << "-"
+            << a.name << (noisy ? " (then the same smoothed over 0.5 d)" : "") << "\n"
+            << std::setprecision(10);
+        double s2 = 0, a2 = 0, mx = 0, s2s = 0;
+        for (size_t i = 0; i < xs.size(); ++i) {
+            const double d = yb[i] - ya[i];
+            s2 += d * d;
+            a2 += ya[i] * ya[i];
+            mx = std::max(mx, std::abs(d));
+            s2s += (yb_s[i] - ya_s[i]) * (yb_s[i] - ya_s[i]);
+            dat << xs[i] << ' ' << ya[i] << ' ' << yb[i] << ' ' << d;
+            if (noisy)
+                dat << ' ' << ya_s[i] << ' ' << yb_s[i] << ' ' << yb_s[i] - ya_s[i];
+            dat << '\n';
+        }
+        const double np = double(xs.size());
+        const std::string file = std::string("difference_") + q.key + ".dat";
+        rd.write_text(file, dat.str());
+        nlohmann::json m = {{"points", xs.size()},
+                            {"u_over_d_range", {lo, hi}},
+                            {"rms_difference", std::sqrt(s2 / np)},
+                            {"max_abs_difference", mx},
+                            {"rms_" + a.name, std::sqrt(a2 / np)},
+                            {"final_" + a.name, ya.back()},
+                            {"final_" + b.name, yb.back()},
+                            {"mean_" + a.name, 0.0},
+                            {"mean_" + b.name, 0.0}};
+        double ma = 0, mb = 0;
+        for (size_t i = 0; i < xs.size(); ++i) {
+            ma += ya[i] / np;
+            mb += yb[i] / np;
+        }
+        m["mean_" + a.name] = ma;
+        m["mean_" + b.name] = mb;
+        if (noisy)
+            m["rms_difference_smoothed_0.5d"] = std::sqrt(s2s / np);
+        metrics[q.key] = m;
+        ++panels;
+        const std::string cols = noisy ? "5" : "2", colb = noisy ? "6" : "3",
+                          cold = noisy ? "7" : "4";
+        top += "set title '" + std::string(q.key) +
+               "' noenhanced\nset xlabel 'u_y / d'\nset ylabel '" + q.label + "'\nplot '" + file +
+               "' u 1:2 w l lc rgb '#9ecae1' t '" + a.name +
+               "', '' u 1:3 w l lc rgb '#fdae6b' t '" + b.name + "'" +
+               (noisy ? ", '' u 1:" + cols + " w l lw 2 lc rgb '#08519c' t '" + a.name +
+                            " (0.5 d mean)', '' u 1:" + colb + " w l lw 2 lc rgb '#a63603' t '" +
+                            b.name + " (0.5 d mean)'"
+                      : std::string()) +
+               "\n";
+        bottom += "set title '" + std::string(q.key) + ": " + b.name + " - " + a.name +
+                  "' noenhanced\nset xlabel 'u_y / d'\nset ylabel 'difference'\nplot '" + file +
+                  (noisy ? "' u 1:4 w l lc rgb 'gray50' t 'raw', '' u 1:" + cold +
+                               " w l lw 2 lc rgb 'black' t '0.5 d mean'"
+                         : std::string("' u 1:4 w lp pt 7 lw 2 lc rgb 'black' notitle")) +
+                  ", 0 w l dt 2 lc rgb 'gray30' notitle\n";
+    }
+    if (panels > 0) {
+        // the top row (curves) is drawn first, the bottom row (differences) after it
+        const std::string script = gnuplot_preamble("difference", 500 * panels, 800) +
+                                   "set multiplot layout 2," + std::to_string(panels) +
+                                   " rowsfirst\nset key top left\n" + top + bottom +
+                                   "unset multiplot\n";
+        std::string why;
+        if (!draw_plot(rd.path(), "difference", script, &why))
+            rd.log().line("plot difference not drawn: " + why);
+    }
+    return metrics;
+}
+
+std::string difference_table(const AnalysedRun& a, const AnalysedRun& b,
+                             const nlohmann::json& metrics) {
+    std::ostringstream t;
+    t << std::setprecision(4) << "\n## " << b.name << " - " << a.name << " (on " << a.name
+      << "'s points, " << b.name << " interpolated)\n\n| quantity | points | "
+      << "final " << a.name << " | final " << b.name << " | mean " << a.name << " | mean " << b.name
+      << " | rms difference | max abs difference | rms of " << a.name
+      << " | rms difference, 0.5 d means |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Quantity& q : quantities) {
+        if (!metrics.contains(q.key) || !metrics[q.key].contains("points"))
+            continue;
+        const auto& m = metrics[q.key];
+        t << "| " << q.key << " | " << m["points"].get<size_t>() << " | "
+          << m["final_" + a.name].get<double>() << " | " << m["final_" + b.name].get<double>()
+          << " | " << m["mean_" + a.name].get<double>() << " | "
+          << m["mean_" + b.name].get<double>() << " | " << m["rms_difference"].get<double>()
+          << " | " << m["max_abs_difference"].get<double>() << " | "
+          << m["rms_" + a.name].get<double>() << " | "
+          << (m.contains("rms_difference_smoothed_0.5d")
+                  ? std::to_string(m["rms_difference_smoothed_0.5d"].get<double>())
+                  : std::string("-"))
+          << " |\n";
+    }
+    return t.str();
 }
 
 } // namespace mush::analysis::paper

@@ -29,4 +29,14 @@ nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& 
 // The markdown table of the headline figures.
 std::string compare_table(const std::vector<AnalysedRun>& runs);
 
+// Two runs of one case with different components (e.g. mush-lbm and mush-darcy): the plate
+// stress, eps_vol and mean dp curves side by side and their differences b - a on a's u_y/d
+// points inside the common range (b interpolated linearly, GSL). Writes difference_<q>.dat,
+// difference.gp/.png (curves above, differences below) and returns the metrics per quantity:
+// points, rms and max abs difference, rms of a, final a and b; for the plate stress also the
+// rms difference of the curves smoothed over 0.5 d (the contact stress is noisy at small scale).
+nlohmann::json difference_runs(const AnalysedRun& a, const AnalysedRun& b, RunDirectory& rd);
+std::string difference_table(const AnalysedRun& a, const AnalysedRun& b,
+                             const nlohmann::json& metrics);
+
 } // namespace mush::analysis::paper

@@ -13,10 +13,9 @@ namespace {
 const std::vector<std::string> edge_choices = {"wall", "periodic", "outflow", "zou-he-pressure",
                                                "zou-he-velocity"};
 // Keys of mush-lbm that have no meaning for a Darcy liquid.
-const std::vector<std::string> lbm_only = {"lbm.collision",     "lbm.trt_magic",
-                                           "lbm.mrt_s_e",       "lbm.mrt_s_eps",
-                                           "lbm.incompressible", "lbm.psm_weighting",
-                                           "lbm.solid_operator"};
+const std::vector<std::string> lbm_only = {
+    "lbm.collision",      "lbm.trt_magic",     "lbm.mrt_s_e",       "lbm.mrt_s_eps",
+    "lbm.incompressible", "lbm.psm_weighting", "lbm.solid_operator"};
 } // namespace
 
 Options declare() {
@@ -110,11 +109,17 @@ Options declare() {
               "liquid bulk modulus K_f for darcy.storage = bulk-modulus (liquid Al ~ 4e10 Pa)", 0,
               1e15, true)
         .text("darcy.linear_solver", "auto",
-              "sparse solver: direct (Eigen SimplicialLDLT), cg (conjugate gradient, incomplete "
-              "Cholesky), auto (direct up to 2e5 unknowns)",
+              "sparse solver: auto (conjugate gradient warm-started from the last pressure, "
+              "Jacobi-preconditioned; a kept factorisation as preconditioner when Jacobi is not "
+              "enough), direct (Eigen SimplicialLDLT every step), cg (the kept factorisation "
+              "from the start: LDLT up to 2e4 unknowns, incomplete Cholesky above)",
               {"auto", "direct", "cg"})
         .real("darcy.cg_tolerance", 1e-12, "1", "relative residual of the conjugate gradient", 0, 1,
-              true);
+              true)
+        .real("darcy.refactor_tolerance", 0.05, "1",
+              "a factorisation kept as CG preconditioner is recomputed when diag(A) has changed "
+              "by more than this (RMS relative change over the unknowns) since it was made",
+              0, 1e6, true);
     // standalone runs: the LBM's keys, of which channel and disk_array run here
     o.text("run.case", "channel",
            "what to simulate (cylinder, moving_disk: mush-lbm only, refused)",
@@ -189,6 +194,7 @@ Parameters parameters(const Options& o, Log& log) {
                                                                       : FaceMean::Arithmetic;
     p.linear_solver = parse_linear_solver(o.get_text("darcy.linear_solver"));
     p.cg_tolerance = o.get_real("darcy.cg_tolerance");
+    p.refactor_tolerance = o.get_real("darcy.refactor_tolerance");
     p.warn = [&log](const std::string& m) {
         std::fprintf(stderr, "mush-darcy: %s\n", m.c_str());
         log.line(m);

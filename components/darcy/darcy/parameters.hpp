@@ -54,6 +54,9 @@ struct Parameters {
     double hele_shaw_gap = 0;
     LinearSolver linear_solver = LinearSolver::Automatic;
     double cg_tolerance = 1e-12; // relative residual of the conjugate gradient
+    // Automatic: a factorisation used as CG preconditioner is refreshed when diag(A) has changed
+    // by more than this (relative) since it was computed (PressureSystem).
+    double refactor_tolerance = 0.05;
     std::function<void(const std::string&)> warn;
 };
 

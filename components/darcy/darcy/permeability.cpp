@@ -111,7 +111,7 @@ double Permeability::operator()(double eps) const {
     if (table_)
         k = d_ * d_ * std::exp(table_->eval(e));
     else
-        k = e > 0 ? d_ * d_ * std::pow(1.0 - e, 3) / (kozeny_ * e * e)
+        k = e > 0 ? d_ * d_ * (1.0 - e) * (1.0 - e) * (1.0 - e) / (kozeny_ * e * e)
                   : std::numeric_limits<double>::infinity();
     return max_permeability > 0 ? std::min(k, max_permeability) : k;
 }

@@ -2,9 +2,7 @@
 
 #include "common/error.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
+#include "darcy/pressure_system.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +18,6 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int dx_of[4] = {-1, 1, 0, 0}; // W E S N
 constexpr int dy_of[4] = {0, 0, -1, 1};
 constexpr int edge_of[4] = {0, 1, 2, 3}; // the edge a direction leaves through
-constexpr size_t direct_limit = 20000;   // unknowns above which Automatic uses CG (bench_darcy)
 
 // Disjoint sets over node indices (pure-liquid clusters), path halving, union by size.
 struct DisjointSets {
@@ -84,21 +81,7 @@ LinearSolver parse_linear_solver(const std::string& s) {
     throw InputError("darcy.linear_solver '" + s + "' is not one of auto, direct, cg");
 }
 
-struct Solver::LinearSystem {
-    using Matrix = Eigen::SparseMatrix<double>;
-    Matrix A;
-    std::vector<Eigen::Triplet<double>> triplets;
-    Eigen::VectorXd b, x;
-    Eigen::SimplicialLDLT<Matrix> ldlt;
-    Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>
-        cg;
-    std::vector<long> pattern; // unknown numbering the LDLT's symbolic analysis was made for
-    bool analysed = false;
-    std::vector<long> cg_pattern; // and the incomplete Cholesky's
-    bool cg_analysed = false;
-};
-
-Solver::Solver(Parameters p) : p_par_(std::move(p)), system_(std::make_unique<LinearSystem>()) {
+Solver::Solver(Parameters p) : p_par_(std::move(p)), system_(std::make_unique<PressureSystem>()) {
     const auto& q = p_par_;
     if (q.nx < 1 || q.ny < 1)
         throw InputError("the lattice needs at least 1 x 1 nodes");
@@ -193,11 +176,17 @@ long Solver::neighbour(size_t m, int dir, Edge* edge) const {
 void Solver::number_unknowns() {
     const size_t n = nodes();
     const bool infinite_liquid = p_par_.liquid_permeability == 0;
+    if (k_eps_.size() != n)
+        k_eps_.assign(n, std::numeric_limits<double>::quiet_NaN());
     for (size_t m = 0; m < n; ++m) {
         if (!is_liquid(m)) {
             k_[m] = 0;
+            k_eps_[m] = std::numeric_limits<double>::quiet_NaN();
             continue;
         }
+        if (eps_[m] == k_eps_[m])
+            continue; // unchanged solid fraction: the same permeability
+        k_eps_[m] = eps_[m];
         k_[m] = eps_[m] > 0 ? p_par_.permeability(eps_[m])
                             : (infinite_liquid ? inf : p_par_.liquid_permeability);
         if (!infinite_liquid)
@@ -222,6 +211,17 @@ void Solver::number_unknowns() {
             }
         }
         p_[m] = count ? sum / count : 0.0;
+    }
+    bool any_infinite = false;
+    for (size_t m = 0; m < n && !any_infinite; ++m)
+        any_infinite = is_liquid(m) && std::isinf(k_[m]);
+    if (!any_infinite) { // one unknown per liquid node (no allocation on the usual path)
+        unknowns_ = 0;
+        for (size_t m = 0; m < n; ++m) {
+            unknown_[m] = is_liquid(m) ? static_cast<long>(unknowns_++) : -1;
+            was_active_[m] = is_liquid(m);
+        }
+        return;
     }
     DisjointSets sets(n);
     for (size_t m = 0; m < n; ++m) {
@@ -253,6 +253,39 @@ void Solver::number_unknowns() {
         was_active_[m] = is_liquid(m);
 }
 
+// The faces of the liquid, once per node numbering: every face between two liquid nodes (with the
+// matrix slots of its coupling when the two belong to different unknowns) and every face of a
+// liquid node towards a non-liquid node or a non-periodic edge.
+void Solver::build_faces() {
+    const size_t n = nodes();
+    faces_.clear();
+    boundary_faces_.clear();
+    std::vector<std::pair<long, long>> pairs;
+    for (size_t m = 0; m < n; ++m) {
+        if (unknown_[m] < 0)
+            continue;
+        for (int d = 0; d < 4; ++d) {
+            Edge e = Edge::Wall;
+            const long j = neighbour(m, d, &e);
+            if (j >= 0 && unknown_[static_cast<size_t>(j)] >= 0) {
+                if (d == 0 || d == 2)
+                    continue; // each interior face once, from its west/south node
+                const long u = unknown_[m], v = unknown_[static_cast<size_t>(j)];
+                faces_.push_back({m, static_cast<size_t>(j), d, u == v ? -1 : long(pairs.size())});
+                if (u != v)
+                    pairs.emplace_back(u, v);
+            } else {
+                boundary_faces_.push_back({m, j, d, e});
+            }
+        }
+    }
+    const auto slots = system_->set_pattern(unknowns_, pairs);
+    for (auto& f : faces_)
+        if (f.coupling >= 0)
+            f.slots = slots[static_cast<size_t>(f.coupling)];
+    pattern_ = unknown_;
+}
+
 void Solver::assemble_and_solve() {
     auto& S = *system_;
     const auto& q = p_par_;
@@ -261,122 +294,82 @@ void Solver::assemble_and_solve() {
     // a stand-in for the infinite transmissibility between a pure-liquid region and a Dirichlet
     // edge: a million times that of a half-solid node
     const double k_big = 1e6 * q.permeability(0.5);
-    S.triplets.clear();
-    S.b.setZero(static_cast<Eigen::Index>(N));
-    Eigen::VectorXd storage = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(N));
-    Eigen::VectorXd old = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(N));
+    if (S.size() != N || pattern_ != unknown_)
+        build_faces();
+    S.zero();
+    double* A = S.values();
+    Eigen::VectorXd& b = S.rhs();
     for (size_t m = 0; m < n; ++m) {
         const long u = unknown_[m];
         if (u < 0)
             continue;
         // liquid fraction clamped as in k(eps): a full node enclosed by walls keeps a storage
         const double phi = std::max(1.0 - eps_[m], 1.0 - q.permeability.max_solid_fraction);
-        const double s = phi * dx * dx * storage_per_area_;
-        storage[u] += s;
-        old[u] += s * p_[m]; // storage-weighted: merging regions conserves the liquid's mass
-    }
-    // the solid's own volume balance: liquid leaves a node whose solid fraction grows
-    if (eps_prev_valid_)
-        for (size_t m = 0; m < n; ++m)
-            if (unknown_[m] >= 0 && !newly_liquid_[m])
-                old[unknown_[m]] += dx * dx * (eps_[m] - eps_prev_[m]) / q.dt;
-    for (Eigen::Index u = 0; u < static_cast<Eigen::Index>(N); ++u) {
-        S.b[u] += old[u];
-        S.triplets.emplace_back(u, u, storage[u]);
+        const double st = phi * dx * dx * storage_per_area_;
+        A[S.diagonal_slot(u)] += st;
+        b[u] += st * p_[m]; // storage-weighted: merging regions conserves the liquid's mass
+        // the solid's own volume balance: liquid leaves a node whose solid fraction grows
+        if (eps_prev_valid_ && !newly_liquid_[m])
+            b[u] += dx * dx * (eps_[m] - eps_prev_[m]) / q.dt;
     }
     const double gx = q.rho0 * q.body_acceleration[0], gy = q.rho0 * q.body_acceleration[1];
-    for (size_t m = 0; m < n; ++m) {
+    face_T_.resize(faces_.size());
+    face_drive_.resize(faces_.size());
+    for (size_t i = 0; i < faces_.size(); ++i) {
+        const Face& f = faces_[i];
+        if (f.coupling < 0)
+            continue; // inside one pure-liquid region
+        const size_t m = f.m, j = f.j;
+        const double nxd = dx_of[f.d], nyd = dy_of[f.d];
+        const double g_n = drive(m, static_cast<long>(j), f.d, gx, gy); // Pa/m along n
+        const double T = face_permeability(k_[m], k_[j]) / mu;
+        face_T_[i] = T; // the fluxes reuse them
+        face_drive_[i] = g_n;
+        // the liquid carried with the solid, phi u_s, at the face (a fully solid node carries
+        // none: grains sliding on grains move no liquid)
+        const double pm = 1.0 - eps_[m], pj = 1.0 - eps_[j];
+        const double qs = dx * 0.5 *
+                          ((pm * us_[2 * m] + pj * us_[2 * j]) * nxd +
+                           (pm * us_[2 * m + 1] + pj * us_[2 * j + 1]) * nyd);
+        const double src = qs + T * g_n * dx; // flux out of m not carried by p
+        A[f.slots.uu] += T;
+        A[f.slots.vv] += T;
+        A[f.slots.uv] -= T;
+        A[f.slots.vu] -= T;
+        b[unknown_[m]] -= src;
+        b[unknown_[j]] += src;
+    }
+    for (const BoundaryFace& f : boundary_faces_) {
+        const size_t m = f.m;
         const long u = unknown_[m];
-        if (u < 0)
-            continue;
-        for (int d = 0; d < 4; ++d) {
-            const double nxd = dx_of[d], nyd = dy_of[d];
-            Edge e = Edge::Wall;
-            const long j = neighbour(m, d, &e);
-            const double g_n = drive(m, j, d, gx, gy); // rho0 g . n (- wall drag), Pa/m
-            if (j >= 0 && is_liquid(static_cast<size_t>(j))) {
-                if (d == 0 || d == 2)
-                    continue; // each interior face once, from its west/south node
-                const long v = unknown_[j];
-                if (v == u)
-                    continue; // inside one pure-liquid region
-                const double kf = face_permeability(k_[m], k_[j]);
-                const double T = kf / mu;
-                // the liquid carried with the solid, phi u_s, at the face (a fully solid
-                // node carries none: grains sliding on grains move no liquid)
-                const double pm = 1.0 - eps_[m], pj = 1.0 - eps_[j];
-                const double qs = dx * 0.5 *
-                                  ((pm * us_[2 * m] + pj * us_[2 * j]) * nxd +
-                                   (pm * us_[2 * m + 1] + pj * us_[2 * j + 1]) * nyd);
-                const double src = qs + T * g_n * dx; // flux out of m not carried by p
-                S.triplets.emplace_back(u, u, T);
-                S.triplets.emplace_back(v, v, T);
-                S.triplets.emplace_back(u, v, -T);
-                S.triplets.emplace_back(v, u, -T);
-                S.b[u] -= src;
-                S.b[v] += src;
-            } else if (j >= 0) { // wall, moving wall or solid zone: the mixture flux is the wall's
-                const NodeKind kj = kind_[j];
-                if (kj == NodeKind::MovingWall)
-                    S.b[u] -= dx * (us_[2 * j] * nxd + us_[2 * j + 1] * nyd);
-            } else if (e == Edge::Outflow || e == Edge::Pressure) {
-                const double pe = e == Edge::Pressure ? q.edge_value[edge_of[d]] : 0.0;
-                const double kf = 2.0 * (std::isinf(k_[m]) ? k_big : k_[m]);
-                const double T = kf / mu;
-                const double qs = dx * (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
-                S.triplets.emplace_back(u, u, T);
-                S.b[u] += T * pe - qs - T * g_n * dx;
-            } else if (e == Edge::Velocity) {
-                S.b[u] -= dx * q.edge_value[edge_of[d]] * (nxd + nyd);
-            }
+        const double nxd = dx_of[f.d], nyd = dy_of[f.d];
+        if (f.j >= 0) { // wall, moving wall or solid zone: the mixture flux is the wall's
+            const size_t j = static_cast<size_t>(f.j);
+            if (kind_[j] == NodeKind::MovingWall)
+                b[u] -= dx * (us_[2 * j] * nxd + us_[2 * j + 1] * nyd);
+        } else if (f.edge == Edge::Outflow || f.edge == Edge::Pressure) {
+            const double g_n = drive(m, -1, f.d, gx, gy);
+            const double pe = f.edge == Edge::Pressure ? q.edge_value[edge_of[f.d]] : 0.0;
+            const double T = 2.0 * (std::isinf(k_[m]) ? k_big : k_[m]) / mu;
+            const double qs = dx * (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
+            A[S.diagonal_slot(u)] += T;
+            b[u] += T * pe - qs - T * g_n * dx;
+        } else if (f.edge == Edge::Velocity) {
+            b[u] -= dx * q.edge_value[edge_of[f.d]] * (nxd + nyd);
         }
     }
-    S.A.resize(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(N));
-    S.A.setFromTriplets(S.triplets.begin(), S.triplets.end());
-    const bool direct = q.linear_solver == LinearSolver::Direct ||
-                        (q.linear_solver == LinearSolver::Automatic && N <= direct_limit);
-    Eigen::VectorXd x0(static_cast<Eigen::Index>(N));
-    for (size_t m = 0; m < n; ++m)
+    Eigen::VectorXd x(static_cast<Eigen::Index>(N));
+    for (size_t m = 0; m < n; ++m) // warm start from the last pressure
         if (unknown_[m] >= 0)
-            x0[unknown_[m]] = p_[m];
-    // scale so that the storage-dominated and the flux-dominated regimes both condition well
-    if (direct) {
-        if (!S.analysed || S.pattern != unknown_) {
-            S.ldlt.analyzePattern(S.A);
-            S.pattern = unknown_;
-            S.analysed = true;
-        }
-        S.ldlt.factorize(S.A);
-        if (S.ldlt.info() != Eigen::Success)
-            throw RuntimeFailure("darcy step " + std::to_string(steps_ + 1) +
-                                 ": the pressure matrix is not positive definite (LDLT failed)");
-        S.x = S.ldlt.solve(S.b);
-        iterations_ = 0;
-    } else {
-        S.cg.setTolerance(q.cg_tolerance);
-        S.cg.setMaxIterations(
-            std::max<long>(1000, static_cast<long>(4 * std::sqrt(double(N)) * 10)));
-        // the symbolic part of the incomplete Cholesky (its AMD ordering) only when the node
-        // pattern changed; the numeric factorisation every step
-        if (!S.cg_analysed || S.cg_pattern != unknown_) {
-            S.cg.analyzePattern(S.A);
-            S.cg_pattern = unknown_;
-            S.cg_analysed = true;
-        }
-        S.cg.factorize(S.A);
-        if (S.cg.info() != Eigen::Success)
-            throw RuntimeFailure("darcy step " + std::to_string(steps_ + 1) +
-                                 ": incomplete Cholesky of the pressure matrix failed");
-        S.x = S.cg.solveWithGuess(S.b, x0);
-        iterations_ = static_cast<int>(S.cg.iterations());
-        if (S.cg.info() != Eigen::Success)
-            throw RuntimeFailure(
-                "darcy step " + std::to_string(steps_ + 1) + ": conjugate gradient did not reach " +
-                std::to_string(q.cg_tolerance) + " in " + std::to_string(iterations_) +
-                " iterations (error " + std::to_string(S.cg.error()) + ")");
-    }
+            x[unknown_[m]] = p_[m];
+    PressureSystem::Settings set;
+    set.solver = q.linear_solver;
+    set.cg_tolerance = q.cg_tolerance;
+    set.refactor_tolerance = q.refactor_tolerance;
+    last_solve_ = S.solve(set, x, steps_ + 1);
+    iterations_ = last_solve_.iterations;
     for (size_t m = 0; m < n; ++m)
-        p_[m] = unknown_[m] >= 0 ? S.x[unknown_[m]] : 0.0;
+        p_[m] = unknown_[m] >= 0 ? x[unknown_[m]] : 0.0;
 }
 
 // Permeability of the face between two liquid nodes. Harmonic: the two half cells in series (the
@@ -443,65 +436,80 @@ void Solver::compute_fluxes_and_forces() {
     std::fill(q_.begin(), q_.end(), 0.0);
     lost_ = {0, 0};
     walls_ = {0, 0};
-    std::vector<double> pf_sum(2 * n, 0.0); // sum over faces of p_face n, per node
+    pf_sum_.assign(2 * n, 0.0); // sum over faces of p_face n, per node
+    // each face once: its pressure and the relative (Darcy) flux along its normal n (out of m)
+    for (size_t i = 0; i < faces_.size(); ++i) {
+        const Face& f = faces_[i];
+        const size_t m = f.m, j = f.j;
+        const double nxd = dx_of[f.d], nyd = dy_of[f.d];
+        double pface = p_[m], flux = 0;
+        if (f.coupling >= 0) {
+            const double ki = k_[m], kj = k_[j];
+            if (std::isinf(ki))
+                pface = p_[m];
+            else if (std::isinf(kj))
+                pface = p_[j];
+            else
+                pface = q.face_mean == FaceMean::Arithmetic ? 0.5 * (p_[m] + p_[j])
+                                                            : (ki * p_[m] + kj * p_[j]) / (ki + kj);
+            flux = face_T_[i] * ((p_[m] - p_[j]) / dx + face_drive_[i]);
+        }
+        // node m sees the face along +n, node j along -n; the node value of the flux is the mean
+        // of its two faces per axis
+        pf_sum_[2 * m] += pface * nxd;
+        pf_sum_[2 * m + 1] += pface * nyd;
+        pf_sum_[2 * j] -= pface * nxd;
+        pf_sum_[2 * j + 1] -= pface * nyd;
+        q_[2 * m] += 0.5 * flux * nxd;
+        q_[2 * m + 1] += 0.5 * flux * nyd;
+        q_[2 * j] += 0.5 * flux * nxd;
+        q_[2 * j + 1] += 0.5 * flux * nyd;
+    }
+    for (const BoundaryFace& f : boundary_faces_) {
+        const size_t m = f.m;
+        const double nxd = dx_of[f.d], nyd = dy_of[f.d];
+        const double g_n = drive(m, f.j, f.d, gx, gy);
+        const double carried = (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
+        double pface = p_[m], flux = 0;
+        if (f.j >= 0) {
+            const size_t j = static_cast<size_t>(f.j);
+            const double un =
+                kind_[j] == NodeKind::MovingWall ? us_[2 * j] * nxd + us_[2 * j + 1] * nyd : 0;
+            flux = un - carried;
+            pface = wall_face_pressure(m, flux, g_n);
+            force_[2 * j] += pface * nxd * dx * t; // the wall node takes the face pressure
+            force_[2 * j + 1] += pface * nyd * dx * t;
+        } else if (f.edge == Edge::Outflow || f.edge == Edge::Pressure) {
+            pface = f.edge == Edge::Pressure ? q.edge_value[edge_of[f.d]] : 0.0;
+            const double kf = 2.0 * (std::isinf(k_[m]) ? k_big : k_[m]);
+            flux = kf / mu * ((p_[m] - pface) / dx + g_n);
+        } else if (f.edge == Edge::Velocity) {
+            flux = q.edge_value[edge_of[f.d]] * (nxd + nyd) - carried;
+            pface = wall_face_pressure(m, flux, g_n);
+        } else {
+            flux = -carried; // a wall edge passes no liquid
+            pface = wall_face_pressure(m, flux, g_n);
+        }
+        pf_sum_[2 * m] += pface * nxd;
+        pf_sum_[2 * m + 1] += pface * nyd;
+        q_[2 * m] += 0.5 * flux * nxd;
+        q_[2 * m + 1] += 0.5 * flux * nyd;
+    }
+    const double c_hs =
+        q.hele_shaw_gap > 0 ? 12.0 * mu / (q.hele_shaw_gap * q.hele_shaw_gap) * dx * dx * t : 0.0;
+    const double phi_min = 1.0 - q.permeability.max_solid_fraction;
     for (size_t m = 0; m < n; ++m) {
         if (unknown_[m] < 0)
             continue;
-        for (int d = 0; d < 4; ++d) {
-            const double nxd = dx_of[d], nyd = dy_of[d];
-            Edge e = Edge::Wall;
-            const long j = neighbour(m, d, &e);
-            const double g_n = drive(m, j, d, gx, gy);
-            double pface = p_[m], flux = 0; // flux: relative (Darcy) flux out of m, m/s
-            if (j >= 0 && is_liquid(static_cast<size_t>(j))) {
-                if (unknown_[j] != unknown_[m]) {
-                    const double ki = k_[m], kj = k_[j];
-                    if (std::isinf(ki))
-                        pface = p_[m];
-                    else if (std::isinf(kj))
-                        pface = p_[j];
-                    else
-                        pface = p_par_.face_mean == FaceMean::Arithmetic
-                                    ? 0.5 * (p_[m] + p_[j])
-                                    : (ki * p_[m] + kj * p_[j]) / (ki + kj);
-                    const double kf = face_permeability(ki, kj);
-                    flux = kf / mu * ((p_[m] - p_[j]) / dx + g_n);
-                }
-            } else if (j >= 0) {
-                const double un =
-                    kind_[j] == NodeKind::MovingWall ? us_[2 * j] * nxd + us_[2 * j + 1] * nyd : 0;
-                flux = un - (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
-                pface = wall_face_pressure(m, flux, g_n);
-                force_[2 * j] += pface * nxd * dx * t; // the wall node takes the face pressure
-                force_[2 * j + 1] += pface * nyd * dx * t;
-            } else if (e == Edge::Outflow || e == Edge::Pressure) {
-                pface = e == Edge::Pressure ? q.edge_value[edge_of[d]] : 0.0;
-                const double kf = 2.0 * (std::isinf(k_[m]) ? k_big : k_[m]);
-                flux = kf / mu * ((p_[m] - pface) / dx + g_n);
-            } else if (e == Edge::Velocity) {
-                flux = q.edge_value[edge_of[d]] * (nxd + nyd) -
-                       (1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd);
-                pface = wall_face_pressure(m, flux, g_n);
-            } else {
-                flux = -(1.0 - eps_[m]) * (us_[2 * m] * nxd + us_[2 * m + 1] * nyd); // no liquid
-                pface = wall_face_pressure(m, flux, g_n);
-            }
-            pf_sum[2 * m] += pface * nxd;
-            pf_sum[2 * m + 1] += pface * nyd;
-            // node value of the flux: mean of its two faces per axis
-            q_[2 * m] += 0.5 * flux * nxd;
-            q_[2 * m + 1] += 0.5 * flux * nyd;
-        }
         const double phi = 1.0 - eps_[m];
-        double fx = -pf_sum[2 * m] * dx * t + phi * gx * dx * dx * t;
-        double fy = -pf_sum[2 * m + 1] * dx * t + phi * gy * dx * dx * t;
-        if (q.hele_shaw_gap > 0) {
+        double fx = -pf_sum_[2 * m] * dx * t + phi * gx * dx * dx * t;
+        double fy = -pf_sum_[2 * m + 1] * dx * t + phi * gy * dx * dx * t;
+        if (c_hs > 0) {
             // the part of -grad p that the cell's walls take: phi 12 mu u_f / h^2 per volume,
             // u_f = u_s + q / phi_clamped
-            const double c = 12.0 * mu / (q.hele_shaw_gap * q.hele_shaw_gap) * dx * dx * t;
-            const double phi_c = std::max(phi, 1.0 - q.permeability.max_solid_fraction);
-            const double wx = c * (phi / phi_c * q_[2 * m] + phi * us_[2 * m]);
-            const double wy = c * (phi / phi_c * q_[2 * m + 1] + phi * us_[2 * m + 1]);
+            const double r = phi / std::max(phi, phi_min);
+            const double wx = c_hs * (r * q_[2 * m] + phi * us_[2 * m]);
+            const double wy = c_hs * (r * q_[2 * m + 1] + phi * us_[2 * m + 1]);
             fx -= wx;
             fy -= wy;
             walls_[0] += wx;

@@ -12,8 +12,9 @@
 //
 // phi = 1 - eps the liquid fraction of a node, u_s its solid velocity, k from `Permeability`.
 // Cell-centred finite volumes on the nodes, two-point fluxes with the harmonic mean of k, backward
-// Euler in time (unconditionally stable, one sparse SPD solve per step: Eigen SimplicialLDLT or
-// conjugate gradient with incomplete Cholesky). With liquid_permeability = 0 connected nodes of
+// Euler in time (unconditionally stable, one sparse SPD solve per step, PressureSystem: the matrix
+// kept and refilled in place, warm-started CG or a kept factorisation). With
+// liquid_permeability = 0 connected nodes of
 // pure liquid form one unknown each (no resistance in the liquid: the Stokes-free limit).
 //
 // Force per node (N, for the thickness t), the force of the liquid ON the solid, as the LBM's
@@ -24,6 +25,7 @@
 // the liquid sum to zero over a closed or periodic box: a liquid without inertia passes no net
 // momentum.
 #include "darcy/parameters.hpp"
+#include "darcy/pressure_system.hpp"
 #include "exchange/node_kind.hpp"
 
 #include <array>
@@ -77,14 +79,26 @@ class Solver {
     const Parameters& parameters() const { return p_par_; }
     double time() const { return time_; }
     long step_count() const { return steps_; }
-    size_t unknowns() const { return unknowns_; }       // of the last solve
-    int last_iterations() const { return iterations_; } // CG iterations (0: direct)
+    size_t unknowns() const { return unknowns_; }                 // of the last solve
+    int last_iterations() const { return iterations_; }           // CG iterations (0: direct)
+    const SolveReport& last_solve() const { return last_solve_; } // method, factorised or not
     size_t active_nodes() const;
 
   private:
-    struct Face;
-    struct LinearSystem;
+    struct Face { // between liquid nodes m (west/south) and j, normal n along direction d
+        size_t m, j;
+        int d;
+        long coupling; // -1: both in one pure-liquid region (one unknown)
+        PressureSystem::Coupling slots{};
+    };
+    struct BoundaryFace { // of liquid node m towards a non-liquid node j, or an edge (j = -1)
+        size_t m;
+        long j;
+        int d;
+        Edge edge;
+    };
     void number_unknowns();
+    void build_faces();
     void assemble_and_solve();
     void compute_fluxes_and_forces();
     long neighbour(size_t node, int dir, Edge* edge) const; // -1: beyond a non-periodic edge
@@ -107,7 +121,14 @@ class Solver {
     long steps_ = 0;
     int iterations_ = 0;
     double storage_per_area_ = 0; // 1 / (K_f dt), 1/(Pa s)
-    std::unique_ptr<LinearSystem> system_;
+    std::unique_ptr<PressureSystem> system_;
+    std::vector<Face> faces_;
+    std::vector<BoundaryFace> boundary_faces_;
+    std::vector<long> pattern_; // the numbering faces_ and the matrix pattern were built for
+    std::vector<double> pf_sum_;
+    std::vector<double> face_T_, face_drive_; // per face of faces_: k_f / mu, drive (assembly)
+    std::vector<double> k_eps_; // the solid fraction k_ was computed for (NaN: recompute)
+    SolveReport last_solve_;
 };
 
 } // namespace mush::darcy
