@@ -9,6 +9,7 @@ add_library(mush_exchange
   common/h5io.cpp
   common/xdmf.cpp
   common/validation.cpp
+  common/ini_text.cpp
   common/plot.cpp
   exchange/schema.cpp
   exchange/message.cpp

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "common/error.hpp"
 #include "common/h5io.hpp"
+#include "common/ini_text.hpp"
 #include "common/run_directory.hpp"
 #include "ini_split.hpp"
 
@@ -89,28 +90,7 @@ double ini_real(const std::string& text, const std::vector<std::string>& args,
     for (auto it = args.rbegin(); it != args.rend(); ++it)
         if (it->rfind(flag, 0) == 0)
             return std::stod(it->substr(flag.size()));
-    std::istringstream in(text);
-    std::string line, current;
-    double value = fallback;
-    while (std::getline(in, line)) {
-        line = line.substr(0, line.find('#'));
-        const auto b = line.find_first_not_of(" \t\r");
-        if (b == std::string::npos)
-            continue;
-        line = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
-        if (line.front() == '[') {
-            current = line.substr(1, line.size() - 2);
-            continue;
-        }
-        const auto eq = line.find('=');
-        if (current == section && eq != std::string::npos) {
-            std::string k = line.substr(0, eq);
-            k = k.substr(0, k.find_last_not_of(" \t") + 1);
-            if (k == key)
-                value = std::stod(line.substr(line.find_first_not_of(" \t", eq + 1)));
-        }
-    }
-    return value;
+    return ini_number(text, section, key, fallback);
 }
 
 // The lattice that covers the generated sample's circles with `margin_m` on every side, as

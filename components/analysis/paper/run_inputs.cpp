@@ -1,6 +1,7 @@
 #include "paper/run_inputs.hpp"
 
 #include "common/error.hpp"
+#include "common/ini_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -105,29 +106,7 @@ TimeSeries read_csv_columns(const fs::path& path) {
 
 std::string ini_value(const fs::path& path, const std::string& section, const std::string& key,
                       const std::string& fallback) {
-    std::ifstream in(path);
-    if (!in)
-        return fallback;
-    auto trim = [](std::string s) {
-        const auto b = s.find_first_not_of(" \t\r");
-        const auto e = s.find_last_not_of(" \t\r");
-        return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-    };
-    std::string line, current, value = fallback;
-    while (std::getline(in, line)) {
-        const auto c = line.find_first_of("#;");
-        line = trim(c == std::string::npos ? line : line.substr(0, c));
-        if (line.empty())
-            continue;
-        if (line.front() == '[' && line.back() == ']') {
-            current = trim(line.substr(1, line.size() - 2));
-            continue;
-        }
-        const auto eq = line.find('=');
-        if (eq != std::string::npos && current == section && trim(line.substr(0, eq)) == key)
-            value = trim(line.substr(eq + 1));
-    }
-    return value;
+    return ini_lookup_file(path, section, key).value_or(fallback);
 }
 
 RunInputs discover_run(const fs::path& run_dir) {

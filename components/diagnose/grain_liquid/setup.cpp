@@ -1,6 +1,7 @@
 #include "grain_liquid/setup.hpp"
 
 #include "common/error.hpp"
+#include "common/ini_text.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -29,32 +30,6 @@ fs::path default_bin_dir() {
     if (const char* d = std::getenv("MUSH_BIN_DIR"))
         return d;
     return MUSH_GRAIN_LIQUID_BIN_DIR;
-}
-
-double ini_value(const std::string& text, const std::string& section, const std::string& key,
-                 double fallback) {
-    std::istringstream in(text);
-    std::string line, current;
-    double value = fallback;
-    while (std::getline(in, line)) {
-        line = line.substr(0, line.find('#'));
-        const auto b = line.find_first_not_of(" \t\r");
-        if (b == std::string::npos)
-            continue;
-        line = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
-        if (line.front() == '[') {
-            current = line.substr(1, line.size() - 2);
-            continue;
-        }
-        const auto eq = line.find('=');
-        if (current == section && eq != std::string::npos) {
-            std::string k = line.substr(0, eq);
-            k = k.substr(0, k.find_last_not_of(" \t") + 1);
-            if (k == key)
-                value = std::stod(line.substr(line.find_first_not_of(" \t", eq + 1)));
-        }
-    }
-    return value;
 }
 
 void declare_setup_options(Options& o) {
@@ -109,12 +84,12 @@ Setup make_setup(const Options& o) {
     s.candidates = split(o.get_text("grain_liquid.candidates"));
     s.friction_start = o.get_real("grain_liquid.friction");
     s.friction_step = o.get_real("grain_liquid.friction_step");
-    s.liquid_density = ini_value(s.workflow_text, "lbm", "rho0", 2787);
-    s.viscosity = ini_value(s.workflow_text, "lbm", "viscosity", 1.7e-3);
-    s.cell_thickness = ini_value(s.workflow_text, "lbm", "thickness", 180e-6);
-    s.dem_thickness = ini_value(s.workflow_text, "dem", "thickness", 1.0);
-    s.coupling_dt = ini_value(s.workflow_text, "coupling", "dt", 6.66e-4);
-    s.n_sub = int(ini_value(s.workflow_text, "coupling", "n_sub", 10));
+    s.liquid_density = ini_number(s.workflow_text, "lbm", "rho0", 2787);
+    s.viscosity = ini_number(s.workflow_text, "lbm", "viscosity", 1.7e-3);
+    s.cell_thickness = ini_number(s.workflow_text, "lbm", "thickness", 180e-6);
+    s.dem_thickness = ini_number(s.workflow_text, "dem", "thickness", 1.0);
+    s.coupling_dt = ini_number(s.workflow_text, "coupling", "dt", 6.66e-4);
+    s.n_sub = int(ini_number(s.workflow_text, "coupling", "n_sub", 10));
     s.sample.mu_cell_per_m = o.get_real("render.mu_cell");
     s.sample.cell_thickness_m = o.get_real("render.cell_thickness");
     s.sample.incident_counts = o.get_real("render.incident_counts");

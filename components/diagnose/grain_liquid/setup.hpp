@@ -42,8 +42,4 @@ Setup make_setup(const Options& o);
 // Where `mush` lives: grain_liquid.bin_dir, else $MUSH_BIN_DIR, else the build's bin folder.
 std::filesystem::path default_bin_dir();
 
-// The value of [section] key in an INI text (no override), or `fallback`.
-double ini_value(const std::string& text, const std::string& section, const std::string& key,
-                 double fallback);
-
 } // namespace mush::diagnose::grain_liquid
