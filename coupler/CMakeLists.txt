@@ -10,6 +10,7 @@ add_library(mush_exchange
   common/xdmf.cpp
   common/validation.cpp
   common/ini_text.cpp
+  common/text.cpp
   common/plot.cpp
   exchange/schema.cpp
   exchange/message.cpp

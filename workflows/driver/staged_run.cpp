@@ -5,6 +5,7 @@
 #include "common/h5io.hpp"
 #include "common/ini_text.hpp"
 #include "common/run_directory.hpp"
+#include "common/text.hpp"
 #include "ini_split.hpp"
 
 #include <algorithm>
@@ -26,19 +27,6 @@ namespace fs = std::filesystem;
 namespace mush::driver {
 
 namespace {
-
-// FNV-1a: a stable fingerprint of what a stage was asked to do, so that a later run can tell
-// whether the output it finds was made from the same input.
-std::string fingerprint(const std::string& text) {
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-}
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p);

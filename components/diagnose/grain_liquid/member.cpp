@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/h5io.hpp"
+#include "common/text.hpp"
 #include "synth/detector.hpp"
 #include "synth/geometry.hpp"
 #include "synth/grain_state.hpp"
@@ -31,17 +32,6 @@ namespace mush::diagnose::grain_liquid {
 namespace fs = std::filesystem;
 using analysis::Image;
 using analysis::ImageStack;
-
-std::string fingerprint(const std::string& text) {
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-}
 
 namespace {
 

@@ -79,7 +79,4 @@ PlateGeometry run_plate(const Setup& s, const Frames& f, const std::filesystem::
 std::filesystem::path coupled_run(const Setup& s, const Frames& f, const Knobs& k, long seed,
                                   bool* reused = nullptr);
 
-// FNV-1a fingerprint (hex) of a text.
-std::string fingerprint(const std::string& text);
-
 } // namespace mush::diagnose::grain_liquid

@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/ini_text.hpp"
+#include "common/text.hpp"
 
 #include <cstdlib>
 #include <fstream>
@@ -12,18 +13,6 @@ namespace mush::diagnose::grain_liquid {
 namespace fs = std::filesystem;
 
 namespace {
-std::vector<std::string> split(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string t;
-    while (std::getline(ss, t, ',')) {
-        t.erase(0, t.find_first_not_of(" \t"));
-        t.erase(t.find_last_not_of(" \t") + 1);
-        if (!t.empty())
-            out.push_back(t);
-    }
-    return out;
-}
 } // namespace
 
 fs::path default_bin_dir() {
@@ -70,7 +59,7 @@ Setup make_setup(const Options& o) {
     std::stringstream ss;
     ss << in.rdbuf();
     s.workflow_text = ss.str();
-    for (const auto& t : split(o.get_text("grain_liquid.seeds")))
+    for (const auto& t : split_list(o.get_text("grain_liquid.seeds")))
         s.seeds.push_back(std::stol(t));
     if (s.seeds.size() < 3)
         throw InputError("grain_liquid.seeds: an ensemble needs at least 3 seeds, got '" +
@@ -81,7 +70,7 @@ Setup make_setup(const Options& o) {
                     ? default_bin_dir()
                     : fs::path(o.get_text("grain_liquid.bin_dir"));
     s.bins = int(o.get_integer("grain_liquid.bins"));
-    s.candidates = split(o.get_text("grain_liquid.candidates"));
+    s.candidates = split_list(o.get_text("grain_liquid.candidates"));
     s.friction_start = o.get_real("grain_liquid.friction");
     s.friction_step = o.get_real("grain_liquid.friction_step");
     s.liquid_density = ini_number(s.workflow_text, "lbm", "rho0", 2787);

@@ -1,6 +1,7 @@
 #include "imaging/stepwedge_experiment.hpp"
 
 #include "common/error.hpp"
+#include "common/text.hpp"
 #include "image/filters.hpp"
 #include "normalize/normalize.hpp"
 #include "tiff/tiff_io.hpp"
@@ -61,19 +62,6 @@ double masked_median(const Image& im, const std::vector<uint8_t>& mask, const st
 
 namespace {
 
-std::vector<std::string> split(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string t;
-    while (std::getline(ss, t, ',')) {
-        t.erase(0, t.find_first_not_of(" \t"));
-        t.erase(t.find_last_not_of(" \t") + 1);
-        if (!t.empty())
-            out.push_back(t);
-    }
-    return out;
-}
-
 std::string required(const Options& o, const std::string& key) {
     const std::string& v = o.get_text(key);
     if (v.empty())
@@ -130,7 +118,7 @@ StepWedgeExperiment load_stepwedge(const Options& o, const std::filesystem::path
         throw InputError("experiment: data = '" + o.get_text("experiment.data") + "': folder '" +
                          e.data_dir.string() + "' not found");
     e.pixel_size_m = o.get_real("experiment.pixel_size");
-    for (const auto& t : split(required(o, "stepwedge.thicknesses"))) {
+    for (const auto& t : split_list(required(o, "stepwedge.thicknesses"))) {
         try {
             e.thickness_m.push_back(std::stod(t));
         } catch (...) {
@@ -143,7 +131,7 @@ StepWedgeExperiment load_stepwedge(const Options& o, const std::filesystem::path
     if (e.thickness_m.size() < 3 || !std::is_sorted(e.thickness_m.begin(), e.thickness_m.end()))
         throw InputError("experiment: stepwedge.thicknesses needs at least 3 values in "
                          "increasing order");
-    const auto set_names = split(required(o, "stepwedge.sets"));
+    const auto set_names = split_list(required(o, "stepwedge.sets"));
     const double thr = o.get_real("imaging.outlier_threshold");
     const double tol = o.get_real("imaging.open_tolerance");
 

@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "common/plot.hpp"
 #include "common/run_directory.hpp"
+#include "common/text.hpp"
 #include "imaging/black_body_background.hpp"
 
 #include <algorithm>
@@ -21,19 +22,6 @@ std::string num(double v, const char* f = "%.5g") {
     char b[64];
     std::snprintf(b, sizeof b, f, v);
     return b;
-}
-
-std::vector<std::string> split(const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string t;
-    while (std::getline(ss, t, ',')) {
-        t.erase(0, t.find_first_not_of(" \t"));
-        t.erase(t.find_last_not_of(" \t") + 1);
-        if (!t.empty())
-            out.push_back(t);
-    }
-    return out;
 }
 
 // Mean of a / b over the pixels.
@@ -93,7 +81,7 @@ StepWedgeModel::StepWedgeModel(const Options& o, const std::filesystem::path& da
     const StepWedgeExperiment e = load_stepwedge(o, data_root);
     for (const auto& s : e.sets)
         set_names_.push_back(s.name);
-    for (const auto& n : split(o.get_text("imaging.candidates")))
+    for (const auto& n : split_list(o.get_text("imaging.candidates")))
         effects_.push_back(make_imaging_effect(n));
     noise_mode_ = o.get_text("imaging.noise_floor");
 
