@@ -59,3 +59,65 @@ TEST_CASE("closed box with moving walls conserves mass to 1e-12 over 1e4 steps")
         CHECK(s.max_speed() > 0.1 * u); // the walls did drive a flow
     }
 }
+
+// A closed box whose right part is solid zone (the outside of a membrane). The zone retreats by
+// 8 columns (the sample dilates), then advances by 12 (it contracts). The liquid keeps its mass
+// through both, so its mean pressure follows the area: dp = rho0 c_s^2 (A_0 / A - 1), suction
+// on dilation. With neighbour-density conversion the uncovered nodes bring new mass and the mean
+// pressure does not move.
+TEST_CASE("solid zone that retreats and advances: mass kept, mean pressure follows the area") {
+    const size_t n = 48;
+    for (bool conserve : {true, false}) {
+        SolverParameters p = box(n, CollisionModel::TRT);
+        p.conserve_mass_on_conversion = conserve;
+        Solver s(p);
+        auto kinds = [&](size_t zone_from_x) {
+            std::vector<NodeKind> k(n * n, NodeKind::Liquid);
+            for (size_t y = 0; y < n; ++y)
+                for (size_t x = 0; x < n; ++x)
+                    if (x == 0 || y == 0 || y == n - 1 || x == n - 1)
+                        k[y * n + x] = NodeKind::FixedWall;
+                    else if (x >= zone_from_x)
+                        k[y * n + x] = NodeKind::SolidZone;
+            return k;
+        };
+        auto liquid_nodes = [&](size_t zone_from_x) { return double((n - 2) * (zone_from_x - 1)); };
+        auto mean_dp = [&] {
+            const auto dp = s.pressure_change();
+            double sum = 0;
+            size_t count = 0;
+            for (size_t i = 0; i < n * n; ++i)
+                if (s.is_liquid(i)) {
+                    sum += dp[i];
+                    ++count;
+                }
+            return sum / double(count);
+        };
+        std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
+        s.set_solid(eps, us);
+        s.set_node_kind(kinds(30)); // set-up: no mass bookkeeping before the first step
+        s.run(10);
+        const double m0 = s.total_mass();
+        const double K = s.units().pressure_scale(); // Pa per unit relative density
+        s.set_node_kind(kinds(38));
+        s.run(2000);
+        const double dilated = mean_dp();
+        s.set_node_kind(kinds(26));
+        s.run(2000);
+        const double contracted = mean_dp();
+        const double drift = std::abs(s.total_mass() - m0) / m0;
+        INFO((conserve ? "conserve-mass" : "neighbour-density") << ": mass drift " << drift
+             << ", mean dp dilated " << dilated << " Pa, contracted " << contracted << " Pa");
+        if (conserve) {
+            CHECK(drift < 1e-12);
+            CHECK(dilated == Approx(K * (liquid_nodes(30) / liquid_nodes(38) - 1)).epsilon(1e-9));
+            CHECK(contracted ==
+                  Approx(K * (liquid_nodes(30) / liquid_nodes(26) - 1)).epsilon(1e-9));
+            CHECK(dilated < 0);
+            CHECK(contracted > 0);
+        } else {
+            CHECK(drift > 0.05);
+            CHECK(std::abs(dilated) < 1e-9 * K);
+        }
+    }
+}

@@ -141,28 +141,34 @@ TEST_CASE("the AVX2 and baseline builds of the sweep agree bit for bit") {
 }
 
 TEST_CASE("a solid zone that moves: nodes turning liquid start at their neighbours' density") {
-    const size_t n = 32;
-    SolverParameters p = small(n, n);
-    Solver s(p);
-    std::vector<NodeKind> kind(n * n, NodeKind::Liquid);
-    for (size_t y = 0; y < n; ++y)
-        for (size_t x = 20; x < n; ++x)
-            kind[y * n + x] = NodeKind::SolidZone;
-    s.set_node_kind(kind);
-    std::vector<double> rho(n * n, p.rho0 * 1.002), vel(2 * n * n, 0.0);
-    s.initialise(rho, vel);
-    s.run(20);
-    const double m0 = s.total_mass();
-    for (size_t y = 0; y < n; ++y)
-        kind[y * n + 20] = NodeKind::Liquid; // the membrane retreats by one node
-    s.set_node_kind(kind);
-    const auto d = s.density();
-    CHECK(d[5 * n + 20] == Approx(d[5 * n + 19]).epsilon(1e-4));
-    // mass grew by one column at about the neighbours' density
-    CHECK(s.total_mass() - m0 == Approx(m0 / 20).epsilon(1e-3));
-    s.run(50);
-    s.check_health();
-    CHECK(s.pressure_change()[5 * n + 25] == 0.0); // solid zone reports no pressure change
+    for (bool conserve : {false, true}) {
+        const size_t n = 32;
+        SolverParameters p = small(n, n);
+        p.conserve_mass_on_conversion = conserve;
+        Solver s(p);
+        std::vector<NodeKind> kind(n * n, NodeKind::Liquid);
+        for (size_t y = 0; y < n; ++y)
+            for (size_t x = 20; x < n; ++x)
+                kind[y * n + x] = NodeKind::SolidZone;
+        s.set_node_kind(kind);
+        std::vector<double> rho(n * n, p.rho0 * 1.002), vel(2 * n * n, 0.0);
+        s.initialise(rho, vel);
+        s.run(20);
+        const double m0 = s.total_mass();
+        for (size_t y = 0; y < n; ++y)
+            kind[y * n + 20] = NodeKind::Liquid; // the membrane retreats by one node
+        s.set_node_kind(kind);
+        const auto d = s.density();
+        INFO((conserve ? "conserve-mass" : "neighbour-density"));
+        CHECK(d[5 * n + 20] == Approx(d[5 * n + 19]).epsilon(1e-4));
+        if (conserve) // the same mass over 21 columns instead of 20
+            CHECK(s.total_mass() == Approx(m0).epsilon(1e-13));
+        else // mass grew by one column at about the neighbours' density
+            CHECK(s.total_mass() - m0 == Approx(m0 / 20).epsilon(1e-3));
+        s.run(50);
+        s.check_health();
+        CHECK(s.pressure_change()[5 * n + 25] == 0.0); // solid zone reports no pressure change
+    }
 }
 
 TEST_CASE("Zou-He pressure edges drive Poiseuille flow with the right flux") {

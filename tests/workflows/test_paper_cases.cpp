@@ -2,6 +2,8 @@
 // `mush run workflows/paper/X.ini` (generate -> coupled shear -> analyse) and the paper's
 // qualitative findings are asserted from its outputs:
 //  - A and B (44%, 50% solid) net contractive, C and D (66%, 71%) net dilative (Fig. 13b);
+//  - the mean liquid pressure change at the end positive for A and B, negative for C and D
+//    (Fig. 13c; the liquid keeps its mass as the membrane moves, docs/lbm.md);
 //  - the plate stress of A and B rises without a peak (Fig. 13a); the peak and softening of C
 //    and D are printed but not asserted: at this scale they are not robust (docs/paper-cases.md).
 // The scale and plate travel are set by MUSH_PAPER_SCALE / MUSH_PAPER_TRAVEL_D (defaults below:
@@ -66,7 +68,7 @@ std::vector<double> smoothed(const Curve& c, double w) {
 }
 
 struct Outcome {
-    double eps_vol_final = 0;
+    double eps_vol_final = 0, mean_dp_final = 0; // 1, Pa (Eq. 12, Eq. 13)
     double peak = 0, peak_at_d = 0, final_stress = 0, travel_d = 0;
 };
 
@@ -95,6 +97,7 @@ Outcome run_case(const std::string& name) {
     Outcome o;
     const auto summary = nlohmann::json::parse(mush::test::slurp(out / "analyse" / "summary.json"));
     o.eps_vol_final = summary.at("figures").at("eps_vol_final").get<double>();
+    o.mean_dp_final = summary.at("figures").at("mean_dp_final_Pa").get<double>();
     const Curve c = plate_curve(out / "shear" / "dem" / "timeseries.csv");
     REQUIRE(c.d.size() > 50);
     const auto s = smoothed(c, 0.5);
@@ -110,10 +113,10 @@ Outcome run_case(const std::string& name) {
     o.peak_at_d = c.d[imax];
     o.final_stress = s.back();
     o.travel_d = c.d.back();
-    std::printf("paper %s: scale %.2f, %.1f d: eps_vol_final %+.4f, plate stress peak %.3e N/m "
-                "at %.2f d, final %.3e N/m\n",
-                name.c_str(), scale, o.travel_d, o.eps_vol_final, o.peak, o.peak_at_d,
-                o.final_stress);
+    std::printf("paper %s: scale %.2f, %.1f d: eps_vol_final %+.4f, mean dp final %+.4f Pa, "
+                "plate stress peak %.3e N/m at %.2f d, final %.3e N/m\n",
+                name.c_str(), scale, o.travel_d, o.eps_vol_final, o.mean_dp_final, o.peak,
+                o.peak_at_d, o.final_stress);
     fs::remove_all(out);
     fs::remove(out.string() + ".log");
     return o;
@@ -126,28 +129,32 @@ bool peaks_then_softens(const Outcome& o) {
 
 } // namespace
 
-TEST_CASE("paper case A (44% solid) is net contractive and its plate stress has no peak", "[A]") {
+TEST_CASE("paper case A (44% solid) is net contractive, its liquid pressure rises, its plate stress has no peak", "[A]") {
     const Outcome o = run_case("A");
     CHECK(o.eps_vol_final < 0);
+    CHECK(o.mean_dp_final > 0); // Fig. 13c: the liquid pressure rises with the contraction
     CHECK_FALSE(peaks_then_softens(o));
 }
 
-TEST_CASE("paper case B (50% solid) is net contractive and its plate stress has no peak", "[B]") {
+TEST_CASE("paper case B (50% solid) is net contractive, its liquid pressure rises, its plate stress has no peak", "[B]") {
     const Outcome o = run_case("B");
     CHECK(o.eps_vol_final < 0);
+    CHECK(o.mean_dp_final > 0);
     CHECK_FALSE(peaks_then_softens(o));
 }
 
-TEST_CASE("paper case C (66% solid) is net dilative (its peak is reported)", "[C]") {
+TEST_CASE("paper case C (66% solid) is net dilative with suction (its peak is reported)", "[C]") {
     const Outcome o = run_case("C");
     CHECK(o.eps_vol_final > 0);
+    CHECK(o.mean_dp_final < 0); // Fig. 13c: suction with the dilation
     // Reported, not asserted: at this scale the softening is not robust (run to 4 d the stress
     // peaks at 2.3 d and falls 40%; run to 5 d it rises again to its maximum at the end).
     WARN("C: peak then softening: " << (peaks_then_softens(o) ? "yes" : "NO (short)"));
 }
 
-TEST_CASE("paper case D (71% solid) is net dilative (its peak is reported)", "[D]") {
+TEST_CASE("paper case D (71% solid) is net dilative with suction (its peak is reported)", "[D]") {
     const Outcome o = run_case("D");
     CHECK(o.eps_vol_final > 0);
+    CHECK(o.mean_dp_final < 0);
     WARN("D: peak then softening: " << (peaks_then_softens(o) ? "yes" : "NO (short)"));
 }

@@ -73,7 +73,12 @@ Options declare() {
         .real("lbm.hele_shaw_gap", 0, "m",
               "cell gap h: through-thickness wall friction -12 mu u / h^2 on the liquid "
               "(Hele-Shaw; 0: off)",
-              0, 1e3);
+              0, 1e3)
+        .text("lbm.node_conversion", "conserve-mass",
+              "liquid mass of a node that the solid zone or a fixed wall uncovers or covers "
+              "during the run: conserve-mass (taken from / given to all liquid nodes: a closed "
+              "sample that dilates sucks) or neighbour-density (new mass, lost mass)",
+              {"conserve-mass", "neighbour-density"});
     o.text("run.case", "channel", "what to simulate",
            {"channel", "cylinder", "disk_array", "moving_disk"})
         .integer("run.steps", 1000, "1", "time steps", 0, 1000000000)
@@ -122,6 +127,7 @@ SolverParameters parameters(const Options& o, Log& log) {
                parse_edge(o.get_text("lbm.edge_south")), parse_edge(o.get_text("lbm.edge_north"))};
     p.body_acceleration = {o.get_real("lbm.body_ax"), o.get_real("lbm.body_ay")};
     p.hele_shaw_gap = o.get_real("lbm.hele_shaw_gap");
+    p.conserve_mass_on_conversion = o.get_text("lbm.node_conversion") == "conserve-mass";
     p.edge_value = {o.get_real("lbm.edge_west_value"), o.get_real("lbm.edge_east_value"),
                     o.get_real("lbm.edge_south_value"), o.get_real("lbm.edge_north_value")};
     p.warn = [&log](const std::string& m) {

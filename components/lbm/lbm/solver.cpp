@@ -204,6 +204,29 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
                              ") is not a NodeKind (0-4)");
         kind_[i] = k;
     }
+    // A node that turns liquid, or stops being liquid, because a wall at rest (the solid zone
+    // behind a moving membrane, a fixed wall) moved over it: its liquid mass must neither appear
+    // nor vanish, or a closed sample that dilates would draw liquid from nowhere and show no
+    // suction (the paper's Eq. 13 pressure follows the volumetric strain). Moving walls (the
+    // push plate) are left out: their bounce-back already pushes the swept liquid into the
+    // neighbours. Before the first step the kinds are set-up, not motion.
+    const bool conserve = p_.conserve_mass_on_conversion && step_ > 0;
+    auto at_rest_wall = [](uint8_t k) {
+        return k == static_cast<uint8_t>(NodeKind::SolidZone) ||
+               k == static_cast<uint8_t>(NodeKind::FixedWall);
+    };
+    auto node_density = [&](long x, long y) {
+        double r = 1.0;
+        for (int k = 0; k < d2q9::q; ++k)
+            r += lat_.f[k][lat_.at(x, y)];
+        return r;
+    };
+    double mass_change = 0; // lattice density units, summed over converted nodes
+    if (conserve)
+        for (size_t i = 0; i < n; ++i)
+            if (is_liquid_kind(old[i]) && at_rest_wall(kind_[i]))
+                mass_change -= node_density(static_cast<long>(i % p_.nx),
+                                            static_cast<long>(i / p_.nx));
     // Nodes that become liquid need populations: equilibrium at the neighbours' mean density.
     for (size_t i = 0; i < n; ++i) {
         if (is_liquid_kind(old[i]) || !is_liquid_kind(kind_[i]))
@@ -219,10 +242,7 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
             const size_t j = static_cast<size_t>(yn) * p_.nx + static_cast<size_t>(xn);
             if (!is_liquid_kind(old[j]))
                 continue;
-            double r = 1.0;
-            for (int k = 0; k < d2q9::q; ++k)
-                r += lat_.f[k][lat_.at(xn, yn)];
-            sum += r;
+            sum += node_density(xn, yn);
             ++count;
         }
         const double rho = count ? sum / count : 1.0;
@@ -231,6 +251,26 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
                                     heq);
         for (int k = 0; k < d2q9::q; ++k)
             lat_.f[k][lat_.at(x, y)] = heq[k];
+        if (conserve && at_rest_wall(old[i]))
+            mass_change += rho;
+    }
+    // The difference is taken from (or given to) all liquid nodes alike: the sound crossing
+    // time of a sample is far below the time between conversions, so the pressure a closed
+    // sample's volume change sets is uniform by the time it matters.
+    if (conserve && mass_change != 0) {
+        size_t liquid = 0;
+        for (size_t i = 0; i < n; ++i)
+            liquid += is_liquid_kind(kind_[i]) ? 1 : 0;
+        if (liquid > 0) {
+            const double delta = -mass_change / static_cast<double>(liquid);
+            for (size_t i = 0; i < n; ++i) {
+                if (!is_liquid_kind(kind_[i]))
+                    continue;
+                const size_t at = lat_.at(static_cast<long>(i % p_.nx), static_cast<long>(i / p_.nx));
+                for (int k = 0; k < d2q9::q; ++k)
+                    lat_.f[k][at] += d2q9::w[k] * delta;
+            }
+        }
     }
     rebuild();
 }

@@ -60,6 +60,10 @@ struct SolverParameters {
     // viscous stress does not grow with the density (pressure) level; for channel flows with an
     // open outlet at lattice Mach > ~0.05.
     bool incompressible = false;
+    // A node that a wall at rest (solid zone, fixed wall) uncovers or covers after the first step
+    // takes its liquid mass from / gives it to the other liquid nodes, so that a closed domain
+    // keeps its mass while its boundary moves (false: the uncovered node's mass is new).
+    bool conserve_mass_on_conversion = true;
     double max_density_deviation = 0.5; // |rho/rho0 - 1| above this stops the run (runaway)
     // Receives warnings (lattice Mach > 0.1). Default: stderr.
     std::function<void(const std::string&)> warn;
@@ -87,7 +91,9 @@ class Solver {
     // A Liquid node given eps > 0 is treated as partially saturated.
     void set_solid(std::span<const double> solid_fraction, std::span<const double> solid_velocity);
     // [ny*nx]. A node that turns from wall/solid zone into liquid starts at equilibrium with the
-    // mean density of its liquid neighbours and its solid velocity.
+    // mean density of its liquid neighbours and its solid velocity; with
+    // conserve_mass_on_conversion the liquid mass a wall at rest covers or uncovers is evened out
+    // over all liquid nodes (push-plate nodes are not: their bounce-back moves the liquid).
     void set_node_kind(std::span<const exchange::NodeKind> kinds);
     void set_body_acceleration(double ax_m_s2, double ay_m_s2);
     // Curved fixed walls: for the link from liquid node (x, y) along direction i (D2Q9 order, see
