@@ -667,7 +667,9 @@ std::vector<ContactView> Simulation::contacts() const {
 
 std::vector<PairState> Simulation::pair_states() const {
     std::vector<PairState> out;
-    for (const auto& s : pairs_)
+    // Restored but not yet merged into the neighbour list (no step since restore()): those.
+    const auto& source = pending_pairs_.empty() ? pairs_ : pending_pairs_;
+    for (const auto& s : source)
         if (s.normal.residual_overlap != 0 || s.shear_force != 0 || s.rolling_moment != 0)
             out.push_back(s);
     return out;

@@ -66,3 +66,15 @@ TEST_CASE("parallel bond: stiffness from area, breaks in tension") {
     CHECK(update_parallel_bond(b, p, s, 1.0, 0, 0, 1.0));
     CHECK(b.broken);
 }
+
+TEST_CASE("linear law with an installed reference overlap (stress-free membrane)") {
+    const LinearNormal law(0.013);
+    NormalHistory fresh, installed;
+    installed.residual_overlap = 3e-6; // the overlap the generation left, m
+    CHECK(law.force(3e-6, fresh) == Approx(0.013 * 3e-6).epsilon(1e-14));
+    CHECK(law.force(3e-6, installed) == 0.0);             // carries nothing as installed
+    CHECK(law.force(2e-6, installed) == 0.0);             // nor when it opens
+    CHECK(law.force(4e-6, installed) == Approx(0.013 * 1e-6).epsilon(1e-12)); // pushes back
+    CHECK(law.elastic_energy(4e-6, installed) == Approx(0.5 * 0.013 * 1e-12).epsilon(1e-12));
+    CHECK(law.elastic_energy(2e-6, installed) == 0.0);
+}

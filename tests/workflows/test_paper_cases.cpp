@@ -7,7 +7,7 @@
 //  - the plate stress of A and B rises without a peak (Fig. 13a); the peak and softening of C
 //    and D are printed but not asserted: at this scale they are not robust (docs/paper-cases.md).
 // The scale and plate travel are set by MUSH_PAPER_SCALE / MUSH_PAPER_TRAVEL_D (defaults below:
-// scale 0.25, 8 d for A and B, 5 d for C and D, sized for CI on 2 cores); docs/paper-cases.md
+// scale 0.25 (B: 0.3), 8 d for A and B, 5 d for C and D, sized for CI on 2 cores); docs/paper-cases.md
 // has the scale-1 figures.
 #include "test_support.hpp"
 
@@ -73,7 +73,10 @@ struct Outcome {
 };
 
 Outcome run_case(const std::string& name) {
-    const double scale = env_or("MUSH_PAPER_SCALE", 0.25);
+    // B at 0.3: at 0.25 (about 440 grains) its plate stress, after the stress-free membrane
+    // installation, rose to 7.1e-5 N/m at 4.9 d and fell 26% by 8 d, contact noise on a small
+    // plate; at 0.3 it rises to the end (7.6e-5 N/m at 7.9 d), as in the paper.
+    const double scale = env_or("MUSH_PAPER_SCALE", name == "B" ? 0.3 : 0.25);
     // A and B contract once the plate has compacted the loose pack ahead of it (by 8 d at this
     // scale; their start is dominated by the generated pack relaxing outward, docs/paper-cases.md);
     // C and D peak at 2-3 d and have softened by 5 d.

@@ -134,6 +134,7 @@ int run_command(int argc, char** argv) {
         summary.set("grains", rep.grains);
         summary.set("circles", rep.circles);
         summary.set("membrane_grains", rep.membrane_grains);
+        summary.set("membrane_contacts_installed_stress_free", rep.membrane_contacts_installed);
         summary.set("generation_steps", rep.steps);
         summary.set("settled", rep.settled);
         summary.set("settle_max_speed_m_per_s", rep.max_speed);

@@ -310,8 +310,31 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
         probe.dt = 1e-30;
         sim.set_parameters(probe);
         sim.step();
+        std::vector<PairState> installed;
+        if (s.membrane_stress_free) {
+            // The generated overlaps were made at 1e4 N/m; at k_n,mem they would push the
+            // membrane's circles apart along the chain and off the pack with ~30 F_N, and the
+            // sample would swell by 10-20% before the plate moved. The membrane is installed
+            // where the pack is, carrying nothing.
+            const auto& Bd = sim.bodies();
+            const auto& Cd = sim.circles();
+            auto on_membrane = [&](int32_t c) {
+                return Bd.group[size_t(Cd.body[size_t(c)])] == BodyGroup::Membrane;
+            };
+            for (const auto& v : sim.contacts())
+                if (!v.bonded && v.circle_j >= 0 && v.circle_i >= 0 &&
+                    (on_membrane(v.circle_i) || on_membrane(v.circle_j))) {
+                    PairState st;
+                    st.pair = {std::min(v.circle_i, v.circle_j), std::max(v.circle_i, v.circle_j)};
+                    st.normal.residual_overlap = v.overlap;
+                    installed.push_back(st);
+                }
+            rep.membrane_contacts_installed = int(installed.size());
+            sim.restore(0.0, 0, installed, {});
+            sim.step(); // contacts for the measurements with the installed references
+        }
         sim.set_parameters(shear);
-        sim.restore(0.0, 0, {}, {});
+        sim.restore(0.0, 0, installed, {});
         for (auto& v : sim.mutable_bodies().velocity)
             v = {0, 0};
         for (auto& w : sim.mutable_bodies().angular_velocity)

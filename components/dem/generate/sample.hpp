@@ -47,12 +47,17 @@ struct SampleSpec {
     // Keep the compression box's left wall as a fixed wall of the shear stage (the paper's 71%
     // sample touched the cell's side wall at its left edge; the others had free surfaces).
     bool keep_left_wall = false;
+    // Install the membrane on the generated pack at rest: its contacts (membrane-membrane and
+    // membrane-grain, linear at k_n,mem) start from zero force at their generated overlap
+    // instead of k_n,mem times it (docs/paper-cases.md). false: the overlap's force.
+    bool membrane_stress_free = true;
     int measurement_circles = 5000;
     double measurement_diameter = 20;       // in mean diameters
 };
 
 struct GenerationReport {
     int grains = 0, circles = 0, membrane_grains = 0, bonds = 0;
+    int membrane_contacts_installed = 0;    // contacts given a stress-free reference overlap
     double mean_template_area = 0;          // m^2
     double max_template_shape_error = 0, mean_template_area_error = 0;
     double box_width = 0, box_height = 0;   // m, at the end of compression
