@@ -172,6 +172,43 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     const auto& wend = s.f64("walls/endpoints");
     const auto& wvel = s.f64("walls/velocity");
     size_t nw = s.dim("n_walls");
+    // Behind a wall that moves along its normal (the push plate entering from below) lies the
+    // space it came from, outside the sample: solid zone. Left liquid, the nodes just behind
+    // the plate's end had their mass pulled out through the receding wall's bounce-back every
+    // step faster than the pocket beside them could refill it (paper case D at scale 1 ran away
+    // to 0.5 rho0 at the plate's corner after 2.3 d).
+    if (o_.walls_as_nodes)
+        for (size_t w = 0; w < nw; ++w) {
+            const double x0 = wend[4 * w], y0 = wend[4 * w + 1], ex = wend[4 * w + 2] - x0,
+                         ey = wend[4 * w + 3] - y0;
+            const double vx = wvel[2 * w], vy = wvel[2 * w + 1];
+            const double len = std::hypot(ex, ey), speed = std::hypot(vx, vy);
+            if (!(len > 0) || !(speed > 0))
+                continue;
+            double nx_ = -ey / len, ny_ = ex / len; // unit normal, turned to face the motion
+            if (nx_ * vx + ny_ * vy < 0) {
+                nx_ = -nx_;
+                ny_ = -ny_;
+            }
+            if (nx_ * vx + ny_ * vy < 0.5 * speed)
+                continue; // mostly sliding along itself: nothing behind it is left empty
+            const double margin = 0.5 * dx / len; // the wall band's reach past its ends
+#pragma omp parallel for schedule(static) if (nn > kParallelNodes)
+            for (size_t j = 0; j < g_.ny; ++j)
+                for (size_t i = 0; i < g_.nx; ++i) {
+                    const double rx = g_.node_x(i) - x0, ry = g_.node_y(j) - y0;
+                    const double t = (rx * ex + ry * ey) / (len * len);
+                    if (t < -margin || t > 1 + margin || rx * nx_ + ry * ny_ > -0.5 * dx)
+                        continue;
+                    const size_t n = j * g_.nx + i;
+                    if (kind[n] == static_cast<uint8_t>(NodeKind::Liquid) ||
+                        kind[n] == static_cast<uint8_t>(NodeKind::PartiallySaturated)) {
+                        kind[n] = static_cast<uint8_t>(NodeKind::SolidZone);
+                        frac[n] = 0.0;
+                        usol[2 * n] = usol[2 * n + 1] = 0.0;
+                    }
+                }
+        }
     if (o_.walls_as_nodes)
         for (size_t w = 0; w < nw; ++w) {
             double x0 = wend[4 * w], y0 = wend[4 * w + 1], x1 = wend[4 * w + 2],

@@ -1,25 +1,12 @@
 #include "app/config.hpp"
 
 #include "common/error.hpp"
+#include "generate/paper_presets.hpp"
 
 #include <map>
 
 namespace mush::dem::app {
 
-namespace {
-struct Preset {
-    double width, height, mean_d, min_d, max_d, density, packing, friction_generation,
-        rolling_generation;
-};
-// Tables 1 and 3. The generation friction/rolling values are this code's calibration (the paper
-// does not give them): see docs/dem.md.
-const std::map<std::string, Preset> presets = {
-    {"A", {10e-3, 5e-3, 80e-6, 64e-6, 105e-6, 2643, 0.78, 1.0, 0.5}},
-    {"B", {10e-3, 10e-3, 120e-6, 91e-6, 165e-6, 2658, 0.81, 1.0, 0.3}},
-    {"C", {7.5e-3, 10e-3, 130e-6, 110e-6, 164e-6, 2620, 0.89, 0.3, 0.0}},
-    {"D", {10e-3, 10e-3, 120e-6, 90e-6, 160e-6, 2625, 0.92, 0.1, 0.0}},
-};
-} // namespace
 
 void declare_options(mush::Options& o) {
     o.text("sample.preset", "C", "paper sample (Tables 1, 3) filling unset [sample] keys",
@@ -47,7 +34,9 @@ void declare_options(mush::Options& o) {
     o.real("generate.kn", 1e4, "N/m", "generation normal stiffness (paper: 1e4)", 0, 1e12, true);
     o.real("generate.friction", 0.3, "1", "friction during compression", 0, 10);
     o.real("generate.rolling", 0, "1", "rolling resistance during compression", 0, 10);
-    o.real("generate.stress", 500, "N/m", "target isotropic 2D stress (paper: 500)", 0, 1e12, true);
+    o.real("generate.stress", 500, "N/m",
+           "target isotropic 2D stress (paper: 500)", 0,
+           1e12, true);
     o.real("generate.settle_speed", 1e-7, "m/s", "settled when the fastest grain is slower", 0,
            1e3, true);
     o.real("generate.damping", 0.7, "1", "PFC local damping during generation", 0, 1);
@@ -118,9 +107,14 @@ SampleSpec sample_spec(const mush::Options& o) {
     s.target_packing = o.get_real("sample.target_packing");
     s.friction_generation = o.get_real("generate.friction");
     s.rolling_generation = o.get_real("generate.rolling");
+    s.target_stress = o.get_real("generate.stress");
     const std::string preset = o.get_text("sample.preset");
     if (preset != "custom") {
-        const Preset& p = presets.at(preset);
+        const PaperPreset* found = nullptr;
+        for (const auto& q : paper_presets)
+            if (preset.size() == 1 && q.name == preset[0])
+                found = &q;
+        const PaperPreset& p = *found; // the option's allowed values are the preset names
         auto pick = [&](const char* key, double& field, double value) {
             if (o.source(key) == "default")
                 field = value;
@@ -134,6 +128,7 @@ SampleSpec sample_spec(const mush::Options& o) {
         pick("sample.target_packing", s.target_packing, p.packing);
         pick("generate.friction", s.friction_generation, p.friction_generation);
         pick("generate.rolling", s.rolling_generation, p.rolling_generation);
+        pick("generate.stress", s.target_stress, p.stress_generation);
     }
     if (!(s.min_diameter <= s.mean_diameter && s.mean_diameter <= s.max_diameter))
         throw InputError("sample: need min_diameter <= mean_diameter <= max_diameter (got " +
@@ -148,7 +143,6 @@ SampleSpec sample_spec(const mush::Options& o) {
     s.seed = uint64_t(o.get_integer("sample.seed"));
     s.initial_packing = o.get_real("generate.initial_packing");
     s.kn_generation = o.get_real("generate.kn");
-    s.target_stress = o.get_real("generate.stress");
     s.settle_speed = o.get_real("generate.settle_speed");
     s.damping_generation = o.get_real("generate.damping");
     s.dt_safety = o.get_real("generate.dt_safety");

@@ -3,6 +3,7 @@
 // of 20 d) within 0.01 of Table 3. F_0 is reported against Table 3 as well.
 // To fit the 60 s budget of a validation case the compression runs at most 50,000 steps; the
 // full settle to 1e-7 m/s is `mush-dem --sample.preset=X` (docs/dem.md).
+#include "generate/paper_presets.hpp"
 #include "generate/sample.hpp"
 #include "validation/cases.hpp"
 
@@ -16,20 +17,7 @@ using mush::validation::CaseResult;
 using mush::validation::Metric;
 
 namespace {
-struct PaperSample {
-    char name;
-    double width, height, mean_d, min_d, max_d, density, packing, F0;
-    int grains;
-    double friction_generation, rolling_generation; // this code's calibration
-};
-const PaperSample samples[4] = {
-    {'A', 10e-3, 5e-3, 80e-6, 64e-6, 105e-6, 2643, 0.78, 0.0, 7907, 1.0, 0.5},
-    {'B', 10e-3, 10e-3, 120e-6, 91e-6, 165e-6, 2658, 0.81, 2.52e-9, 7054, 1.0, 0.3},
-    {'C', 7.5e-3, 10e-3, 130e-6, 110e-6, 164e-6, 2620, 0.89, 1.64e-8, 5224, 0.3, 0.0},
-    {'D', 10e-3, 10e-3, 120e-6, 90e-6, 160e-6, 2625, 0.92, 3.24e-8, 8328, 0.1, 0.0},
-};
-
-mush::validation::Case generation_case(const PaperSample& p) {
+mush::validation::Case generation_case(const PaperPreset& p) {
     return {std::string("dem.generation.") + p.name,
             std::string("sample ") + p.name + " at scale 1: grain count and packing fraction vs "
                                                 "Table 3",
@@ -44,6 +32,7 @@ mush::validation::Case generation_case(const PaperSample& p) {
                 s.target_packing = p.packing;
                 s.friction_generation = p.friction_generation;
                 s.rolling_generation = p.rolling_generation;
+                s.target_stress = p.stress_generation;
                 s.max_steps = 50000;
                 GenerationReport r;
                 generate_sample(s, r);
@@ -61,6 +50,7 @@ mush::validation::Case generation_case(const PaperSample& p) {
                 res.notes.push_back(line);
                 res.notes.push_back("generation mu = " + std::to_string(p.friction_generation) +
                                     ", mu_r = " + std::to_string(p.rolling_generation) +
+                                    ", stress " + std::to_string(p.stress_generation) + " N/m" +
                                     "; template shape error (symmetric difference) max " +
                                     std::to_string(r.max_template_shape_error));
                 return res;
@@ -69,7 +59,7 @@ mush::validation::Case generation_case(const PaperSample& p) {
 } // namespace
 
 void add_generation_cases(mush::validation::Registry& r) {
-    for (const auto& p : samples)
+    for (const auto& p : paper_presets)
         r.add(generation_case(p));
 }
 
