@@ -35,7 +35,7 @@ void declare_options(mush::Options& o) {
     o.real("generate.friction", 0.3, "1", "friction during compression", 0, 10);
     o.real("generate.rolling", 0, "1", "rolling resistance during compression", 0, 10);
     o.real("generate.stress", 500, "N/m",
-           "target isotropic 2D stress (paper: 500)", 0,
+           "target isotropic 2D stress (paper: 500; presets A and B: 5 and 50, from their F_0)", 0,
            1e12, true);
     o.real("generate.settle_speed", 1e-7, "m/s", "settled when the fastest grain is slower", 0,
            1e3, true);

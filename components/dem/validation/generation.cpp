@@ -1,8 +1,9 @@
 // dem.generation.{A,B,C,D}: the paper's samples generated at scale 1 (Table 1 sizes) as the
 // paper does it; grain count within 5% of Table 3 and packing fraction (5000 measurement circles
 // of 20 d) within 0.01 of Table 3. F_0 is reported against Table 3 as well.
-// To fit the 60 s budget of a validation case the compression runs at most 50,000 steps; the
-// full settle to 1e-7 m/s is `mush-dem --sample.preset=X` (docs/dem.md).
+// To fit the 60 s budget of a validation case C and D compress for at most 50,000 steps (A and
+// B, at their low stresses, for 400,000); the full settle to 1e-7 m/s is
+// `mush-dem --sample.preset=X` (docs/dem.md).
 #include "generate/paper_presets.hpp"
 #include "generate/sample.hpp"
 #include "validation/cases.hpp"
@@ -33,7 +34,10 @@ mush::validation::Case generation_case(const PaperPreset& p) {
                 s.friction_generation = p.friction_generation;
                 s.rolling_generation = p.rolling_generation;
                 s.target_stress = p.stress_generation;
-                s.max_steps = 50000;
+                // A and B compress to 5 and 50 N/m, where the servo closes slowly: they get the
+                // workflow's full budget (about 10 min each at scale 1 on one core) and are not
+                // in ctest; C and D fit 50,000 steps.
+                s.max_steps = p.stress_generation < 100 ? 400000 : 50000;
                 GenerationReport r;
                 generate_sample(s, r);
                 CaseResult res;
