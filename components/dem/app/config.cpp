@@ -3,7 +3,6 @@
 #include "common/error.hpp"
 #include "generate/paper_presets.hpp"
 
-#include <map>
 
 namespace mush::dem::app {
 
@@ -114,7 +113,9 @@ SampleSpec sample_spec(const mush::Options& o) {
         for (const auto& q : paper_presets)
             if (preset.size() == 1 && q.name == preset[0])
                 found = &q;
-        const PaperPreset& p = *found; // the option's allowed values are the preset names
+        if (!found) // the option's allowed values are the table's names; a new name needs a row
+            throw InputError("sample.preset '" + preset + "' has no row in paper_presets.hpp");
+        const PaperPreset& p = *found;
         auto pick = [&](const char* key, double& field, double value) {
             if (o.source(key) == "default")
                 field = value;

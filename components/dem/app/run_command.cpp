@@ -136,6 +136,11 @@ int run_command(int argc, char** argv) {
         summary.set("membrane_grains", rep.membrane_grains);
         summary.set("membrane_contacts_installed_stress_free", rep.membrane_contacts_installed);
         summary.set("generation_steps", rep.steps);
+        // The values used: a sample.preset fills these where the INI left the defaults, so the
+        // config section alone would show the defaults.
+        summary.set("generation_stress_N_per_m", spec.target_stress);
+        summary.set("generation_friction", spec.friction_generation);
+        summary.set("generation_rolling", spec.rolling_generation);
         summary.set("settled", rep.settled);
         summary.set("settle_max_speed_m_per_s", rep.max_speed);
         summary.set("box_m", {rep.box_width, rep.box_height});
