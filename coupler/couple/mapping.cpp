@@ -11,6 +11,24 @@ namespace mush::coupler {
 namespace {
 constexpr size_t kParallelCircles = 4096; // circles mapped per step before threads help
 constexpr size_t kParallelNodes = 50000; // lattice nodes scanned for the solid zone
+
+// Whether the segment (x0, y0) + t (ex, ey), t in [0, 1], meets the square of half side h
+// centred at (cx, cy) (Liang-Barsky clipping of the parameter interval).
+bool segment_crosses_cell(double x0, double y0, double ex, double ey, double cx, double cy,
+                          double h) {
+    double lo = 0.0, hi = 1.0;
+    const auto clip = [&](double p0, double e, double c) {
+        if (e == 0.0)
+            return std::abs(p0 - c) <= h;
+        double t1 = (c - h - p0) / e, t2 = (c + h - p0) / e;
+        if (t1 > t2)
+            std::swap(t1, t2);
+        lo = std::max(lo, t1);
+        hi = std::min(hi, t2);
+        return lo <= hi;
+    };
+    return clip(x0, ex, cx) && clip(y0, ey, cy);
+}
 } // namespace
 
 using exchange::NodeKind;
@@ -216,6 +234,12 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             double vx = wvel[2 * w], vy = wvel[2 * w + 1];
             bool moving = vx != 0.0 || vy != 0.0;
             double ex = x1 - x0, ey = y1 - y0, len2 = ex * ex + ey * ey;
+            // Along a lattice axis the half-spacing band is a closed row of nodes. A tilted
+            // segment's band has steps where one node in a column is the only wall node and a
+            // diagonal population passes between the columns' liquid nodes on either side:
+            // there every node whose cell the segment crosses is a wall node too (a 4-connected
+            // staircase, which no D2Q9 link crosses).
+            const bool oblique = ex != 0.0 && ey != 0.0;
             long i0 = std::max(
                 0L, static_cast<long>(std::floor((std::min(x0, x1) - g_.origin_x) / dx)) - 1);
             long i1 =
@@ -234,7 +258,8 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                                    ? std::clamp(((x - x0) * ex + (y - y0) * ey) / len2, 0.0, 1.0)
                                    : 0.0;
                     double qx = x0 + t * ex - x, qy = y0 + t * ey - y;
-                    if (qx * qx + qy * qy <= 0.25 * dx * dx) {
+                    if (qx * qx + qy * qy <= 0.25 * dx * dx ||
+                        (oblique && segment_crosses_cell(x0, y0, ex, ey, x, y, 0.5 * dx))) {
                         size_t n = static_cast<size_t>(j) * g_.nx + static_cast<size_t>(i);
                         kind[n] = static_cast<uint8_t>(moving ? NodeKind::MovingWall
                                                               : NodeKind::FixedWall);

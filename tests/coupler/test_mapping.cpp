@@ -149,3 +149,56 @@ TEST_CASE("solid zone: nodes outside the membrane polygon, as point_in_polygon s
     CHECK(outside > 0);
     CHECK(outside < g.nodes());
 }
+
+TEST_CASE("a tilted wall is a closed staircase: no D2Q9 link crosses it") {
+    // The push plate of shear.plate_tilt: a segment off the lattice axes. Liquid on either side
+    // must stay apart: every link between two liquid nodes lies on one side of the segment.
+    const LatticeGeometry g{60, 44, 1e-4, 0.0, 0.0};
+    Mapping map(g, MappingOptions{0.8, false, true});
+    std::map<std::string, size_t> dims{
+        {"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 1}, {"n_membrane", 0}};
+    const int cx[8] = {1, 0, -1, 0, 1, -1, -1, 1}, cy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
+    for (double tilt : {0.05, 0.12, 0.3, -0.2, 0.7}) {
+        Message s = filled_message(dem_state(), dims, 3);
+        s.put("bodies/position", std::vector<double>{5.8e-3, 4.2e-3}, {1, 2});
+        s.put("circles/body", std::vector<int64_t>{0}, {1});
+        s.put("circles/offset", std::vector<double>{0, 0}, {1, 2});
+        s.put("circles/radius", std::vector<double>{1e-6}, {1});
+        const double x0 = 0.43e-3, y0 = 1.37e-3, L = 5.0e-3;
+        const double x1 = x0 + L, y1 = y0 + L * std::tan(tilt) * (tilt > 0.5 ? 0.5 : 1.0);
+        s.put("walls/endpoints", std::vector<double>{x0, y0, x1, y1}, {1, 4});
+        s.put("walls/velocity", std::vector<double>{0.0, 0.0}, {1, 2}); // fixed: no wake
+        Message in(lbm_input());
+        map.to_lattice(s, in);
+        const auto& kind = in.u8("node_kind");
+        const double ex = x1 - x0, ey = y1 - y0;
+        const auto side = [&](double x, double y) { return (x - x0) * ey - (y - y0) * ex; };
+        size_t crossings = 0, walls = 0, links = 0;
+        for (size_t j = 1; j + 1 < g.ny; ++j)
+            for (size_t i = 1; i + 1 < g.nx; ++i) {
+                const size_t n = j * g.nx + i;
+                walls += kind[n] == static_cast<uint8_t>(NodeKind::FixedWall);
+                if (kind[n] != static_cast<uint8_t>(NodeKind::Liquid))
+                    continue;
+                for (int d = 0; d < 8; ++d) {
+                    const size_t m = (j + cy[d]) * g.nx + (i + cx[d]);
+                    if (kind[m] != static_cast<uint8_t>(NodeKind::Liquid))
+                        continue;
+                    ++links;
+                    const double xa = g.node_x(i), ya = g.node_y(j);
+                    const double xb = g.node_x(i + cx[d]), yb = g.node_y(j + cy[d]);
+                    const double sa = side(xa, ya), sb = side(xb, yb);
+                    if (sa * sb >= 0)
+                        continue;
+                    // the link crosses the segment's line; inside the segment?
+                    const double f = sa / (sa - sb);
+                    const double px = xa + f * (xb - xa), py = ya + f * (yb - ya);
+                    const double t = ((px - x0) * ex + (py - y0) * ey) / (ex * ex + ey * ey);
+                    crossings += t >= 0 && t <= 1;
+                }
+            }
+        INFO("tilt " << tilt << " rad: " << walls << " wall nodes, " << links << " links");
+        CHECK(crossings == 0);
+        CHECK(walls >= 50); // at least one node per column it spans
+    }
+}

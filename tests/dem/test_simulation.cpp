@@ -2,8 +2,11 @@
 // identical results for 1 and 2 threads, servo walls reaching their target stress.
 #include "contact/neighbour_search.hpp"
 #include "simulation.hpp"
+#include "walls/push_plate.hpp"
 #include "walls/servo.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <catch2/catch.hpp>
 #include <omp.h>
 #include <random>
@@ -162,4 +165,39 @@ TEST_CASE("a bonded pair resists separation and the bond breaks past its strengt
     sim.advance(5000);
     CHECK(broke == 1);
     CHECK(sim.broken_bond_count() == 1);
+}
+
+TEST_CASE("a tilted push plate starts clear of the pack, its higher end at the lowest grain") {
+    Parameters p;
+    p.contact.kn_elastic = 4e-3;
+    for (double tilt : {0.1, -0.07, 0.0}) {
+        Simulation sim(p);
+        for (int k = 0; k < 10; ++k) // a row of single-circle grains, bottoms at y = -40 um
+            sim.add_body({{Vec2{k * 100e-6, 0.0}, 40e-6}}, 2620);
+        const int32_t w = add_push_plate(sim, 0.25, 0.75, 30e-6, tilt);
+        const Wall& plate = sim.walls()[size_t(w)];
+        CHECK(plate.inward_normal.x() == Approx(-std::sin(tilt)));
+        CHECK(plate.inward_normal.y() == Approx(std::cos(tilt)));
+        // the face is along the segment, the normal perpendicular to it
+        CHECK((plate.b - plate.a).dot(plate.inward_normal) == Approx(0).margin(1e-15));
+        CHECK(std::max(plate.a.y(), plate.b.y()) == Approx(-40e-6));
+        CHECK(plate.b.y() - plate.a.y() == Approx(490e-6 * std::tan(tilt)).margin(1e-15));
+        CHECK(plate.velocity.y() == 30e-6);
+        CHECK(plate.velocity.x() == 0);
+        // no grain inside: the gap from every circle to the segment is at least its radius
+        double closest = 1e300;
+        const Circles& c = sim.circles();
+        for (size_t i = 0; i < c.size(); ++i) {
+            const Vec2 e = plate.b - plate.a;
+            const double t = std::clamp((c.position[i] - plate.a).dot(e) / e.dot(e), 0.0, 1.0);
+            closest = std::min(closest, (c.position[i] - (plate.a + t * e)).norm() - c.radius[i]);
+        }
+        CHECK(closest >= -1e-15);
+        CHECK(closest <= 1e-6); // and it reaches the pack: a grain is within 1 um of it
+    }
+    Simulation sim(p);
+    sim.add_body({{Vec2{0, 0}, 40e-6}}, 2620);
+    sim.add_body({{Vec2{1e-4, 0}, 40e-6}}, 2620);
+    CHECK_THROWS_WITH(add_push_plate(sim, 0.2, 0.8, 30e-6, 0.5),
+                      Catch::Contains("shear.plate_tilt") && Catch::Contains("0.4 rad"));
 }

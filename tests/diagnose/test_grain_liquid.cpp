@@ -107,3 +107,8 @@ TEST_CASE("grain-liquid fixture with Hele-Shaw wall friction", "[grain_liquid][h
     // k = 12 mu / h^2, mu = 1.7e-3 Pa s, h = 200 um.
     require_found(diagnose_fixture("hele_shaw"), "hele_shaw", "k", 12 * 1.7e-3 / (200e-6 * 200e-6));
 }
+
+TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate_tilt]") {
+    // shear.plate_tilt = 0.05 rad: the right end of the plate meets the pack first.
+    require_found(diagnose_fixture("plate_tilt"), "plate_tilt", "angle", 0.05);
+}

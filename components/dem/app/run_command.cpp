@@ -88,6 +88,9 @@ int run_command(int argc, char** argv) {
               true);
     opts.real("shear.plate_x_min", 0.25, "1", "plate start, fraction of the sample width", 0, 1);
     opts.real("shear.plate_x_max", 0.75, "1", "plate end, fraction of the sample width", 0, 1);
+    opts.real("shear.plate_tilt", 0, "rad",
+              "plate face turned counter-clockwise (positive: right end higher) about its "
+              "higher end, which touches the lowest grain; still driven along +y", -0.39, 0.39);
     opts.real("shear.displacement", 0.1, "1", "plate travel in mean grain diameters", 0, 1e6,
               true);
     opts.real("shear.hold_time", 0, "s",
@@ -209,7 +212,8 @@ int run_command(int argc, char** argv) {
     if (plate < 0)
         plate = add_push_plate(sim, opts.get_real("shear.plate_x_min"),
                                opts.get_real("shear.plate_x_max"),
-                               opts.get_real("shear.plate_speed"));
+                               opts.get_real("shear.plate_speed"),
+                               opts.get_real("shear.plate_tilt"));
     const double d_mean = mean_diameter(sim);
     const double speed = opts.get_real("shear.plate_speed");
     const double hold_until = opts.get_real("shear.hold_time");

@@ -35,6 +35,12 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
           "(dem.window_friction)",
           {{"c", "Pa s/m", 0, 5000.0, "c = 2 mu_L / film thickness"}}},
          [](Knobs& k, const std::vector<double>& v) { k.window_friction = v[0]; }},
+        {{"plate_tilt",
+          "the push plate's face turned by an angle (positive: its right end higher), still "
+          "driven along +y (shear.plate_tilt); it engages the pack from its higher end",
+          {{"angle", "rad", 0, 0.03, "counter-clockwise tilt of the plate face"}}},
+         [](Knobs& k, const std::vector<double>& v) { k.plate_tilt = v[0]; }, true, false,
+         false},
         {{"sample_drift",
           "the sample drifts relative to the detector by (dx, dy) per frame (imaging)",
           {{"dx", "m/frame", 0, 0.5 * pixel_size_m, "drift along x per frame"},

@@ -9,6 +9,8 @@
 //   hele_shaw         k = 12 mu / h^2 (Pa s/m^2): through-thickness wall friction on the liquid,
 //                     -12 mu u / h^2 (mush-lbm / mush-darcy lbm.hele_shaw_gap = h)
 //   window_friction   c (Pa s/m): grain-window friction F = -c A v (mush-dem dem.window_friction)
+//   plate_tilt        angle (rad): the push plate's face tilted, still driven along +y (mush-dem
+//                     shear.plate_tilt); two-sided, linear in its one signature run
 //   sample_drift      dx, dy (m per frame): the sample moves relative to the detector (imaging;
 //                     analysis synth `drifted`); no coupled run needed
 // Dose decay (a falling beam current) is not a candidate: the dose normalisation on the

@@ -468,7 +468,8 @@ void GrainLiquidModel::write_artifacts(const fs::path& dir, const Configuration&
     std::vector<double> ver_obs;
     if (knobs(base).gravity != k.gravity || knobs(base).side_wall != k.side_wall ||
         knobs(base).hele_shaw_gap != k.hele_shaw_gap ||
-        knobs(base).window_friction != k.window_friction || knobs(base).drift_x != k.drift_x ||
+        knobs(base).window_friction != k.window_friction ||
+        knobs(base).plate_tilt != k.plate_tilt || knobs(base).drift_x != k.drift_x ||
         knobs(base).drift_y != k.drift_y || knobs(base).friction != k.friction) {
         const double t0 = wall_seconds();
         const Ensemble en = run_ensemble(k);

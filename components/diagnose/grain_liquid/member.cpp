@@ -175,6 +175,8 @@ std::vector<std::string> run_overrides(const Setup& s, const Frames& f, const Kn
         o.push_back("--lbm.hele_shaw_gap=" + num(k.hele_shaw_gap));
     if (k.window_friction > 0)
         o.push_back("--dem.window_friction=" + num(k.window_friction));
+    if (k.plate_tilt != 0)
+        o.push_back("--dem:shear.plate_tilt=" + num(k.plate_tilt));
     std::istringstream extra(k.extra_overrides);
     for (std::string a; extra >> a;) {
         if (a.rfind("--", 0) != 0 || a.find('=') == std::string::npos)

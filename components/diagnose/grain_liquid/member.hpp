@@ -22,6 +22,7 @@ struct Knobs {
     bool side_wall = false;        // generate.keep_left_wall
     double hele_shaw_gap = 0;      // m, lbm.hele_shaw_gap (0: off)
     double window_friction = 0;    // Pa s/m, dem.window_friction
+    double plate_tilt = 0;         // rad, shear.plate_tilt (positive: right end higher)
     double drift_x = 0, drift_y = 0; // m per frame, sample drift (imaging)
     double dose_decay = 0;         // relative dose change per frame (imaging)
     double magnification_drift = 0; // relative change of the magnification per frame (imaging)

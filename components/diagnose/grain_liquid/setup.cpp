@@ -33,7 +33,7 @@ void declare_setup_options(Options& o) {
     o.text("grain_liquid.bin_dir", "", "folder holding `mush` (empty: $MUSH_BIN_DIR or the build)");
     o.integer("grain_liquid.bins", 8, "1", "points per profile", 2, 100);
     o.text("grain_liquid.candidates",
-           "gravity_buoyancy,side_wall,hele_shaw,window_friction",
+           "gravity_buoyancy,side_wall,hele_shaw,window_friction,plate_tilt",
            "candidate effects, comma-separated (also: sample_drift, which without a fixed "
            "feature in the field of view cannot be told from a rigid motion of the pack)");
     o.real("grain_liquid.friction", 0.05, "1",

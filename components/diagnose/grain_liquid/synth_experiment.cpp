@@ -47,6 +47,8 @@ int synth_experiment_command(const std::vector<std::string>& args) {
     o.real("truth.hele_shaw_gap", 0, "m", "cell gap of the Hele-Shaw wall friction (0: off)", 0,
            1);
     o.real("truth.window_friction", 0, "Pa s/m", "grain-window friction c (0: off)", 0);
+    o.real("truth.plate_tilt", 0, "rad",
+           "push-plate face tilt, positive: right end higher (0: off)", -0.39, 0.39);
     o.real("truth.friction", 0.05, "1", "grain sliding friction dem.friction", 0, 10);
     o.real("truth.drift_x", 0, "m/frame", "sample drift along x per frame");
     o.real("truth.drift_y", 0, "m/frame", "sample drift along y per frame");
@@ -98,6 +100,7 @@ int synth_experiment_command(const std::vector<std::string>& args) {
     k.side_wall = o.get_flag("truth.side_wall");
     k.hele_shaw_gap = o.get_real("truth.hele_shaw_gap");
     k.window_friction = o.get_real("truth.window_friction");
+    k.plate_tilt = o.get_real("truth.plate_tilt");
     k.drift_x = o.get_real("truth.drift_x");
     k.drift_y = o.get_real("truth.drift_y");
     k.dose_decay = o.get_real("truth.dose_decay");
