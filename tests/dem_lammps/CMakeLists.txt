@@ -15,3 +15,5 @@ add_dependencies(test_dem_lammps_coupled mush-dem-lammps mush-couple peer-lbm mu
 mush_add_catch_test(test_dem_lammps_vs_mush test_vs_mush.cpp LIBS mush_dem_lammps LABELS "dem_lammps;validation" TIMEOUT 120)
 # The coupled consolidation with LAMMPS in the DEM role (registered in coupler/validation).
 mush_add_validation_case(coupled.consolidation.lbm_lammps TIMEOUT 180)
+# and with mush-darcy in the liquid role: the fourth pair of the swap table (about 55 s).
+mush_add_validation_case(coupled.consolidation.darcy_lammps TIMEOUT 180)
