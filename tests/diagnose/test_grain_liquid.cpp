@@ -109,6 +109,6 @@ TEST_CASE("grain-liquid fixture with Hele-Shaw wall friction", "[grain_liquid][h
 }
 
 TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate_tilt]") {
-    // shear.plate_tilt = 0.05 rad: the right end of the plate meets the pack first.
-    require_found(diagnose_fixture("plate_tilt"), "plate_tilt", "angle", 0.05);
+    // shear.plate_tilt = 0.18 rad: the right end of the plate meets the pack first.
+    require_found(diagnose_fixture("plate_tilt"), "plate_tilt", "angle", 0.18);
 }

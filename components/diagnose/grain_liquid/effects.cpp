@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mush::diagnose::grain_liquid {
@@ -38,9 +39,13 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
         {{"plate_tilt",
           "the push plate's face turned by an angle (positive: its right end higher), still "
           "driven along +y (shear.plate_tilt); it engages the pack from its higher end",
-          {{"angle", "rad", 0, 0.03, "counter-clockwise tilt of the plate face"}}},
-         [](Knobs& k, const std::vector<double>& v) { k.plate_tilt = v[0]; }, true, false,
-         false},
+          {{"angle", "rad", 0, 0.1, "counter-clockwise tilt of the plate face"}}},
+         // mush-dem takes |tilt| <= 0.39 rad: a run the fit asks for beyond (its octave runs at
+         // 0.4, 0.8 rad) is made at the limit, so the prediction is flat past it
+         [](Knobs& k, const std::vector<double>& v) {
+             k.plate_tilt = std::clamp(v[0], -0.39, 0.39);
+         },
+         true, false},
         {{"sample_drift",
           "the sample drifts relative to the detector by (dx, dy) per frame (imaging)",
           {{"dx", "m/frame", 0, 0.5 * pixel_size_m, "drift along x per frame"},

@@ -10,7 +10,7 @@
 //                     -12 mu u / h^2 (mush-lbm / mush-darcy lbm.hele_shaw_gap = h)
 //   window_friction   c (Pa s/m): grain-window friction F = -c A v (mush-dem dem.window_friction)
 //   plate_tilt        angle (rad): the push plate's face tilted, still driven along +y (mush-dem
-//                     shear.plate_tilt); two-sided, linear in its one signature run
+//                     shear.plate_tilt); two-sided, piecewise linear on each side
 //   sample_drift      dx, dy (m per frame): the sample moves relative to the detector (imaging;
 //                     analysis synth `drifted`); no coupled run needed
 // Dose decay (a falling beam current) is not a candidate: the dose normalisation on the
@@ -30,8 +30,9 @@ struct EffectDefinition {
     std::function<void(Knobs&, const std::vector<double>&)> apply;
     bool needs_run = true; // false: imaging only (the base run is re-imaged)
     bool one_sided = true; // amplitudes below the off value act as off
-    // Piecewise linear through runs at 1, 2, 4, ... steps; false: linear in the one signature
-    // (side_wall: presence is on/off, its runs beyond 1 would be the same wall).
+    // Piecewise linear through runs at 1, 2, 4, ... steps (a two-sided effect: on each side,
+    // runs at -1, -2, -4, ... steps below off); false: linear in the one signature (side_wall:
+    // presence is on/off, its runs beyond 1 would be the same wall).
     bool piecewise = true;
 };
 

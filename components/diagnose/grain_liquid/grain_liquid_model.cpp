@@ -255,9 +255,14 @@ GrainLiquidModel::Ensemble GrainLiquidModel::run_ensemble(const Knobs& k) const 
 
 namespace {
 // Signature ensembles: friction (key -1) at its step; effect parameter u at 2^octave steps
-// (key u * 8 + octave, octaves 0..max_octave).
+// (key u * 16 + octave, octaves 0..max_octave), or at -2^octave steps (key u * 16 + 8 + octave,
+// the negative side of a two-sided effect).
 constexpr int max_octave = 4;
-int unit_key(int u, int octave) { return u < 0 ? -1 : u * 8 + octave; }
+int unit_key(int u, int octave, bool negative = false) {
+    return u < 0 ? -1 : u * 16 + (negative ? 8 : 0) + octave;
+}
+int key_unit(int key) { return key / 16; }
+double key_steps(int key) { return (key % 16 >= 8 ? -1.0 : 1.0) * std::pow(2.0, key % 8); }
 // The octave whose run bounds w (in steps) from above: 0 for w <= 1, ceil(log2 w) beyond.
 int octave_for(double w) {
     return w <= 1 ? 0 : std::min(max_octave, int(std::ceil(std::log2(w) - 1e-12)));
@@ -282,9 +287,9 @@ void GrainLiquidModel::ensure_units(const std::vector<int>& keys) const {
         if (key < 0)
             c.base[0] += setup_.friction_step;
         else {
-            const auto [e, p] = unit_params_[size_t(key / 8)];
+            const auto [e, p] = unit_params_[size_t(key_unit(key))];
             c.effects[size_t(e)][size_t(p)] +=
-                effects_[size_t(e)].spec.parameters[size_t(p)].step * std::pow(2.0, key % 8);
+                effects_[size_t(e)].spec.parameters[size_t(p)].step * key_steps(key);
         }
         ks.push_back(knobs(c));
         for (long s : setup_.seeds)
@@ -340,7 +345,8 @@ GrainLiquidModel::combine_raw(const Configuration& c) const {
         const auto [e, p] = unit_params_[u];
         const ParameterSpec& s = effects_[size_t(e)].spec.parameters[size_t(p)];
         double w = (c.effects.at(size_t(e)).at(size_t(p)) - s.off_value) / s.step;
-        if (!effects_[size_t(e)].one_sided) {
+        const bool two_sided = !effects_[size_t(e)].one_sided;
+        if (two_sided && !effects_[size_t(e)].piecewise) {
             if (w != 0)
                 add(w, unit(unit_key(int(u), 0)), nullptr); // two-sided: linear in its step
             continue;
@@ -349,22 +355,26 @@ GrainLiquidModel::combine_raw(const Configuration& c) const {
         // have no negative amplitude: below off they predict what off does. Above, the
         // prediction is piecewise linear through the runs at 1, 2, 4, ... steps (each run at
         // a larger amplitude is made when the fit first asks beyond the last one), so a fitted
-        // amplitude is bracketed by real runs, not extrapolated from the first step.
-        w = std::max(0.0, w);
+        // amplitude is bracketed by real runs, not extrapolated from the first step. A
+        // two-sided piecewise effect (a tilt) does the same on each side with its own runs.
+        if (!two_sided)
+            w = std::max(0.0, w);
         if (w == 0)
             continue;
         if (!effects_[size_t(e)].piecewise) {
             add(w, unit(unit_key(int(u), 0)), nullptr);
             continue;
         }
-        const int k = octave_for(w);
+        const bool neg = w < 0;
+        const double aw = std::abs(w);
+        const int k = octave_for(aw);
         const double lo = k == 0 ? 0.0 : std::pow(2.0, k - 1), hi = std::pow(2.0, k);
-        const Ensemble& a = unit(unit_key(int(u), k));
-        const Ensemble* b = k == 0 ? nullptr : &unit(unit_key(int(u), k - 1));
-        // base + (b - base) + (w - lo) / (hi - lo) (a - b)
+        const Ensemble& a = unit(unit_key(int(u), k, neg));
+        const Ensemble* b = k == 0 ? nullptr : &unit(unit_key(int(u), k - 1, neg));
+        // base + (b - base) + (|w| - lo) / (hi - lo) (a - b)
         if (b)
             add(1.0, *b, nullptr);
-        add((w - lo) / (hi - lo), a, b);
+        add((aw - lo) / (hi - lo), a, b);
     }
     return {obs, delta};
 }
@@ -381,10 +391,10 @@ GrainLiquidModel::predict_many(const std::vector<Configuration>& cs) const {
             const double w = (c.effects.at(size_t(e)).at(size_t(p)) - s.off_value) / s.step;
             if (w == 0 || (effects_[size_t(e)].one_sided && w < 0))
                 continue;
-            const int k =
-                effects_[size_t(e)].one_sided && effects_[size_t(e)].piecewise ? octave_for(w) : 0;
+            const bool piecewise = effects_[size_t(e)].piecewise;
+            const int k = piecewise ? octave_for(std::abs(w)) : 0;
             for (int o = std::max(0, k - 1); o <= k; ++o)
-                needed.push_back(unit_key(int(u), o));
+                needed.push_back(unit_key(int(u), o, piecewise && w < 0));
         }
     }
     ensure_units(needed);
@@ -418,14 +428,14 @@ nlohmann::json GrainLiquidModel::describe() const {
         const auto a = transform(en.obs), b = transform(base_.obs);
         for (size_t q = 0; q < a.size(); ++q)
             s2 += std::pow((a[q] - b[q]) / obs_.noise[q], 2);
-        const int up = u < 0 ? -1 : u / 8;
+        const int up = u < 0 ? -1 : key_unit(u);
         const std::string name =
             u < 0 ? "friction"
                   : effects_[size_t(unit_params_[size_t(up)].first)].spec.name + "." +
                         effects_[size_t(unit_params_[size_t(up)].first)]
                             .spec.parameters[size_t(unit_params_[size_t(up)].second)]
                             .name +
-                        " x" + std::to_string(1 << (u % 8));
+                        " x" + num(u < 0 ? 1.0 : key_steps(u));
         sig[name] = {{"signature_chi2_at_step", s2},
                      {"run_wall_s", en.run_wall_s},
                      {"imaging_wall_s", en.imaging_wall_s}};
