@@ -33,7 +33,7 @@ fs::path test_cache() {
     return MUSH_GRAIN_LIQUID_TEST_CACHE;
 }
 
-Outcome diagnose_fixture(const std::string& name) {
+Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>& extra = {}) {
     const fs::path src = MUSH_GRAIN_LIQUID_TRUTH_DIR;
     const fs::path cache = test_cache();
     const fs::path dir = cache / ("experiment_" + name);
@@ -43,7 +43,9 @@ Outcome diagnose_fixture(const std::string& name) {
                  c}) == 0);
     // The experiment directory declares no effect.
     REQUIRE(fs::exists(dir / "experiment.ini"));
-    OpenedExperiment e = open_experiment(dir, "", {c}, default_data_dir());
+    std::vector<std::string> overrides = {c};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    OpenedExperiment e = open_experiment(dir, "", overrides, default_data_dir());
     Outcome o;
     o.d = run_loop(*e.model, e.settings);
     o.effects = e.model->candidate_effects();
@@ -109,6 +111,10 @@ TEST_CASE("grain-liquid fixture with Hele-Shaw wall friction", "[grain_liquid][h
 }
 
 TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate_tilt]") {
-    // shear.plate_tilt = 0.18 rad: the right end of the plate meets the pack first.
-    require_found(diagnose_fixture("plate_tilt"), "plate_tilt", "angle", 0.18);
+    // shear.plate_tilt = 0.18 rad: the right end of the plate meets the pack first. plate_tilt
+    // is not a default candidate (it mimics a side wall): the library here is the default one
+    // plus plate_tilt, side_wall included.
+    require_found(diagnose_fixture("plate_tilt", {"--grain_liquid.candidates=gravity_buoyancy,"
+                                                  "side_wall,hele_shaw,window_friction,plate_tilt"}),
+                  "plate_tilt", "angle", 0.18);
 }

@@ -211,7 +211,7 @@ std::vector<EffectSpec> GrainLiquidModel::candidate_effects() const {
 
 Knobs GrainLiquidModel::knobs(const Configuration& c) const {
     Knobs k;
-    k.friction = c.base.empty() ? setup_.friction_start : c.base[0];
+    k.friction = c.base.empty() ? setup_.friction_start : std::max(0.0, c.base[0]);
     for (size_t e = 0; e < effects_.size() && e < c.effects.size(); ++e) {
         bool on = false;
         for (size_t p = 0; p < c.effects[e].size(); ++p) {
@@ -338,7 +338,11 @@ GrainLiquidModel::combine_raw(const Configuration& c) const {
         for (size_t y = 0; y < delta.size(); ++y)
             delta[y] += w * (a.delta[y] - bb.delta[y]);
     };
-    const double wf = (c.base.at(0) - setup_.friction_start) / setup_.friction_step;
+    // Coulomb friction has no negative values: below 0 the prediction is that of 0 (the
+    // linearised friction signature would otherwise let the fit take a residual it cannot
+    // explain onto an unphysical friction; the side-wall fixture fitted -0.12)
+    const double wf =
+        (std::max(0.0, c.base.at(0)) - setup_.friction_start) / setup_.friction_step;
     if (wf != 0)
         add(wf, unit(-1), nullptr);
     for (size_t u = 0; u < unit_params_.size(); ++u) {

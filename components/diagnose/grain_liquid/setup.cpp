@@ -33,9 +33,11 @@ void declare_setup_options(Options& o) {
     o.text("grain_liquid.bin_dir", "", "folder holding `mush` (empty: $MUSH_BIN_DIR or the build)");
     o.integer("grain_liquid.bins", 8, "1", "points per profile", 2, 100);
     o.text("grain_liquid.candidates",
-           "gravity_buoyancy,side_wall,hele_shaw,window_friction,plate_tilt",
+           "gravity_buoyancy,side_wall,hele_shaw,window_friction",
            "candidate effects, comma-separated (also: sample_drift, which without a fixed "
-           "feature in the field of view cannot be told from a rigid motion of the pack)");
+           "feature in the field of view cannot be told from a rigid motion of the pack; "
+           "plate_tilt, which in the displacement fields looks like a side wall: with it in "
+           "the list the side-wall fixture was put down to a tilt of -0.1 rad)");
     o.real("grain_liquid.friction", 0.05, "1",
            "base parameter: grain sliding friction dem.friction, start value", 0, 10);
     o.real("grain_liquid.friction_step", 0.05, "1", "its finite-difference step", 0, 10, true);
