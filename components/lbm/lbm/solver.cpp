@@ -134,6 +134,7 @@ void Solver::warn(const std::string& msg) const {
 
 void Solver::set_wall_fraction(std::function<double(size_t, size_t, int)> q) {
     wall_fraction_ = std::move(q);
+    topology_dirty_ = true;
     rebuild();
 }
 
@@ -195,15 +196,21 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
     if (kinds.size() != n)
         throw InputError("LBM set_node_kind: " + std::to_string(kinds.size()) +
                          " kinds, expected ny*nx = " + std::to_string(n));
-    std::vector<uint8_t> old = kind_;
+    bool changed = false;
     for (size_t i = 0; i < n; ++i) {
         const auto k = static_cast<uint8_t>(kinds[i]);
         if (k >= exchange::node_kind_count)
             throw InputError("LBM set_node_kind: code " + std::to_string(k) + " at node (" +
                              std::to_string(i % p_.nx) + ", " + std::to_string(i / p_.nx) +
                              ") is not a NodeKind (0-4)");
-        kind_[i] = k;
+        changed = changed || k != kind_[i];
     }
+    if (!changed)
+        return; // the same kinds: nothing converts, the last rebuild holds
+    std::vector<uint8_t> old = kind_;
+    for (size_t i = 0; i < n; ++i)
+        kind_[i] = static_cast<uint8_t>(kinds[i]);
+    topology_dirty_ = true;
     // A node that turns liquid, or stops being liquid, because a wall at rest (the solid zone
     // behind a moving membrane, a fixed wall) moved over it: its liquid mass must neither appear
     // nor vanish, or a closed sample that dilates would draw liquid from nowhere and show no
@@ -312,7 +319,6 @@ void Solver::initialise(std::span<const double> density, std::span<const double>
 void Solver::rebuild() {
     const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
     const auto wall = static_cast<uint8_t>(NodeKind::FixedWall);
-    kind_pad_.assign(lat_.padded, wall);
     // Interior node and, for ghosts, its resolution: image node (periodic), open (outflow), wall.
     auto resolve = [&](long x, long y, long& ix, long& iy) -> int {
         int state = 0; // 0 image, 1 open, 2 wall
@@ -336,19 +342,22 @@ void Solver::rebuild() {
         axis(iy, ny, p_.edges[2], p_.edges[3]);
         return state;
     };
-    for (long y = -1; y <= ny; ++y)
-        for (long x = -1; x <= nx; ++x) {
-            long ix, iy;
-            const int state = resolve(x, y, ix, iy);
-            uint8_t k = kind_[static_cast<size_t>(iy * nx + ix)];
-            if (state == 2)
-                k = wall;
-            else if (state == 1)
-                k = kOpenGhost;
-            else if (!(x >= 0 && x < nx && y >= 0 && y < ny) && is_liquid_kind(k))
-                k = kOpenGhost; // periodic image of a liquid node: filled by the ghost copy
-            kind_pad_[lat_.at(x, y)] = k;
-        }
+    if (topology_dirty_) {
+        kind_pad_.assign(lat_.padded, wall);
+        for (long y = -1; y <= ny; ++y)
+            for (long x = -1; x <= nx; ++x) {
+                long ix, iy;
+                const int state = resolve(x, y, ix, iy);
+                uint8_t k = kind_[static_cast<size_t>(iy * nx + ix)];
+                if (state == 2)
+                    k = wall;
+                else if (state == 1)
+                    k = kOpenGhost;
+                else if (!(x >= 0 && x < nx && y >= 0 && y < ny) && is_liquid_kind(k))
+                    k = kOpenGhost; // periodic image of a liquid node: filled by the ghost copy
+                kind_pad_[lat_.at(x, y)] = k;
+            }
+    }
 
     // PSM weights and runs of active nodes, row by row.
     const double tau = units_.tau();
@@ -388,6 +397,17 @@ void Solver::rebuild() {
     }
     row_first_run_[p_.ny] = static_cast<uint32_t>(runs_.size());
 
+    if (!topology_dirty_) {
+        // the same links; a moving wall's coefficient follows its (new) velocity
+        for (WallLink& l : links_)
+            if (kind_pad_[l.wall] == static_cast<uint8_t>(NodeKind::MovingWall) &&
+                l.force_node >= 0)
+                l.velocity_coef =
+                    moving_wall_coefficient(l.dir, us_x_[static_cast<size_t>(l.force_node)],
+                                            us_y_[static_cast<size_t>(l.force_node)]);
+        prepare();
+        return;
+    }
     // Bounce-back links from every liquid node to the wall nodes it pulls from.
     links_.clear();
     for (long y = 0; y < ny; ++y)
@@ -424,6 +444,7 @@ void Solver::rebuild() {
                 links_.push_back(link);
             }
         }
+    topology_dirty_ = false;
     prepare();
 }
 

@@ -140,7 +140,12 @@ class Solver {
     size_t active_nodes() const { return active_count_; }
 
   private:
-    void rebuild();   // kinds/eps -> padded kinds, runs, links, B
+    // kinds/eps -> padded kinds, runs, links, B. The padded kinds and the wall links depend on
+    // the node kinds and the wall fractions only: they are rebuilt when those changed
+    // (topology_dirty_), otherwise only the moving walls' link coefficients follow the solid
+    // velocity. A coupled run sets kinds and solid every step and the kinds change rarely
+    // (the plate and the membrane cross a node every few thousand steps).
+    void rebuild();
     void prepare();   // ghost layer + wall slots (+ wall forces) for the current populations
     void sweep(); // one fused stream-and-collide over all active nodes
     void macroscopic(std::vector<double>& drho, std::vector<double>& ux,
@@ -159,6 +164,7 @@ class Solver {
     std::vector<SweepRun> runs_;
     std::vector<uint32_t> row_first_run_; // runs of row y: [row_first_run_[y], [y+1])
     std::vector<WallLink> links_;
+    bool topology_dirty_ = true; // kinds or wall fractions changed since links_ were built
     size_t active_count_ = 0;
     double gx_ = 0, gy_ = 0; // lattice acceleration
     double hele_shaw_rate_ = 0; // 12 nu dt / h^2, per step
