@@ -16,8 +16,8 @@ int32_t add_push_plate(Simulation& sim, double x0f, double x1f, double speed, do
         throw InputError("push plate: need 0 <= x_min < x_max <= 1 (fractions of the width)");
     if (!(std::abs(tilt) < 0.4))
         throw InputError("shear.plate_tilt: " + std::to_string(tilt) +
-                         " rad; expected |tilt| < 0.4 rad (the analysis finds the plate by a "
-                         "face within 23 degrees of +y)");
+                         " rad; expected |tilt| < 0.4 rad (the analysis finds the plate as "
+                         "the prescribed wall whose normal is within 25 degrees of +y)");
     double xmin = 1e300, xmax = -1e300, ymin = 1e300;
     for (size_t c = 0; c < C.size(); ++c) {
         xmin = std::min(xmin, C.position[c].x() - C.radius[c]);

@@ -480,11 +480,7 @@ void GrainLiquidModel::write_artifacts(const fs::path& dir, const Configuration&
     // One ensemble of the real coupled model at the final configuration.
     const Knobs k = knobs(final_fit);
     std::vector<double> ver_obs;
-    if (knobs(base).gravity != k.gravity || knobs(base).side_wall != k.side_wall ||
-        knobs(base).hele_shaw_gap != k.hele_shaw_gap ||
-        knobs(base).window_friction != k.window_friction ||
-        knobs(base).plate_tilt != k.plate_tilt || knobs(base).drift_x != k.drift_x ||
-        knobs(base).drift_y != k.drift_y || knobs(base).friction != k.friction) {
+    if (knobs(base) != k) {
         const double t0 = wall_seconds();
         const Ensemble en = run_ensemble(k);
         double s2 = 0, n2 = 0;

@@ -29,6 +29,7 @@ struct Knobs {
     // Further `mush run` overrides, space-separated (synth-experiment: an effect outside the
     // candidate library).
     std::string extra_overrides;
+    bool operator==(const Knobs&) const = default;
 };
 
 // The field of view and frames every member is rendered with (the experiment's).
