@@ -20,7 +20,7 @@ Progress::Progress(std::string label, double total, std::string unit, Log* log, 
     : label_(std::move(label)), unit_(std::move(unit)), total_(total), start_(wall_seconds()),
       interval_(interval), tty_(::isatty(STDERR_FILENO) != 0), log_(log) {}
 
-void Progress::update(double done) {
+void Progress::update(double done, const std::string& detail) {
     done_ = done;
     double now = wall_seconds();
     double min_gap = tty_ ? 0.2 : interval_;
@@ -31,10 +31,10 @@ void Progress::update(double done) {
     double rate = elapsed > 0 ? done / elapsed : 0.0;
     double eta = rate > 0 ? (total_ - done) / rate : -1.0;
     double pct = total_ > 0 ? 100.0 * done / total_ : 100.0;
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%s %5.1f%%  %.4g %s/s  elapsed %s  ETA %s", label_.c_str(), pct,
-                  rate, unit_.c_str(), format_duration(elapsed).c_str(),
-                  format_duration(eta).c_str());
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%s %5.1f%%  %.4g %s/s  elapsed %s  ETA %s%s%s", label_.c_str(),
+                  pct, rate, unit_.c_str(), format_duration(elapsed).c_str(),
+                  format_duration(eta).c_str(), detail.empty() ? "" : "  ", detail.c_str());
     if (tty_) {
         std::fprintf(stderr, "\r%s\033[K", buf);
         std::fflush(stderr);

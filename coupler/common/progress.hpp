@@ -11,7 +11,9 @@ class Progress {
   public:
     Progress(std::string label, double total, std::string unit = "steps", Log* log = nullptr,
              double log_interval_s = 10.0);
-    void update(double done);
+    void update(double done) { update(done, std::string()); }
+    // `detail` (e.g. a convergence measure) is appended to the line.
+    void update(double done, const std::string& detail);
     void finish();
 
   private:

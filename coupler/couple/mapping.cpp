@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace mush::coupler {
 
@@ -128,32 +131,50 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     std::vector<double> frac = reuse("solid_fraction", nn), usol = reuse("solid_velocity", 2 * nn);
     std::vector<uint8_t> kind(nn, static_cast<uint8_t>(NodeKind::Liquid));
     node_area_.assign(nn, 0.0);
-    for (size_t c = 0; c < nc; ++c) {
-        const Box& bx = boxes_[c];
-        const size_t b = bx.body;
-        const double vx = vel[2 * b], vy = vel[2 * b + 1], w = omg[b];
-        const double* a = area_.data() + first_[c];
-        for (long j = bx.j0; j <= bx.j1; ++j) {
-            const double ry = g_.node_y(static_cast<size_t>(j)) - body_y_[b];
-            const size_t row = static_cast<size_t>(j) * g_.nx;
-            for (long i = bx.i0; i <= bx.i1; ++i, ++a) {
-                if (*a <= 0)
-                    continue;
-                const size_t n = row + static_cast<size_t>(i);
-                const double rx = g_.node_x(static_cast<size_t>(i)) - body_x_[b];
-                node_area_[n] += *a;
-                // rigid-body velocity at the node: v + omega x r
-                usol[2 * n] += *a * (vx - w * ry);
-                usol[2 * n + 1] += *a * (vy + w * rx);
+    // Sums per node over the circles covering it, in circle order. Threads take bands of rows
+    // and each visits every circle's rows inside its band: a node's sum has the same terms in
+    // the same order whatever the thread count.
+#pragma omp parallel if (nc > kParallelCircles)
+    {
+        long band_lo = 0, band_hi = static_cast<long>(g_.ny);
+#ifdef _OPENMP
+        const long threads = omp_get_num_threads(), me = omp_get_thread_num();
+        band_lo = static_cast<long>(g_.ny) * me / threads;
+        band_hi = static_cast<long>(g_.ny) * (me + 1) / threads;
+#endif
+        for (size_t c = 0; c < nc; ++c) {
+            const Box& bx = boxes_[c];
+            const long j_lo = std::max(bx.j0, band_lo), j_hi = std::min(bx.j1, band_hi - 1);
+            if (j_lo > j_hi || bx.i1 < bx.i0)
+                continue;
+            const size_t b = bx.body;
+            const double vx = vel[2 * b], vy = vel[2 * b + 1], w = omg[b];
+            const long width = bx.i1 - bx.i0 + 1;
+            for (long j = j_lo; j <= j_hi; ++j) {
+                const double* a = area_.data() + first_[c] + (j - bx.j0) * width;
+                const double ry = g_.node_y(static_cast<size_t>(j)) - body_y_[b];
+                const size_t row = static_cast<size_t>(j) * g_.nx;
+                for (long i = bx.i0; i <= bx.i1; ++i, ++a) {
+                    if (*a <= 0)
+                        continue;
+                    const size_t n = row + static_cast<size_t>(i);
+                    const double rx = g_.node_x(static_cast<size_t>(i)) - body_x_[b];
+                    node_area_[n] += *a;
+                    // rigid-body velocity at the node: v + omega x r
+                    usol[2 * n] += *a * (vx - w * ry);
+                    usol[2 * n + 1] += *a * (vy + w * rx);
+                }
             }
         }
-    }
-    for (size_t n = 0; n < nn; ++n) {
-        if (node_area_[n] > 0) {
-            usol[2 * n] /= node_area_[n];
-            usol[2 * n + 1] /= node_area_[n];
-            frac[n] = std::min(1.0, node_area_[n] / cell);
-            kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
+#pragma omp barrier
+#pragma omp for schedule(static)
+        for (size_t n = 0; n < nn; ++n) {
+            if (node_area_[n] > 0) {
+                usol[2 * n] /= node_area_[n];
+                usol[2 * n + 1] /= node_area_[n];
+                frac[n] = std::min(1.0, node_area_[n] / cell);
+                kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
+            }
         }
     }
 
@@ -277,14 +298,18 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     out.put("node_kind", std::move(kind), {g_.ny, g_.nx});
 }
 
-void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input) const {
+void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input) {
     const auto& f = lbm_output.f64("hydro_force");
     if (f.size() != 2 * g_.nodes())
         throw exchange::SchemaError("lbm_output: hydro_force has " + std::to_string(f.size() / 2) +
                                     " nodes, the lattice has " + std::to_string(g_.nodes()));
     std::vector<double> force(2 * n_bodies_, 0.0), torque(n_bodies_, 0.0);
     const auto psm = static_cast<uint8_t>(NodeKind::PartiallySaturated);
-    for (size_t c = 0; c < boxes_.size(); ++c) {
+    // Per circle in parallel (each its own slot), then summed per body in circle order.
+    const size_t nc = boxes_.size();
+    circle_load_.resize(3 * nc);
+#pragma omp parallel for schedule(static) if (nc > kParallelCircles)
+    for (size_t c = 0; c < nc; ++c) {
         const Box& bx = boxes_[c];
         const size_t b = bx.body;
         const double* a = area_.data() + first_[c];
@@ -304,9 +329,15 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
                 t_b += rx * fy - ry * fx;
             }
         }
-        force[2 * b] += fx_b;
-        force[2 * b + 1] += fy_b;
-        torque[b] += t_b;
+        circle_load_[3 * c] = fx_b;
+        circle_load_[3 * c + 1] = fy_b;
+        circle_load_[3 * c + 2] = t_b;
+    }
+    for (size_t c = 0; c < nc; ++c) {
+        const size_t b = boxes_[c].body;
+        force[2 * b] += circle_load_[3 * c];
+        force[2 * b + 1] += circle_load_[3 * c + 1];
+        torque[b] += circle_load_[3 * c + 2];
     }
     dem_input.step = lbm_output.step;
     dem_input.time_s = lbm_output.time_s;

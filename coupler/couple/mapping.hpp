@@ -11,8 +11,8 @@
 //    paper, section 2.5), and walls are the DEM's own.
 // The contributions of every circle to every node are kept from to_lattice, so to_bodies is the
 // exact transpose of the mapping: momentum given to the liquid is momentum taken from the grains.
-// The areas are computed in parallel into fixed slots; the sums over circles run in circle order
-// on one thread, so the result is bitwise the same whatever the thread count.
+// The areas are computed in parallel into fixed slots; every sum over circles (per node, per
+// body) runs in circle order, so the result is bitwise the same whatever the thread count.
 #include "exchange/message.hpp"
 #include "lattice_geometry.hpp"
 
@@ -33,7 +33,7 @@ class Mapping {
     // dem_state -> lbm_input (its datasets are overwritten).
     void to_lattice(const exchange::Message& dem_state, exchange::Message& lbm_input);
     // lbm_output -> dem_input, for the bodies of the last to_lattice.
-    void to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input) const;
+    void to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input);
     const LatticeGeometry& geometry() const { return g_; }
 
   private:
@@ -51,6 +51,7 @@ class Mapping {
     std::vector<double> node_area_; // total solid area per node (before clipping)
     std::vector<uint8_t> kind_;     // node kinds of the last to_lattice
     std::vector<double> body_x_, body_y_;
+    std::vector<double> circle_load_; // per circle: force x, y (N), torque (N m) of to_bodies
     size_t n_bodies_ = 0;
 };
 

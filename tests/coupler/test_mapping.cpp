@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <omp.h>
 
 using namespace mush::coupler;
 using namespace mush::exchange;
@@ -201,4 +202,64 @@ TEST_CASE("a tilted wall is a closed staircase: no D2Q9 link crosses it") {
         CHECK(crossings == 0);
         CHECK(walls >= 50); // at least one node per column it spans
     }
+}
+
+TEST_CASE("mapping a paper-size state gives bitwise the same answer on 1 and 2 threads") {
+    // 3000 two-circle clumps (6000 circles, above the threshold where the mapping goes
+    // parallel) scattered over a 200 x 150 lattice, with velocities and spins.
+    LatticeGeometry g{200, 150, 4e-5, 0.0, 0.0};
+    const size_t nb = 3000, nc = 2 * nb;
+    std::map<std::string, size_t> dims{
+        {"n_bodies", nb}, {"n_circles", nc}, {"n_walls", 0}, {"n_membrane", 0}};
+    Message s = filled_message(dem_state(), dims, 7);
+    std::vector<double> pos(2 * nb), ang(nb), vel(2 * nb), omg(nb), off(2 * nc), rad(nc);
+    std::vector<int64_t> body(nc);
+    for (size_t b = 0; b < nb; ++b) {
+        const double u = std::fmod(0.618034 * double(b), 1.0), v = std::fmod(0.414214 * b, 1.0);
+        pos[2 * b] = 2e-4 + u * 7.6e-3;
+        pos[2 * b + 1] = 2e-4 + v * 5.6e-3;
+        ang[b] = 6.283 * std::fmod(0.7548 * b, 1.0);
+        vel[2 * b] = 1e-5 * std::sin(0.3 * b);
+        vel[2 * b + 1] = 1e-5 * std::cos(0.2 * b);
+        omg[b] = 0.1 * std::sin(0.11 * b);
+        for (int k = 0; k < 2; ++k) {
+            const size_t c = 2 * b + k;
+            body[c] = static_cast<int64_t>(b);
+            off[2 * c] = (k == 0 ? -1.0 : 1.0) * 2e-5;
+            off[2 * c + 1] = 0.0;
+            rad[c] = 4e-5 + 1e-5 * std::fmod(0.3819 * c, 1.0);
+        }
+    }
+    s.put("bodies/position", pos, {nb, 2});
+    s.put("bodies/angle", ang, {nb});
+    s.put("bodies/velocity", vel, {nb, 2});
+    s.put("bodies/angular_velocity", omg, {nb});
+    s.put("circles/body", body, {nc});
+    s.put("circles/offset", off, {nc, 2});
+    s.put("circles/radius", rad, {nc});
+    std::vector<double> f(2 * g.nodes());
+    for (size_t k = 0; k < f.size(); ++k)
+        f[k] = 1e-9 * std::sin(0.013 * double(k));
+    Message out(lbm_output());
+    out.put("hydro_force", f, {g.ny, g.nx, 2});
+    out.put("pressure", std::vector<double>(g.nodes()), {g.ny, g.nx});
+
+    auto map_with = [&](int threads, Message& in, Message& din) {
+        omp_set_num_threads(threads);
+        Mapping map(g, MappingOptions{0.8, false, true});
+        map.to_lattice(s, in);
+        map.to_bodies(out, din);
+    };
+    Message in1(lbm_input()), in2(lbm_input()), din1(dem_input()), din2(dem_input());
+    map_with(1, in1, din1);
+    map_with(2, in2, din2);
+    CHECK(in1.f64("solid_fraction") == in2.f64("solid_fraction"));
+    CHECK(in1.f64("solid_velocity") == in2.f64("solid_velocity"));
+    CHECK(in1.u8("node_kind") == in2.u8("node_kind"));
+    CHECK(din1.f64("body_force") == din2.f64("body_force"));
+    CHECK(din1.f64("body_torque") == din2.f64("body_torque"));
+    double solid = 0;
+    for (double e : in1.f64("solid_fraction"))
+        solid += e;
+    CHECK(solid > 1000); // the clumps did land on the lattice
 }

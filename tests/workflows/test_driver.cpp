@@ -95,3 +95,36 @@ TEST_CASE("mush validate refuses unknown cases and options") {
     auto [rc, out] = run("validate --list");
     CHECK(rc == 0);
 }
+
+TEST_CASE("mush run reuses a stage with the same input and clears one it reruns") {
+    // A generate-only run of sample C at a tenth of its size (about 50 grains, a second).
+    const fs::path out =
+        fs::temp_directory_path() / ("mush-driver-stages-" + std::to_string(getpid()));
+    fs::remove_all(out);
+    const std::string base = "run " + std::string(MUSH_WORKFLOWS) + "/paper/C.ini --out " +
+                             out.string() +
+                             " --workflow.stages=generate --dem:sample.scale=0.1 "
+                             "--dem:generate.initial_packing=0.3 "
+                             "--dem:generate.measurement_circles=20";
+    auto [rc1, o1] = run(base);
+    INFO(o1);
+    REQUIRE(rc1 == 0);
+    REQUIRE(fs::exists(out / "generate" / "sample.h5"));
+    std::ofstream(out / "generate" / "left_over.txt") << "from an earlier run\n";
+
+    auto [rc2, o2] = run(base);
+    INFO(o2);
+    REQUIRE(rc2 == 0);
+    CHECK(o2.find("stage generate reused") != std::string::npos);
+    CHECK(fs::exists(out / "generate" / "left_over.txt"));
+
+    // Other input: the stage reruns in a cleared folder, so no file of the old run is mixed in.
+    auto [rc3, o3] = run(base + " --dem:sample.seed=2");
+    INFO(o3);
+    REQUIRE(rc3 == 0);
+    CHECK(o3.find("stage generate reused") == std::string::npos);
+    CHECK_FALSE(fs::exists(out / "generate" / "left_over.txt"));
+    CHECK(fs::exists(out / "generate" / "sample.h5"));
+    CHECK(fs::exists(out / "generate" / "dem.ini"));
+    fs::remove_all(out);
+}

@@ -52,6 +52,15 @@ int cmd_run(const std::vector<std::string>& args) {
             out = args[++i];
         } else if (args[i].rfind("--out=", 0) == 0) {
             out = args[i].substr(6);
+        } else if (args[i].rfind("--workflow.", 0) == 0) {
+            // The driver's own keys ([workflow] stages, lattice_margin) on the command line.
+            const auto eq = args[i].find('=');
+            if (eq == std::string::npos)
+                throw InputError("'" + args[i] + "': expected --workflow.key=value");
+            const std::string key = args[i].substr(11, eq - 11);
+            if (key == "kind")
+                throw InputError("'" + args[i] + "': a workflow's kind is its file's");
+            apply_workflow_key(wf, key, args[i].substr(eq + 1), "command line");
         } else {
             pass.push_back(args[i]);
         }

@@ -198,6 +198,20 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
         // A stale stamp must not vouch for a half-rewritten folder if this run is interrupted.
         std::error_code ec;
         fs::remove(stamp, ec);
+        // What a stage wrote before was made from other input: left in place, its files would
+        // mix with the new ones (a shear stage rerun with fewer DEM substeps writes snapshots
+        // with other step numbers, and the analysis would read both runs' states).
+        if (fs::exists(s.dir)) {
+            fs::remove_all(s.dir, ec);
+            if (ec)
+                throw RuntimeFailure("stage '" + s.name + "': cannot clear " + s.dir.string() +
+                                     " before rerunning it: " + ec.message());
+            rd.log().line("stage " + s.name + ": cleared " + s.dir.string() +
+                          " (made from other input)");
+        }
+        fs::create_directories(s.dir);
+        if (s.name == "generate") // its input file lives in its folder
+            write_file_atomic(s.dir / "dem.ini", split.per_role["dem"]);
         rd.log().line("stage " + s.name + ": " + args_text);
         std::printf("mush run: stage %s -> %s\n", s.name.c_str(), s.dir.c_str());
         const double t0 = wall_seconds();

@@ -17,6 +17,33 @@ std::string trim(const std::string& s) {
 }
 } // namespace
 
+void apply_workflow_key(WorkflowFile& wf, const std::string& key, const std::string& value,
+                        const std::string& where) {
+    if (key == "kind")
+        wf.kind = value;
+    else if (key == "description")
+        wf.description = value;
+    else if (key == "stages") {
+        wf.stages.clear();
+        std::stringstream list(value);
+        std::string item;
+        while (std::getline(list, item, ','))
+            if (!trim(item).empty())
+                wf.stages.push_back(trim(item));
+    } else if (key == "lattice_margin") {
+        try {
+            wf.lattice_margin_m = std::stod(value);
+        } catch (const std::exception&) {
+            wf.lattice_margin_m = -1;
+        }
+        if (!(wf.lattice_margin_m >= 0 && wf.lattice_margin_m < 1))
+            throw InputError(where + ": workflow.lattice_margin = '" + value +
+                             "' must be a length in m, 0 <= margin < 1");
+    } else
+        throw InputError(where + ": unknown key 'workflow." + key +
+                         "' (allowed: kind, description, stages, lattice_margin)");
+}
+
 WorkflowFile read_workflow(const std::string& path) {
     std::ifstream in(path);
     if (!in)
@@ -48,29 +75,8 @@ WorkflowFile read_workflow(const std::string& path) {
         if (eq == std::string::npos)
             throw InputError("file '" + path + "' line " + std::to_string(lineno) +
                              ": expected key = value in [workflow]");
-        std::string key = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
-        if (key == "kind")
-            wf.kind = value;
-        else if (key == "description")
-            wf.description = value;
-        else if (key == "stages") {
-            std::stringstream list(value);
-            std::string item;
-            while (std::getline(list, item, ','))
-                if (!trim(item).empty())
-                    wf.stages.push_back(trim(item));
-        } else if (key == "lattice_margin") {
-            try {
-                wf.lattice_margin_m = std::stod(value);
-            } catch (const std::exception&) {
-                wf.lattice_margin_m = -1;
-            }
-            if (!(wf.lattice_margin_m >= 0 && wf.lattice_margin_m < 1))
-                throw InputError("file '" + path + "': workflow.lattice_margin = '" + value +
-                                 "' must be a length in m, 0 <= margin < 1");
-        } else
-            throw InputError("file '" + path + "': unknown key 'workflow." + key +
-                             "' (allowed: kind, description, stages, lattice_margin)");
+        apply_workflow_key(wf, trim(t.substr(0, eq)), trim(t.substr(eq + 1)),
+                           "file '" + path + "'");
     }
     if (wf.kind.empty())
         throw InputError("file '" + path + "': missing [workflow] kind (e.g. kind = coupled)");

@@ -20,5 +20,9 @@ struct WorkflowFile {
 };
 
 WorkflowFile read_workflow(const std::string& path);
+// One [workflow] key, from the file or from `mush run FILE --workflow.key=value`; `where` names
+// the source in the error for an unknown key or a bad value.
+void apply_workflow_key(WorkflowFile& wf, const std::string& key, const std::string& value,
+                        const std::string& where);
 
 } // namespace mush::driver

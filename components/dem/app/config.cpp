@@ -36,8 +36,13 @@ void declare_options(mush::Options& o) {
     o.real("generate.stress", 500, "N/m",
            "target isotropic 2D stress (paper: 500; presets A and B: 5 and 50, from their F_0)", 0,
            1e12, true);
-    o.real("generate.settle_speed", 1e-7, "m/s", "settled when the fastest grain is slower", 0,
+    o.real("generate.settle_speed", 1e-7, "m/s",
+           "settled when generate.settle_fraction of the grains are slower (and the walls)", 0,
            1e3, true);
+    o.real("generate.settle_fraction", 0.99, "1",
+           "fraction of grains that must be slower than generate.settle_speed (1: all; the rest "
+           "are rattlers, grains in voids that no contact damps)",
+           0.5, 1);
     o.real("generate.damping", 0.7, "1", "PFC local damping during generation", 0, 1);
     o.real("generate.dt_safety", 0.2, "1", "timestep / critical timestep in generation", 0, 1,
            true);
@@ -145,6 +150,7 @@ SampleSpec sample_spec(const mush::Options& o) {
     s.initial_packing = o.get_real("generate.initial_packing");
     s.kn_generation = o.get_real("generate.kn");
     s.settle_speed = o.get_real("generate.settle_speed");
+    s.settle_fraction = o.get_real("generate.settle_fraction");
     s.damping_generation = o.get_real("generate.damping");
     s.dt_safety = o.get_real("generate.dt_safety");
     s.servo_max_speed = o.get_real("generate.servo_max_speed");

@@ -130,7 +130,13 @@ int run_command(int argc, char** argv) {
         Progress prog("generate", double(spec.max_steps), "steps", &dir.log());
         const double t0 = wall_seconds();
         Simulation sim = generate_sample(spec, rep, [&](const Simulation&, int64_t k, int64_t) {
-            prog.update(double(k));
+            char detail[200];
+            std::snprintf(detail, sizeof detail,
+                          "%g%% of grains below %.3g m/s (settled below %.3g), fastest %.3g m/s, "
+                          "wall stress %.4g..%.4g N/m",
+                          100 * spec.settle_fraction, rep.settle_speed, spec.settle_speed,
+                          rep.max_speed, rep.wall_stress_min, rep.wall_stress_max);
+            prog.update(double(k), detail);
         });
         prog.finish();
         summary.wall_time("generate", wall_seconds() - t0);
@@ -146,6 +152,7 @@ int run_command(int argc, char** argv) {
         summary.set("generation_rolling", spec.rolling_generation);
         summary.set("settled", rep.settled);
         summary.set("settle_max_speed_m_per_s", rep.max_speed);
+        summary.set("settle_quantile_speed_m_per_s", rep.settle_speed);
         summary.set("box_m", {rep.box_width, rep.box_height});
         summary.set("F0_N", rep.F0);
         summary.set("F0_measured_N", rep.F0_measured);

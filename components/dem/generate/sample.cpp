@@ -54,6 +54,22 @@ double mean_grain_contact_force(const Simulation& sim) {
     return n ? sum / n : 0.0;
 }
 
+namespace {
+// The speed below which `fraction` of the bodies move (1: the fastest body's).
+double speed_quantile(const Simulation& sim, double fraction) {
+    const auto& v = sim.bodies().velocity;
+    if (v.empty())
+        return 0.0;
+    std::vector<double> s2(v.size());
+    for (size_t b = 0; b < v.size(); ++b)
+        s2[b] = v[b].squaredNorm();
+    const auto k = std::min(v.size() - 1,
+                            static_cast<size_t>(std::ceil(fraction * double(v.size()))) - 1);
+    std::nth_element(s2.begin(), s2.begin() + static_cast<std::ptrdiff_t>(k), s2.end());
+    return std::sqrt(s2[k]);
+}
+} // namespace
+
 Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
                            const std::function<void(const Simulation&, int64_t, int64_t)>& progress) {
     std::mt19937_64 rng(s.seed);
@@ -167,8 +183,6 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
     while (rep.steps < s.max_steps) {
         sim.advance(chunk);
         rep.steps += chunk;
-        if (progress)
-            progress(sim, rep.steps, s.max_steps);
         double smin = 1e300, smax = -1e300, wall_speed = 0;
         for (const auto& w : sim.walls()) {
             const double st = measured_stress(w, sim.walls());
@@ -179,8 +193,11 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
         rep.wall_stress_min = smin;
         rep.wall_stress_max = smax;
         rep.max_speed = std::max(sim.max_speed(), wall_speed);
+        rep.settle_speed = std::max(speed_quantile(sim, s.settle_fraction), wall_speed);
+        if (progress)
+            progress(sim, rep.steps, s.max_steps); // after the report's convergence figures
         if (smin > 0.99 * s.target_stress && smax < 1.01 * s.target_stress &&
-            rep.max_speed < s.settle_speed) {
+            rep.settle_speed < s.settle_speed) {
             rep.settled = true;
             break;
         }
@@ -297,7 +314,7 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
         int64_t k = 0;
         for (; k < s.relax_steps; k += 200) {
             sim.advance(200);
-            if (sim.max_speed() < s.settle_speed)
+            if (speed_quantile(sim, s.settle_fraction) < s.settle_speed)
                 break;
         }
         rep.relax_steps = k;

@@ -30,6 +30,10 @@ struct SampleSpec {
     double rolling_generation = 0;          // mu_r during compression (loosens the pack)
     double target_stress = 500;             // N/m
     double settle_speed = 1e-7;             // m/s
+    // Settled when this fraction of the grains is slower than settle_speed: a rattler (a grain
+    // in a void, touching nothing) keeps whatever speed it had, since local damping acts on
+    // the net force, and would hold the fastest-grain test off for the whole step budget.
+    double settle_fraction = 0.99;
     double damping_generation = 0.7;        // PFC local damping during generation
     double dt_safety = 0.2;
     double servo_max_speed = 0.02;          // m/s
@@ -62,7 +66,8 @@ struct GenerationReport {
     double max_template_shape_error = 0, mean_template_area_error = 0;
     double box_width = 0, box_height = 0;   // m, at the end of compression
     double wall_stress_min = 0, wall_stress_max = 0; // N/m
-    double max_speed = 0;                   // m/s at the end of settling
+    double max_speed = 0;                   // m/s at the end of settling (grains and walls)
+    double settle_speed = 0;                // m/s, the settle_fraction quantile of grain speeds
     bool settled = false;
     int64_t steps = 0;
     int64_t relax_steps = 0;                // steps of the optional post-membrane settle

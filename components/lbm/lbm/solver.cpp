@@ -162,8 +162,22 @@ void Solver::set_solid(std::span<const double> eps, std::span<const double> us) 
                          "; expected " + std::to_string(n) + " and " + std::to_string(2 * n) +
                          " (ny*nx, ny*nx*2)");
     const double vs = units_.velocity_scale();
-    double vmax = 0;
-    for (size_t i = 0; i < n; ++i) {
+    // One parallel pass that copies and checks; the (rare) bad value is located by a serial
+    // rescan, so that the message names the first bad node whatever the thread count.
+    double v2max = 0;
+    bool bad = false;
+    const long count = static_cast<long>(n);
+#pragma omp parallel for schedule(static) reduction(max : v2max) reduction(|| : bad) \
+    if (n > kParallelThreshold)
+    for (long i = 0; i < count; ++i) {
+        const double e = eps[i], ux = us[2 * i], uy = us[2 * i + 1];
+        bad = bad || !(e >= 0.0 && e <= 1.0) || !std::isfinite(ux) || !std::isfinite(uy);
+        eps_[i] = e;
+        us_x_[i] = ux / vs;
+        us_y_[i] = uy / vs;
+        v2max = std::max(v2max, ux * ux + uy * uy);
+    }
+    for (size_t i = 0; bad && i < n; ++i) {
         if (!(eps[i] >= 0.0 && eps[i] <= 1.0)) {
             std::ostringstream os;
             os << "LBM set_solid: solid_fraction " << eps[i] << " at node (" << i % p_.nx << ", "
@@ -176,11 +190,8 @@ void Solver::set_solid(std::span<const double> eps, std::span<const double> us) 
                << ") is not finite";
             throw InputError(os.str());
         }
-        eps_[i] = eps[i];
-        us_x_[i] = us[2 * i] / vs;
-        us_y_[i] = us[2 * i + 1] / vs;
-        vmax = std::max(vmax, std::hypot(us[2 * i], us[2 * i + 1]));
     }
+    const double vmax = std::sqrt(v2max);
     if (!mach_warned_) {
         const std::string w = units_.mach_warning(vmax, "solid/wall");
         if (!w.empty()) {
@@ -196,21 +207,39 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
     if (kinds.size() != n)
         throw InputError("LBM set_node_kind: " + std::to_string(kinds.size()) +
                          " kinds, expected ny*nx = " + std::to_string(n));
+    // Called every coupling step with kinds that rarely change: one vectorisable pass checks
+    // the codes and compares; a bad code is then located for the message.
+    int kmax = 0;
     bool changed = false;
     for (size_t i = 0; i < n; ++i) {
+        const auto k = static_cast<uint8_t>(kinds[i]);
+        kmax = std::max(kmax, static_cast<int>(k));
+        changed |= k != kind_[i];
+    }
+    for (size_t i = 0; kmax >= exchange::node_kind_count && i < n; ++i) {
         const auto k = static_cast<uint8_t>(kinds[i]);
         if (k >= exchange::node_kind_count)
             throw InputError("LBM set_node_kind: code " + std::to_string(k) + " at node (" +
                              std::to_string(i % p_.nx) + ", " + std::to_string(i / p_.nx) +
                              ") is not a NodeKind (0-4)");
-        changed = changed || k != kind_[i];
     }
     if (!changed)
         return; // the same kinds: nothing converts, the last rebuild holds
     std::vector<uint8_t> old = kind_;
-    for (size_t i = 0; i < n; ++i)
-        kind_[i] = static_cast<uint8_t>(kinds[i]);
-    topology_dirty_ = true;
+    // The wall links and padded kinds change only when a node enters or leaves the walls and
+    // the solid zone; grains moving over the liquid flip nodes between Liquid and
+    // PartiallySaturated nearly every coupling step, and that only reclassifies (rebuild()).
+    bool walls_changed = false;
+    for (size_t i = 0; i < n; ++i) {
+        const auto k = static_cast<uint8_t>(kinds[i]);
+        walls_changed |= k != old[i] && !(is_liquid_kind(k) && is_liquid_kind(old[i]));
+        kind_[i] = k;
+    }
+    topology_dirty_ = topology_dirty_ || walls_changed;
+    if (!walls_changed) {
+        rebuild(); // no node turned liquid or stopped being liquid: nothing to convert
+        return;
+    }
     // A node that turns liquid, or stops being liquid, because a wall at rest (the solid zone
     // behind a moving membrane, a fixed wall) moved over it: its liquid mass must neither appear
     // nor vanish, or a closed sample that dilates would draw liquid from nowhere and show no
@@ -359,40 +388,49 @@ void Solver::rebuild() {
             }
     }
 
-    // PSM weights and runs of active nodes, row by row.
+    // PSM weights and node classes (0 inactive, 1 liquid, 2 partially saturated) in parallel:
+    // this runs every coupling step. Then the runs of each class, row by row, from the classes.
     const double tau = units_.tau();
+    const long count = nx * ny;
+    node_class_.resize(static_cast<size_t>(count));
+    size_t active = 0;
+#pragma omp parallel for schedule(static) reduction(+ : active) \
+    if (static_cast<size_t>(count) > kParallelThreshold)
+    for (long m = 0; m < count; ++m) {
+        uint8_t cls = 0;
+        double b = 0.0;
+        if (is_liquid_kind(kind_[m])) {
+            ++active;
+            const bool psm =
+                kind_[m] == static_cast<uint8_t>(NodeKind::PartiallySaturated) || eps_[m] > 0.0;
+            cls = psm ? 2 : 1;
+            if (psm)
+                b = psm_weight(p_.psm_weighting, eps_[m], tau);
+        }
+        weight_b_[m] = b;
+        if (cls != 2) {
+            force_x_[m] = 0.0;
+            force_y_[m] = 0.0;
+        }
+        node_class_[m] = cls;
+    }
+    active_count_ = active;
     runs_.clear();
     row_first_run_.assign(p_.ny + 1, 0);
-    active_count_ = 0;
     for (long y = 0; y < ny; ++y) {
         row_first_run_[y] = static_cast<uint32_t>(runs_.size());
-        int current = 0; // 0 none, 1 liquid, 2 psm
+        const uint8_t* cls_row = node_class_.data() + y * nx;
+        uint8_t current = 0;
         for (long x = 0; x <= nx; ++x) {
-            int cls = 0;
-            if (x < nx) {
-                const size_t m = static_cast<size_t>(y * nx + x);
-                weight_b_[m] = 0.0;
-                if (is_liquid_kind(kind_[m])) {
-                    ++active_count_;
-                    const bool psm = kind_[m] == static_cast<uint8_t>(NodeKind::PartiallySaturated) ||
-                                     eps_[m] > 0.0;
-                    cls = psm ? 2 : 1;
-                    if (psm)
-                        weight_b_[m] = psm_weight(p_.psm_weighting, eps_[m], tau);
-                }
-                if (cls != 2) {
-                    force_x_[m] = 0.0;
-                    force_y_[m] = 0.0;
-                }
-            }
-            if (cls != current) {
-                const auto p = static_cast<uint32_t>(lat_.at(x, y));
-                if (current != 0)
-                    runs_.back().p1 = p;
-                if (cls != 0)
-                    runs_.push_back({p, p, cls == 2});
-                current = cls;
-            }
+            const uint8_t cls = x < nx ? cls_row[x] : 0;
+            if (cls == current)
+                continue;
+            const auto p = static_cast<uint32_t>(lat_.at(x, y));
+            if (current != 0)
+                runs_.back().p1 = p;
+            if (cls != 0)
+                runs_.push_back({p, p, cls == 2});
+            current = cls;
         }
     }
     row_first_run_[p_.ny] = static_cast<uint32_t>(runs_.size());
@@ -580,7 +618,9 @@ void Solver::hydro_force(std::span<double> out) const {
     if (out.size() != 2 * nodes())
         throw InputError("LBM hydro_force: output must hold ny*nx*2 values");
     const double s = units_.force_scale();
-    for (size_t m = 0; m < nodes(); ++m) {
+    const long n = static_cast<long>(nodes());
+#pragma omp parallel for schedule(static) if (nodes() > kParallelThreshold)
+    for (long m = 0; m < n; ++m) {
         out[2 * m] = force_x_[m] * s;
         out[2 * m + 1] = force_y_[m] * s;
     }
@@ -615,11 +655,22 @@ std::vector<double> Solver::density() const {
 void Solver::pressure_change(std::span<double> out) const {
     if (out.size() != nodes())
         throw InputError("LBM pressure_change: output must hold ny*nx values");
-    std::vector<double> r, ux, uy;
-    macroscopic(r, ux, uy);
+    // The density of the populations the next collision will see, as macroscopic() takes it;
+    // computed on its own because a coupled run asks for it every step.
     const double ps = units_.pressure_scale();
-    for (size_t m = 0; m < nodes(); ++m)
-        out[m] = is_liquid_kind(kind_[m]) ? r[m] * ps : 0.0;
+    const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
+#pragma omp parallel for schedule(static) if (nodes() > kParallelThreshold)
+    for (long y = 0; y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+            const size_t m = static_cast<size_t>(y * nx + x);
+            double dr = 0;
+            if (is_liquid_kind(kind_[m])) {
+                const size_t p = lat_.at(x, y);
+                for (int i = 0; i < d2q9::q; ++i)
+                    dr += lat_.f[i][p - lat_.offset(i)];
+            }
+            out[m] = dr * ps;
+        }
 }
 std::vector<double> Solver::pressure_change() const {
     std::vector<double> v(nodes());
@@ -672,20 +723,44 @@ double Solver::max_speed() const {
 
 void Solver::check_health() {
     const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
-    double vmax = 0;
+    // Every step, so one parallel pass with reductions; a bad node is located serially after.
+    auto moments = [&](long x, long y, double& r, double& jx, double& jy) {
+        const size_t p = lat_.at(x, y);
+        r = 1.0;
+        jx = jy = 0;
+        for (int i = 0; i < d2q9::q; ++i) {
+            r += lat_.f[i][p];
+            jx += lat_.f[i][p] * d2q9::cx[i];
+            jy += lat_.f[i][p] * d2q9::cy[i];
+        }
+    };
+    auto healthy = [&](double r, double jx, double jy) {
+        return std::isfinite(r) && std::isfinite(jx) && std::isfinite(jy) &&
+               std::abs(r - 1.0) <= p_.max_density_deviation;
+    };
+    double u2max = 0;
+    bool bad = false;
+#pragma omp parallel for schedule(static) reduction(max : u2max) reduction(|| : bad) \
+    if (nodes() > kParallelThreshold)
     for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x) {
             if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
                 continue;
-            const size_t p = lat_.at(x, y);
-            double r = 1.0, jx = 0, jy = 0;
-            for (int i = 0; i < d2q9::q; ++i) {
-                r += lat_.f[i][p];
-                jx += lat_.f[i][p] * d2q9::cx[i];
-                jy += lat_.f[i][p] * d2q9::cy[i];
+            double r, jx, jy;
+            moments(x, y, r, jx, jy);
+            if (!healthy(r, jx, jy)) {
+                bad = true;
+                continue;
             }
-            if (!std::isfinite(r) || !std::isfinite(jx) || !std::isfinite(jy) ||
-                std::abs(r - 1.0) > p_.max_density_deviation) {
+            u2max = std::max(u2max, (jx * jx + jy * jy) / (r * r));
+        }
+    for (long y = 0; bad && y < ny; ++y)
+        for (long x = 0; x < nx; ++x) {
+            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+                continue;
+            double r, jx, jy;
+            moments(x, y, r, jx, jy);
+            if (!healthy(r, jx, jy)) {
                 std::ostringstream os;
                 os.precision(6);
                 os << "LBM stopped at step " << step_ << " (t = " << time() << " s): node (" << x
@@ -700,8 +775,8 @@ void Solver::check_health() {
                        << " and the lattice Mach number)";
                 throw RuntimeFailure(os.str());
             }
-            vmax = std::max(vmax, std::hypot(jx, jy) / r);
         }
+    const double vmax = std::sqrt(u2max);
     if (!mach_warned_) {
         const std::string w = units_.mach_warning(vmax * units_.velocity_scale(), "liquid");
         if (!w.empty()) {
