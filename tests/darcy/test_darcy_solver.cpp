@@ -161,6 +161,64 @@ TEST_CASE("solid entering a node drives its liquid out: volume balance of the li
     CHECK(std::abs(q[2 * 3]) < 1e-8 * want); // nothing flows west of the node
 }
 
+TEST_CASE("a solid zone that retreats and advances: the liquid keeps its mass (node conversion)") {
+    // A closed box of pure liquid at the lattice bulk modulus; the solid zone holds the east
+    // columns. It retreats by two columns (the sample dilates) and comes back. With
+    // conserve-mass the liquid's volume at rho0, sum phi dx^2 (1 + p / K_f), stays that of the
+    // start, so the mean pressure is K_f (N0 / N1 - 1); with neighbour-density the new nodes
+    // bring liquid and the pressure stays 0.
+    const size_t nx = 20, ny = 8, n = nx * ny;
+    for (const bool conserve : {true, false}) {
+        Parameters p = column(nx, ny);
+        p.bulk_modulus = 3.35;
+        p.liquid_permeability = 1e-9;
+        p.conserve_mass_on_conversion = conserve;
+        Solver s(p);
+        auto kinds_with_zone_from = [&](size_t x0) {
+            std::vector<NodeKind> k(n, NodeKind::Liquid);
+            for (size_t m = 0; m < n; ++m)
+                if (m % nx >= x0)
+                    k[m] = NodeKind::SolidZone;
+            return k;
+        };
+        const std::vector<double> eps(n, 0.0), us(2 * n, 0.0);
+        auto liquid_volume = [&](size_t x0) {
+            const auto dp = s.pressure_change();
+            double v = 0;
+            for (size_t m = 0; m < n; ++m)
+                if (m % nx < x0)
+                    v += 1.0 + dp[m] / p.bulk_modulus;
+            return v; // in nodes' worth of liquid at rho0
+        };
+        s.set_node_kind(kinds_with_zone_from(14));
+        s.set_solid(eps, us);
+        s.step();
+        s.step();
+        const double n0 = 14.0 * ny;
+        REQUIRE(liquid_volume(14) == Approx(n0).epsilon(1e-12));
+        s.set_node_kind(kinds_with_zone_from(16)); // retreats: the liquid has 16 columns to fill
+        s.set_solid(eps, us);
+        for (int k = 0; k < 20; ++k)
+            s.step();
+        const auto dp = s.pressure_change();
+        double mean = 0;
+        for (size_t m = 0; m < n; ++m)
+            mean += m % nx < 16 ? dp[m] / (16.0 * ny) : 0.0;
+        if (conserve) {
+            CHECK(liquid_volume(16) == Approx(n0).epsilon(1e-12));
+            CHECK(mean == Approx(p.bulk_modulus * (14.0 / 16.0 - 1.0)).epsilon(1e-9));
+        } else {
+            CHECK(std::abs(mean) < 1e-12);
+        }
+        s.set_node_kind(kinds_with_zone_from(14)); // and back
+        s.set_solid(eps, us);
+        for (int k = 0; k < 20; ++k)
+            s.step();
+        if (conserve)
+            CHECK(liquid_volume(14) == Approx(n0).epsilon(1e-12));
+    }
+}
+
 TEST_CASE("the liquid's forces sum to zero in a periodic box with walls, zones and clusters") {
     const size_t nx = 48, ny = 40, n = nx * ny;
     for (double kl : {0.0, 1e-7}) {

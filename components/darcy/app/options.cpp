@@ -64,6 +64,13 @@ Options declare() {
               "pressure edge: pressure change (Pa); velocity edge: mixture flux along +y (m/s)")
         .real("lbm.edge_north_value", 0, "Pa or m/s",
               "pressure edge: pressure change (Pa); velocity edge: mixture flux along +y (m/s)")
+        .text("lbm.node_conversion", "conserve-mass",
+              "liquid of a node that the solid zone or a fixed wall uncovers or covers during "
+              "the run: conserve-mass (taken from / given to all liquid nodes as one pressure "
+              "shift: a closed sample that dilates sucks; needs darcy.storage other than "
+              "incompressible) or neighbour-density (the new node at its neighbours' pressure, "
+              "the lost node's liquid gone)",
+              {"conserve-mass", "neighbour-density"})
         .real("lbm.body_ax", 0, "m/s^2", "body acceleration on the liquid, x")
         .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y")
         .real("lbm.hele_shaw_gap", 0, "m",
@@ -164,6 +171,7 @@ Parameters parameters(const Options& o, Log& log) {
                     o.get_real("lbm.edge_south_value"), o.get_real("lbm.edge_north_value")};
     p.body_acceleration = {o.get_real("lbm.body_ax"), o.get_real("lbm.body_ay")};
     p.hele_shaw_gap = o.get_real("lbm.hele_shaw_gap");
+    p.conserve_mass_on_conversion = o.get_text("lbm.node_conversion") == "conserve-mass";
     const double d = o.get_real("darcy.grain_diameter");
     if (o.get_text("darcy.permeability") == "table") {
         std::string file = o.get_text("darcy.permeability_table");

@@ -40,6 +40,10 @@ struct Parameters {
     // Liquid bulk modulus K_f (Pa) in the storage term phi/K_f dp/dt; 0: incompressible (the
     // elliptic problem each step; a 1e-12 relative storage keeps closed boxes solvable).
     double bulk_modulus = 0;
+    // A node that the solid zone or a fixed wall uncovers (covers) during the run brings (takes)
+    // liquid: true evens that mass out over all liquid nodes, as mush-lbm's lbm.node_conversion
+    // = conserve-mass, so a closed sample that dilates sucks. Needs a compressible storage.
+    bool conserve_mass_on_conversion = true;
     Permeability permeability = Permeability::kozeny_carman(104e-6, 180);
     // Permeability of nodes with no solid (m^2). 0: infinite (the Stokes-free limit: connected
     // pure-liquid nodes share one pressure, no resistance, no force there).

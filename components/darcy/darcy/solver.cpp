@@ -139,7 +139,53 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
     if (kinds.size() != nodes())
         throw RuntimeFailure("set_node_kind: " + std::to_string(kinds.size()) + " kinds for " +
                              std::to_string(nodes()) + " nodes");
+    const auto at_rest_wall = [](NodeKind k) {
+        return k == NodeKind::SolidZone || k == NodeKind::FixedWall;
+    };
+    if (joined_from_rest_.size() != nodes())
+        joined_from_rest_.assign(nodes(), 0);
+    // Before the first step the kinds are set-up, not motion. A moving wall (the push plate)
+    // pushes its swept volume into the liquid through its own flux: left alone.
+    if (p_par_.conserve_mass_on_conversion && p_par_.bulk_modulus > 0 && steps_ > 0)
+        for (size_t m = 0; m < nodes(); ++m) {
+            if (is_liquid(m) && at_rest_wall(kinds[m])) { // covered: its liquid goes
+                const double phi =
+                    std::max(1.0 - eps_[m], 1.0 - p_par_.permeability.max_solid_fraction);
+                left_volume_ += phi * p_par_.dx * p_par_.dx * (1.0 + p_[m] / p_par_.bulk_modulus);
+            }
+            const bool liquid_now =
+                kinds[m] == NodeKind::Liquid || kinds[m] == NodeKind::PartiallySaturated;
+            if (!is_liquid(m) && at_rest_wall(kind_[m]) && liquid_now)
+                joined_from_rest_[m] = 1;
+        }
     kind_.assign(kinds.begin(), kinds.end());
+}
+
+// The liquid the converted nodes brought or took, evened out as one pressure shift of every
+// liquid node: sum over them of phi dx^2 dp / K_f equals the volume (at rho0) to be made up.
+// The sound crosses a sample far faster than its membrane moves a node, so by the time it
+// matters the pressure a closed sample's volume change sets is uniform (as in mush-lbm).
+void Solver::even_out_conversions() {
+    double joined_volume = 0, liquid_volume = 0;
+    const double K = p_par_.bulk_modulus, a = p_par_.dx * p_par_.dx;
+    for (size_t m = 0; m < nodes(); ++m) {
+        if (!is_liquid(m))
+            continue;
+        const double phi = std::max(1.0 - eps_[m], 1.0 - p_par_.permeability.max_solid_fraction);
+        liquid_volume += phi * a;
+        if (joined_from_rest_.size() == nodes() && joined_from_rest_[m])
+            joined_volume += phi * a * (1.0 + p_[m] / K);
+    }
+    const double excess = joined_volume - left_volume_;
+    left_volume_ = 0;
+    if (!joined_from_rest_.empty())
+        std::fill(joined_from_rest_.begin(), joined_from_rest_.end(), 0);
+    if (excess == 0 || !(liquid_volume > 0))
+        return;
+    const double dp = -K * excess / liquid_volume;
+    for (size_t m = 0; m < nodes(); ++m)
+        if (is_liquid(m))
+            p_[m] += dp;
 }
 
 void Solver::set_solid(std::span<const double> eps, std::span<const double> us) {
@@ -212,6 +258,8 @@ void Solver::number_unknowns() {
         }
         p_[m] = count ? sum / count : 0.0;
     }
+    if (p_par_.conserve_mass_on_conversion && p_par_.bulk_modulus > 0)
+        even_out_conversions();
     bool any_infinite = false;
     for (size_t m = 0; m < n && !any_infinite; ++m)
         any_infinite = is_liquid(m) && std::isinf(k_[m]);

@@ -111,6 +111,12 @@ class Solver {
     std::vector<exchange::NodeKind> kind_;
     std::vector<double> eps_, us_, p_, force_, q_, k_;
     std::vector<char> was_active_, newly_liquid_;
+    // Node conversion bookkeeping (Parameters::conserve_mass_on_conversion): nodes that joined
+    // the liquid from a wall at rest, and the liquid volume (at rho0, m^2) the nodes that left
+    // it for one took away, both since the last step.
+    std::vector<char> joined_from_rest_;
+    double left_volume_ = 0;
+    void even_out_conversions();
     std::vector<double> eps_prev_; // solid fraction of the previous step (its rate is a source)
     bool eps_prev_valid_ = false;
     std::vector<long> unknown_; // per node, -1 off the liquid
