@@ -11,13 +11,15 @@ set(MUSH_DEM_VALIDATION_CASES dem.normal_impact dem.plastic_cycle dem.oblique_im
 # 10 min each on one core (they pass: docs/dem.md).
 # Validation cases run through the project's `mush validate` driver when it exists (decided at the
 # end of configuration, since workflows/ is added after the components), else through mush-dem.
+# The limit guards against a hang; dem.critical_state takes 50-70 s alone and ran past 120 s on a
+# machine busy with a coupled run beside the suite.
 function(mush_dem_register_validation_tests)
   foreach(c ${MUSH_DEM_VALIDATION_CASES})
     if(TARGET mush)
-      mush_add_validation_case(${c} TIMEOUT 120)
+      mush_add_validation_case(${c} TIMEOUT 300)
     else()
       add_test(NAME validation.${c} COMMAND mush-dem validate ${c} --exact)
-      set_tests_properties(validation.${c} PROPERTIES LABELS "validation;dem" TIMEOUT 120
+      set_tests_properties(validation.${c} PROPERTIES LABELS "validation;dem" TIMEOUT 300
                            ENVIRONMENT "OMP_NUM_THREADS=2")
     endif()
   endforeach()
