@@ -9,14 +9,17 @@ mush_add_catch_test(test_lbm_mrt test_mrt.cpp LIBS mush_lbm LABELS lbm TIMEOUT 6
 set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green lbm.permeability lbm.moving_disk lbm.cylinder_2d1 lbm.hele_shaw lbm.mrt)
 add_executable(lbm_validate_runner validate_runner.cpp)
 target_link_libraries(lbm_validate_runner PRIVATE mush_lbm_validation)
+# The limit guards against a hang: lbm.cylinder_2d1 takes 45-52 s alone; in a CI run with a
+# coupled run beside it, it printed no report rows (most likely it ran past 120 s; known short,
+# not gating, so the suite did not notice).
 if(TARGET mush)
   foreach(c ${MUSH_LBM_CASES})
-    mush_add_validation_case(${c} TIMEOUT 120)
+    mush_add_validation_case(${c} TIMEOUT 300)
   endforeach()
 else()
   foreach(c ${MUSH_LBM_CASES})
     add_test(NAME validation.${c} COMMAND lbm_validate_runner ${c})
-    set_tests_properties(validation.${c} PROPERTIES LABELS "validation;lbm" TIMEOUT 120
+    set_tests_properties(validation.${c} PROPERTIES LABELS "validation;lbm" TIMEOUT 300
                          ENVIRONMENT "OMP_NUM_THREADS=2")
   endforeach()
 endif()
