@@ -15,6 +15,10 @@ using exchange::NodeKind;
 
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
+bool is_liquid_kind(mush::exchange::NodeKind k) {
+    return k == mush::exchange::NodeKind::Liquid ||
+           k == mush::exchange::NodeKind::PartiallySaturated;
+}
 constexpr int dx_of[4] = {-1, 1, 0, 0}; // W E S N
 constexpr int dy_of[4] = {0, 0, -1, 1};
 constexpr int edge_of[4] = {0, 1, 2, 3}; // the edge a direction leaves through
@@ -124,9 +128,7 @@ Solver::Solver(Parameters p) : p_par_(std::move(p)), system_(std::make_unique<Pr
 
 Solver::~Solver() = default;
 
-bool Solver::is_liquid(size_t m) const {
-    return kind_[m] == NodeKind::Liquid || kind_[m] == NodeKind::PartiallySaturated;
-}
+bool Solver::is_liquid(size_t m) const { return is_liquid_kind(kind_[m]); }
 
 size_t Solver::active_nodes() const {
     size_t c = 0;
@@ -152,11 +154,12 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
                 const double phi =
                     std::max(1.0 - eps_[m], 1.0 - p_par_.permeability.max_solid_fraction);
                 left_volume_ += phi * p_par_.dx * p_par_.dx * (1.0 + p_[m] / p_par_.bulk_modulus);
+                conversions_pending_ = true;
             }
-            const bool liquid_now =
-                kinds[m] == NodeKind::Liquid || kinds[m] == NodeKind::PartiallySaturated;
-            if (!is_liquid(m) && at_rest_wall(kind_[m]) && liquid_now)
+            if (!is_liquid(m) && at_rest_wall(kind_[m]) && is_liquid_kind(kinds[m])) {
                 joined_from_rest_[m] = 1;
+                conversions_pending_ = true;
+            }
         }
     kind_.assign(kinds.begin(), kinds.end());
 }
@@ -166,6 +169,9 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
 // The sound crosses a sample far faster than its membrane moves a node, so by the time it
 // matters the pressure a closed sample's volume change sets is uniform (as in mush-lbm).
 void Solver::even_out_conversions() {
+    if (!conversions_pending_)
+        return; // the usual step: no node changed sides
+    conversions_pending_ = false;
     double joined_volume = 0, liquid_volume = 0;
     const double K = p_par_.bulk_modulus, a = p_par_.dx * p_par_.dx;
     for (size_t m = 0; m < nodes(); ++m) {
@@ -173,13 +179,12 @@ void Solver::even_out_conversions() {
             continue;
         const double phi = std::max(1.0 - eps_[m], 1.0 - p_par_.permeability.max_solid_fraction);
         liquid_volume += phi * a;
-        if (joined_from_rest_.size() == nodes() && joined_from_rest_[m])
+        if (joined_from_rest_[m])
             joined_volume += phi * a * (1.0 + p_[m] / K);
     }
     const double excess = joined_volume - left_volume_;
     left_volume_ = 0;
-    if (!joined_from_rest_.empty())
-        std::fill(joined_from_rest_.begin(), joined_from_rest_.end(), 0);
+    std::fill(joined_from_rest_.begin(), joined_from_rest_.end(), 0);
     if (excess == 0 || !(liquid_volume > 0))
         return;
     const double dp = -K * excess / liquid_volume;

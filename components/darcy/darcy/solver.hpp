@@ -116,6 +116,7 @@ class Solver {
     // it for one took away, both since the last step.
     std::vector<char> joined_from_rest_;
     double left_volume_ = 0;
+    bool conversions_pending_ = false;
     void even_out_conversions();
     std::vector<double> eps_prev_; // solid fraction of the previous step (its rate is a source)
     bool eps_prev_valid_ = false;

@@ -723,7 +723,7 @@ double Solver::max_speed() const {
 
 void Solver::check_health() {
     const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
-    // Every step, so one parallel pass with reductions; a bad node is located serially after.
+    // Every step, so one parallel pass with reductions.
     auto moments = [&](long x, long y, double& r, double& jx, double& jy) {
         const size_t p = lat_.at(x, y);
         r = 1.0;
@@ -738,9 +738,10 @@ void Solver::check_health() {
         return std::isfinite(r) && std::isfinite(jx) && std::isfinite(jy) &&
                std::abs(r - 1.0) <= p_.max_density_deviation;
     };
+    // The first bad node (lowest index) whatever the thread count: a min reduction.
     double u2max = 0;
-    bool bad = false;
-#pragma omp parallel for schedule(static) reduction(max : u2max) reduction(|| : bad) \
+    long first_bad = nx * ny;
+#pragma omp parallel for schedule(static) reduction(max : u2max) reduction(min : first_bad) \
     if (nodes() > kParallelThreshold)
     for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x) {
@@ -749,33 +750,29 @@ void Solver::check_health() {
             double r, jx, jy;
             moments(x, y, r, jx, jy);
             if (!healthy(r, jx, jy)) {
-                bad = true;
+                first_bad = std::min(first_bad, y * nx + x);
                 continue;
             }
             u2max = std::max(u2max, (jx * jx + jy * jy) / (r * r));
         }
-    for (long y = 0; bad && y < ny; ++y)
-        for (long x = 0; x < nx; ++x) {
-            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
-                continue;
-            double r, jx, jy;
-            moments(x, y, r, jx, jy);
-            if (!healthy(r, jx, jy)) {
-                std::ostringstream os;
-                os.precision(6);
-                os << "LBM stopped at step " << step_ << " (t = " << time() << " s): node (" << x
-                   << ", " << y << ") has density " << r * p_.rho0 << " kg/m^3 (" << r
-                   << " rho0), velocity (" << jx / r * units_.velocity_scale() << ", "
-                   << jy / r * units_.velocity_scale() << ") m/s";
-                if (std::isfinite(r))
-                    os << "; |rho/rho0 - 1| exceeds " << p_.max_density_deviation
-                       << " (runaway: reduce dt or the driving speed)";
-                else
-                    os << " (not a number: the lattice is unstable; check tau = " << units_.tau()
-                       << " and the lattice Mach number)";
-                throw RuntimeFailure(os.str());
-            }
-        }
+    if (first_bad < nx * ny) {
+        const long x = first_bad % nx, y = first_bad / nx;
+        double r, jx, jy;
+        moments(x, y, r, jx, jy);
+        std::ostringstream os;
+        os.precision(6);
+        os << "LBM stopped at step " << step_ << " (t = " << time() << " s): node (" << x << ", "
+           << y << ") has density " << r * p_.rho0 << " kg/m^3 (" << r << " rho0), velocity ("
+           << jx / r * units_.velocity_scale() << ", " << jy / r * units_.velocity_scale()
+           << ") m/s";
+        if (std::isfinite(r))
+            os << "; |rho/rho0 - 1| exceeds " << p_.max_density_deviation
+               << " (runaway: reduce dt or the driving speed)";
+        else
+            os << " (not a number: the lattice is unstable; check tau = " << units_.tau()
+               << " and the lattice Mach number)";
+        throw RuntimeFailure(os.str());
+    }
     const double vmax = std::sqrt(u2max);
     if (!mach_warned_) {
         const std::string w = units_.mach_warning(vmax * units_.velocity_scale(), "liquid");
