@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -55,33 +56,30 @@ TEST_CASE("10,000 coupling steps: memory of every process stays flat") {
         execl(exe.c_str(), exe.c_str(), ini.c_str(), out.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
-    // Samples of every process, from 1 s into the run until it ends.
-    std::map<std::string, std::pair<long, long>> first_last; // role -> (first, last) KiB
-    std::this_thread::sleep_for(std::chrono::seconds(1));
+    // Samples of every process, every 50 ms until the run ends. The early figure is the sample a
+    // quarter of the way through (start-up allocations done), so the test does not depend on
+    // how fast the machine runs the 10,000 steps (a fast CI machine ran them in 1.7 s).
+    std::vector<std::map<std::string, long>> taken;
     int st = 0;
-    int samples = 0;
     while (waitpid(pid, &st, WNOHANG) == 0) {
         std::map<std::string, long> now{{"coupler", rss_kib(pid)}};
         for (auto c : mush::test::children(pid, "peer-dem"))
             now["dem"] = rss_kib(c);
         for (auto c : mush::test::children(pid, "peer-lbm"))
             now["lbm"] = rss_kib(c);
-        if (now.size() == 3 && now["dem"] > 0 && now["lbm"] > 0 && now["coupler"] > 0) {
-            for (auto& [role, kib] : now) {
-                auto it = first_last.find(role);
-                if (it == first_last.end())
-                    first_last[role] = {kib, kib};
-                else
-                    it->second.second = kib;
-            }
-            ++samples;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(250));
+        if (now.size() == 3 && now["dem"] > 0 && now["lbm"] > 0 && now["coupler"] > 0)
+            taken.push_back(now);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+    const int samples = static_cast<int>(taken.size());
+    std::map<std::string, std::pair<long, long>> first_last; // role -> (early, last) KiB
+    if (samples > 0)
+        for (auto& [role, kib] : taken.back())
+            first_last[role] = {taken[samples / 4].at(role), kib};
     INFO(mush::test::slurp(dir / "out.txt"));
     REQUIRE(WIFEXITED(st));
     REQUIRE(WEXITSTATUS(st) == 0);
-    REQUIRE(samples >= 4);
+    REQUIRE(samples >= 8);
     for (auto& [role, fl] : first_last) {
         INFO(role << ": " << fl.first << " KiB early, " << fl.second << " KiB late, " << samples
                   << " samples");
