@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace mush::diagnose;
@@ -20,7 +21,9 @@ struct Truth {
 
 class LineModel final : public Model {
   public:
-    LineModel(const Truth& t, double sigma, unsigned seed, int n = 40) {
+    LineModel(const Truth& t, double sigma, unsigned seed, int n = 40,
+              double curvature_upper = std::numeric_limits<double>::infinity())
+        : curvature_upper_(curvature_upper) {
         std::mt19937 rng(seed);
         std::normal_distribution<double> noise(0.0, sigma);
         for (int i = 0; i < n; ++i) {
@@ -45,7 +48,10 @@ class LineModel final : public Model {
         return {{"a", "1", 0.0, 1e-2, ""}, {"b", "1", 0.0, 1e-2, ""}};
     }
     std::vector<EffectSpec> candidate_effects() const override {
-        return {{"curvature", "c x^2", {{"c", "1", 0.0, 1e-2, ""}}},
+        ParameterSpec c{"c", "1", 0.0, 1e-2, ""};
+        c.upper = curvature_upper_;
+        c.bound_reason = "c <= " + std::to_string(curvature_upper_);
+        return {{"curvature", "c x^2", {c}},
                 {"step", "s [x > 0.6]", {{"s", "1", 0.0, 1e-2, ""}}},
                 {"oscillation", "o sin(6 pi x)", {{"o", "1", 0.0, 1e-2, ""}}}};
     }
@@ -58,6 +64,7 @@ class LineModel final : public Model {
     }
 
   private:
+    double curvature_upper_;
     std::vector<double> x_;
     Observables obs_;
 };
@@ -94,6 +101,30 @@ TEST_CASE("an added effect ranks first and its magnitude is recovered", "[diagno
             CHECK(d.final.error <= 0.5 * d.base.error);
             CHECK(d.final.error <= 1.5 * d.final.noise_floor);
         }
+}
+
+TEST_CASE("a parameter never leaves its physical range and the fit says when it sits at the bound",
+          "[diagnose]") {
+    // The truth's curvature (0.3) lies beyond what the candidate allows (0.1): the fit holds
+    // c at 0.1 and flags it.
+    Truth t;
+    t.curvature = 0.3;
+    const LineModel m(t, 0.01, 7, 40, 0.1);
+    const Diagnosis d = run_loop(m, LoopSettings{});
+    REQUIRE(d.added.size() >= 1);
+    CHECK(d.added[0] == 0);
+    const double c = value_of(d.final_fit, "curvature.c");
+    CHECK(c <= 0.1);
+    CHECK(c == Approx(0.1).margin(1e-9));
+    bool flagged = false;
+    for (size_t i = 0; i < d.final_fit.names.size(); ++i)
+        if (d.final_fit.names[i] == "curvature.c")
+            flagged = d.final_fit.bound.at(i) == "c <= 0.100000";
+    CHECK(flagged);
+    // c's uncertainty is that of the fit held there; the data, fitted without the bound (to 0.3
+    // +- 3 sigma, test above), are left with a smaller error than with it
+    const Diagnosis free = run_loop(LineModel(t, 0.01, 7), LoopSettings{});
+    CHECK(d.final.error > 1.2 * free.final.error);
 }
 
 TEST_CASE("two effects are added one after the other", "[diagnose]") {

@@ -48,8 +48,11 @@ struct Problem {
     Configuration reference;
     Configuration config_at(const gsl_vector* x) const {
         Configuration c = reference;
-        for (size_t j = 0; j < free->index.size(); ++j)
-            slot(c, free->index[j]) += free->spec[j].step * gsl_vector_get(x, j);
+        for (size_t j = 0; j < free->index.size(); ++j) {
+            double& v = slot(c, free->index[j]);
+            v = std::clamp(v + free->spec[j].step * gsl_vector_get(x, j), free->spec[j].lower,
+                           free->spec[j].upper);
+        }
         return c;
     }
 };
@@ -88,9 +91,11 @@ Eigen::MatrixXd model_jacobian(const Model& model, const Configuration& at,
         const ParameterSpec& s =
             p.first < 0 ? base.at(p.second) : effects.at(p.first).parameters.at(p.second);
         Configuration c = at;
-        slot(c, p) += s.step;
+        // a backward difference where the forward step would leave the physical range
+        const double h = slot(c, p) + s.step > s.upper ? -s.step : s.step;
+        slot(c, p) += h;
         shifted.push_back(std::move(c));
-        steps.push_back(s.step);
+        steps.push_back(h);
     }
     const auto runs = model.predict_many(shifted);
     Eigen::MatrixXd J(prediction_at.size(), parameters.size());
@@ -135,6 +140,8 @@ FitResult fit_model(const Model& model, const Configuration& start,
     for (size_t j = 0; j < k; ++j) {
         r.values.push_back(slot(r.config, free.index[j]));
         r.units.push_back(free.spec[j].unit);
+        r.bound.push_back(free.spec[j].at_bound(r.values.back()) ? free.spec[j].bound_reason
+                                                                  : std::string());
     }
     const ResidualSummary res = summarize_residual(model.measured(), r.prediction, int(k));
     r.chi2 = res.chi2;

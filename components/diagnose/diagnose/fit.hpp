@@ -18,6 +18,9 @@ struct FitResult {
     std::vector<std::string> units;
     std::vector<double> values;      // best-fit values of the free parameters
     std::vector<double> uncertainty; // one standard deviation (see fit.cpp for the scaling)
+    // per free parameter: empty, or why it sits at a bound of its physical range (then its
+    // uncertainty is that of the fit held there, not a confidence interval)
+    std::vector<std::string> bound;
     double chi2 = 0;
     int dof = 0;
     int iterations = 0;

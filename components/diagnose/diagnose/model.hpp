@@ -7,6 +7,7 @@
 // the grain-liquid model (profiles and e_norm from an ensemble of coupled runs) plug in the same
 // way.
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ struct ParameterSpec {
     double off_value = 0; // effects: the value that switches the term off; base: the fit's start
     double step = 1e-3;   // finite-difference step (signatures, Jacobians) and the fit's scale
     std::string help;
+    // The physically possible range (SI, same unit). The fit never leaves it: a parameter that
+    // wants to go beyond stays at the bound, and the report says so with `bound_reason`
+    // (e.g. a Hele-Shaw gap cannot be narrower than the grains the cell holds).
+    double lower = -std::numeric_limits<double>::infinity();
+    double upper = std::numeric_limits<double>::infinity();
+    std::string bound_reason = {};
+    bool at_bound(double v) const { return v <= lower || v >= upper; }
 };
 
 struct EffectSpec {

@@ -39,20 +39,27 @@ nlohmann::json effect_values(const FitResult& fit, const std::string& name, bool
 
 nlohmann::json parameter_table(const FitResult& fit) {
     nlohmann::json j = nlohmann::json::array();
-    for (size_t i = 0; i < fit.names.size(); ++i)
-        j.push_back({{"name", fit.names[i]},
-                     {"value", fit.values[i]},
-                     {"uncertainty", fit.uncertainty[i]},
-                     {"unit", fit.units[i]}});
+    for (size_t i = 0; i < fit.names.size(); ++i) {
+        nlohmann::json p = {{"name", fit.names[i]},
+                            {"value", fit.values[i]},
+                            {"uncertainty", fit.uncertainty[i]},
+                            {"unit", fit.units[i]}};
+        if (i < fit.bound.size() && !fit.bound[i].empty())
+            p["at_bound"] = fit.bound[i];
+        j.push_back(std::move(p));
+    }
     return j;
 }
 
 std::string md_parameters(const FitResult& fit) {
     std::ostringstream o;
     o << "| parameter | value | uncertainty (1 sigma) | unit |\n|---|---|---|---|\n";
-    for (size_t i = 0; i < fit.names.size(); ++i)
-        o << "| " << fit.names[i] << " | " << num(fit.values[i], "%.6g") << " | "
+    for (size_t i = 0; i < fit.names.size(); ++i) {
+        const bool bound = i < fit.bound.size() && !fit.bound[i].empty();
+        o << "| " << fit.names[i] << " | " << num(fit.values[i], "%.6g")
+          << (bound ? " (at its bound: " + fit.bound[i] + ")" : "") << " | "
           << num(fit.uncertainty[i], "%.3g") << " | " << fit.units[i] << " |\n";
+    }
     return o.str();
 }
 
@@ -164,9 +171,14 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["added"] = nlohmann::json::array();
     for (int k : d.added) {
         const std::string name = model.candidate_effects()[k].name;
-        j["added"].push_back({{"name", name},
-                              {"parameters", effect_values(d.final_fit, name, false)},
-                              {"uncertainty", effect_values(d.final_fit, name, true)}});
+        nlohmann::json added = {{"name", name},
+                                {"parameters", effect_values(d.final_fit, name, false)},
+                                {"uncertainty", effect_values(d.final_fit, name, true)}};
+        for (size_t i = 0; i < d.final_fit.names.size(); ++i)
+            if (d.final_fit.names[i].rfind(name + ".", 0) == 0 && !d.final_fit.bound[i].empty())
+                added["at_bound"][d.final_fit.names[i].substr(name.size() + 1)] =
+                    d.final_fit.bound[i];
+        j["added"].push_back(std::move(added));
     }
     j["base_parameters"] = parameter_table(d.base_fit);
     j["final_parameters"] = parameter_table(d.final_fit);

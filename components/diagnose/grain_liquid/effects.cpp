@@ -4,30 +4,57 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace mush::diagnose::grain_liquid {
 
+namespace {
+// A parameter's physically possible range and why (the fit holds a parameter at its bound).
+ParameterSpec bounded(ParameterSpec p, double lower, double upper, std::string reason) {
+    p.lower = lower;
+    p.upper = upper;
+    p.bound_reason = std::move(reason);
+    return p;
+}
+} // namespace
+
 std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names, const Setup& s,
-                                           double pixel_size_m) {
+                                           const analysis::ExperimentDeclaration& declared) {
     const double mu = s.viscosity;
+    const double pixel_size_m = declared.pixel_size_m;
+    // The liquid's gap between the windows is at least the grains' size: a cell narrower than
+    // its grains could not hold them. So k = 12 mu / h^2 is at most 12 mu / d^2 (d: the
+    // experiment's declared mean grain size). Without this bound the fit once put the side-wall
+    // fixture's residual onto a 12 um gap (k = 1.1e8 Pa s/m^2) in a cell of 180 um.
+    const double d = declared.mean_grain_size_m;
+    const double k_max = d > 0 ? 12 * mu / (d * d) : std::numeric_limits<double>::infinity();
+    char k_reason[160];
+    std::snprintf(k_reason, sizeof k_reason,
+                  "k <= 12 mu / d^2 = %.3g Pa s/m^2: the gap h is at least the mean grain size "
+                  "d = %.3g m",
+                  k_max, d);
     std::vector<EffectDefinition> all = {
         {{"gravity_buoyancy",
           "gravity in the sample plane on the grains' buoyant weight (rho_S - rho_L) V g "
           "along -y (dem.gravity, dem.liquid_density)",
-          {{"g", "m/s^2", 0, 0.5,
-            "in-plane gravity: 9.81 m/s^2 x sin(inclination of the cell from horizontal)"}}},
+          {bounded({"g", "m/s^2", 0, 0.5,
+                    "in-plane gravity: 9.81 m/s^2 x sin(inclination of the cell from horizontal)"},
+                   0.0, 9.81, "0 <= g <= 9.81 m/s^2: the in-plane part of gravity")}},
          [](Knobs& k, const std::vector<double>& v) { k.gravity = v[0]; }},
         {{"side_wall",
           "a rigid wall at the sample's left edge (generate.keep_left_wall); presence 0..1, the "
           "observables blended linearly between without and with it",
-          {{"presence", "1", 0, 1.0, "1: the wall is there"}}},
+          {bounded({"presence", "1", 0, 1.0, "1: the wall is there"}, 0.0, 1.0,
+                   "0 <= presence <= 1: a wall is there or not")}},
          [](Knobs& k, const std::vector<double>& v) { k.side_wall = v[0] >= 0.5; }, true, true,
          false},
         {{"hele_shaw",
           "through-thickness wall friction on the liquid, -k u with k = 12 mu / h^2 "
           "(lbm.hele_shaw_gap = h)",
-          {{"k", "Pa s/m^2", 0, 12 * mu / (200e-6 * 200e-6),
-            "friction coefficient 12 mu / h^2 (the step is h = 200 um)"}}},
+          {bounded({"k", "Pa s/m^2", 0, 12 * mu / (200e-6 * 200e-6),
+                    "friction coefficient 12 mu / h^2 (the step is h = 200 um)"},
+                   0.0, k_max, k_reason)}},
          [mu](Knobs& k, const std::vector<double>& v) {
              k.hele_shaw_gap = v[0] > 0 ? std::sqrt(12 * mu / v[0]) : 0.0;
          }},
@@ -39,7 +66,8 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
         {{"plate_tilt",
           "the push plate's face turned by an angle (positive: its right end higher), still "
           "driven along +y (shear.plate_tilt); it engages the pack from its higher end",
-          {{"angle", "rad", 0, 0.1, "counter-clockwise tilt of the plate face"}}},
+          {bounded({"angle", "rad", 0, 0.1, "counter-clockwise tilt of the plate face"}, -0.39,
+                   0.39, "|angle| <= 0.39 rad: mush-dem's steepest plate")}},
          // mush-dem takes |tilt| <= 0.39 rad: a run the fit asks for beyond (its octave runs at
          // 0.4, 0.8 rad) is made at the limit, so the prediction is flat past it
          [](Knobs& k, const std::vector<double>& v) {

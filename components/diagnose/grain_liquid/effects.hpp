@@ -16,6 +16,7 @@
 // Dose decay (a falling beam current) is not a candidate: the dose normalisation on the
 // window-only rows takes it out of both experiment and model (analyse_experiment).
 #include "diagnose/model.hpp"
+#include "experiment/radiograph_experiment.hpp"
 #include "grain_liquid/member.hpp"
 
 #include <functional>
@@ -36,8 +37,10 @@ struct EffectDefinition {
     bool piecewise = true;
 };
 
-// The definitions named in `names`, in that order; InputError names an unknown one.
+// The definitions named in `names`, in that order; InputError names an unknown one. The
+// experiment's declaration sets the scale of sample_drift (its pixel) and the physical bound of
+// hele_shaw (its mean grain size).
 std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names, const Setup& s,
-                                           double pixel_size_m);
+                                           const analysis::ExperimentDeclaration& declared);
 
 } // namespace mush::diagnose::grain_liquid

@@ -40,7 +40,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     frames_.width_px = raw.width();
     frames_.height_px = raw.height();
     frames_.frames = int(raw.size());
-    effects_ = make_effects(setup_.candidates, setup_, frames_.decl.pixel_size_m);
+    effects_ = make_effects(setup_.candidates, setup_, frames_.decl);
     for (size_t e = 0; e < effects_.size(); ++e)
         for (size_t p = 0; p < effects_[e].spec.parameters.size(); ++p)
             unit_params_.push_back({int(e), int(p)});
