@@ -5,7 +5,7 @@ mush_add_catch_test(test_dem_simulation test_simulation.cpp LIBS mush_dem LABELS
 
 set(MUSH_DEM_VALIDATION_CASES dem.normal_impact dem.plastic_cycle dem.oblique_impact
     dem.rolling_decay dem.clump_mass dem.energy dem.generation.C dem.generation.D
-    dem.critical_state)
+    dem.critical_state dem.critical_state.paper_friction)
 # dem.generation.A and dem.generation.B are in the registry (`mush-dem validate dem.generation.A`)
 # but not here: compressed to their low stresses (5 and 50 N/m) they need 400,000 steps, about
 # 10 min each on one core (they pass: docs/dem.md).

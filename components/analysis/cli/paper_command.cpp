@@ -49,6 +49,11 @@ int run_paper(int argc, char** argv) {
            {"moving", "fixed"});
     o.real("paper.steady_from", 0.5, "1",
            "critical-state fits use the states with u_y >= this fraction of the final u_y", 0, 1);
+    o.text("paper.q_convention", "deviator",
+           "q of the headline figures (peak_q, final_q, M_fit, the q-p' plot): deviator "
+           "q = s1 - s2 (critical-state soil mechanics, M = 2 sin phi) or mohr-radius "
+           "q = (s1 - s2)/2 (M = sin phi); both are written to dem_series.dat",
+           {"deviator", "mohr-radius"});
     o.text("paper.maps_at", "5,11", "maps at these u_y / d (when reached), plus the final state");
     o.real("paper.mean_diameter", 0, "m",
            "mean grain diameter d (0: mean_diameter_m of dem/summary.json)", 0);
@@ -65,6 +70,7 @@ int run_paper(int argc, char** argv) {
     s.steady_from_fraction = o.get_real("paper.steady_from");
     s.map_at_d = parse_list(o.get_text("paper.maps_at"), "paper.maps_at");
     s.mean_diameter_m = o.get_real("paper.mean_diameter");
+    s.q_deviator = o.get_text("paper.q_convention") == "deviator";
     const auto inputs = paper::discover_run(pos[0]);
     const std::string out =
         o.get_text("out").empty() ? (inputs.run_dir / "analysis").string() : o.get_text("out");

@@ -14,10 +14,15 @@
 
 namespace mush::analysis::paper {
 
-std::string q_convention() {
-    return "q = (s1 - s2)/2, p' = (s1 + s2)/2 (2D Mohr-circle radius and centre, N/m; the "
-           "contact (effective) stress of the grains, compression positive). q_full = s1 - s2 "
-           "is written beside it and gives M twice as large.";
+std::string q_convention(bool deviator) {
+    const std::string stress = " (N/m; the contact (effective) stress of the grains, "
+                               "compression positive)";
+    return deviator ? "q = s1 - s2, p' = (s1 + s2)/2: the deviator of critical-state soil "
+                      "mechanics, M = 2 sin(phi)" +
+                          stress + ". q_half = (s1 - s2)/2 is written beside it."
+                    : "q = (s1 - s2)/2, p' = (s1 + s2)/2: the 2D Mohr-circle radius and centre, "
+                      "M = sin(phi)" +
+                          stress + ". q_full = s1 - s2 is written beside it.";
 }
 
 namespace {

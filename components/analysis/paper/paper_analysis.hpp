@@ -28,12 +28,17 @@ struct PaperSettings {
     double steady_from_fraction = 0.5;   // critical-state fits use u_y >= this * final u_y
     std::vector<double> map_at_d{5, 11}; // maps at these u_y / d (when reached) and at the end
     double mean_diameter_m = 0;          // 0: from dem/summary.json (mean_diameter_m)
+    // q in every headline figure (peak_q, final_q, M_fit, the q-p' plot): the deviator s1 - s2
+    // of critical-state soil mechanics (the paper's reference [22]), or the Mohr radius
+    // (s1 - s2)/2. Both are always written to dem_series.dat and M_fit_q_full / M_fit_q_half.
+    bool q_deviator = true;
 };
 
 struct CircleReading {
     double cx = 0, cy = 0;         // m
     double p = 0;                  // p' = (s1 + s2)/2, N/m (compression positive)
     double q_half = 0, q_full = 0; // (s1 - s2)/2 and s1 - s2, N/m
+    double q(bool deviator) const { return deviator ? q_full : q_half; }
     double packing_fraction = 0, void_ratio = 0;
     int bodies = 0;
     bool inside_assembly = true; // the whole circle lies inside the membrane polygon
@@ -74,15 +79,17 @@ struct PaperResult {
     std::vector<DemRow> dem;                    // u_y = 0 (sample) first, then every snapshot
     std::vector<std::vector<Point2>> membranes; // parallel to dem: membrane polygon, m
     std::vector<LiquidRow> liquid;              // empty for a DEM-only run
-    // Critical state (late, steady part; q = q_half, see q_convention()).
+    // Critical state (late, steady part), q = (s1 - s2)/2 and q = s1 - s2.
     std::optional<ThroughOriginFit> M_half, M_full;
+    // The fit in the settings' convention (settings.q_deviator).
+    const std::optional<ThroughOriginFit>& M() const { return settings.q_deviator ? M_full : M_half; }
     std::optional<LogLinearFit> csl;
     std::vector<std::string> notes; // what was skipped and why
     double wall_s_dem = 0, wall_s_liquid = 0;
 };
 
-// The stress convention of every q in the outputs (the DEM also reports q_full).
-std::string q_convention();
+// The stress convention of the headline q (both are written to dem_series.dat).
+std::string q_convention(bool deviator);
 
 // Reads every state and field (OpenMP over snapshots and fields; HDF5 reads serialised).
 // Progress and notes go to `log` when given.

@@ -109,13 +109,16 @@ void series_plots(const PaperResult& r, RunDirectory& rd) {
         plot(rd, "fig13c_mean_dp",
              "set xlabel 'u_y / d'\nset ylabel 'mean liquid pressure change [Pa]'\nplot "
              "'liquid_series.dat' u 4:5 w lp pt 7 lw 2 t 'Eq. 13, nodes inside the membrane'\n");
-    const std::string M = r.M_half ? fmt(r.M_half->slope) : "0";
+    const bool dev = r.settings.q_deviator;
+    const std::string M = r.M() ? fmt(r.M()->slope) : "0";
     char M3[32];
-    std::snprintf(M3, sizeof M3, "%.3f", r.M_half ? r.M_half->slope : 0.0);
+    std::snprintf(M3, sizeof M3, "%.3f", r.M() ? r.M()->slope : 0.0);
     plot(rd, "fig13ef_q_p",
-         "set xlabel \"p' [N/m]\"\nset ylabel 'q = (s_1 - s_2)/2 [N/m]'\nset key left top\n"
-         "plot 'dem_series.dat' u 12:13 w lp pt 7 lc rgb 'black' t 'black circle', '' u 20:21 "
-         "w lp pt 7 lc rgb 'blue' t 'blue circle', x*" +
+         std::string("set xlabel \"p' [N/m]\"\nset ylabel '") +
+             (dev ? "q = s_1 - s_2" : "q = (s_1 - s_2)/2") +
+             " [N/m]'\nset key left top\nplot 'dem_series.dat' u " + (dev ? "12:14" : "12:13") +
+             " w lp pt 7 lc rgb 'black' t 'black circle', '' u " + (dev ? "20:22" : "20:21") +
+             " w lp pt 7 lc rgb 'blue' t 'blue circle', x*" +
              M + " w l dt 2 lc rgb 'red' t 'fit M = " + std::string(M3) +
              "', x*0.428 w l dt 3 lc rgb 'gray40' t 'paper M = 0.428'\n");
     plot(rd, "fig13gh_e_u",
@@ -500,8 +503,8 @@ nlohmann::json headline_figures(const PaperResult& r) {
         double q = -1e300, u = 0;
         for (const auto& x : r.dem) {
             const auto& c = black ? x.black : x.blue;
-            if (c.q_half > q) {
-                q = c.q_half;
+            if (c.q(r.settings.q_deviator) > q) {
+                q = c.q(r.settings.q_deviator);
                 u = x.u_over_d;
             }
         }
@@ -509,7 +512,7 @@ nlohmann::json headline_figures(const PaperResult& r) {
         j[std::string("peak_q_") + prefix + "_at_d"] = u;
         const auto& c = black ? last.black : last.blue;
         j[std::string("final_p_") + prefix] = c.p;
-        j[std::string("final_q_") + prefix] = c.q_half;
+        j[std::string("final_q_") + prefix] = c.q(r.settings.q_deviator);
         j[std::string("final_e_") + prefix] = c.void_ratio;
         j[std::string("initial_p_") + prefix] = (black ? r.dem[0].black : r.dem[0].blue).p;
         j[std::string("initial_e_") + prefix] = (black ? r.dem[0].black : r.dem[0].blue).void_ratio;
@@ -518,12 +521,13 @@ nlohmann::json headline_figures(const PaperResult& r) {
     peak_q(true, "black");
     peak_q(false, "blue");
     j["q_unit"] = "N/m";
-    j["q_convention"] = q_convention();
-    j["M_fit"] = r.M_half ? num(r.M_half->slope) : nlohmann::json();
-    j["M_fit_sd"] = r.M_half ? num(r.M_half->slope_sd) : nlohmann::json();
-    j["M_fit_r2"] = r.M_half ? num(r.M_half->r2) : nlohmann::json();
-    j["M_fit_points"] = r.M_half ? r.M_half->points : 0;
+    j["q_convention"] = q_convention(r.settings.q_deviator);
+    j["M_fit"] = r.M() ? num(r.M()->slope) : nlohmann::json();
+    j["M_fit_sd"] = r.M() ? num(r.M()->slope_sd) : nlohmann::json();
+    j["M_fit_r2"] = r.M() ? num(r.M()->r2) : nlohmann::json();
+    j["M_fit_points"] = r.M() ? r.M()->points : 0;
     j["M_fit_q_full"] = r.M_full ? num(r.M_full->slope) : nlohmann::json();
+    j["M_fit_q_half"] = r.M_half ? num(r.M_half->slope) : nlohmann::json();
     j["M_paper"] = 0.428;
     j["M_fit_window"] =
         "u_y >= " + fmt(r.settings.steady_from_fraction) + " x final u_y, black and blue circles";
@@ -558,10 +562,10 @@ nlohmann::json write_paper_report(const PaperResult& r, RunDirectory& rd,
             st.push_back(x.plate_stress_N_m);
             ev.push_back(x.eps_vol);
             pb.push_back(x.black.p);
-            qb.push_back(x.black.q_half);
+            qb.push_back(x.black.q(r.settings.q_deviator));
             eb.push_back(x.black.void_ratio);
             pu.push_back(x.blue.p);
-            qu.push_back(x.blue.q_half);
+            qu.push_back(x.blue.q(r.settings.q_deviator));
             eu.push_back(x.blue.void_ratio);
         }
         const hsize_t n = u.size();

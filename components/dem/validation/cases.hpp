@@ -11,6 +11,7 @@ mush::validation::Case rolling_decay();
 mush::validation::Case clump_mass();
 mush::validation::Case energy();
 mush::validation::Case critical_state();
+mush::validation::Case critical_state_paper_friction();
 void add_generation_cases(mush::validation::Registry& r); // dem.generation.A-D
 
 } // namespace mush::dem::cases

@@ -5,6 +5,8 @@
 // minus overlaps; a central measurement circle's e is reported too) within 5%.
 // Conventions: 2D stresses from the walls (N/m), p' = (s1 + s2)/2, q = (s1 - s2)/2, so
 // M = q/p' = sin(phi_mob); the full deviator s1 - s2 gives twice that (reported too).
+// dem.critical_state.paper_friction: the dense pack sheared with the paper's Table 3 friction,
+// M against the paper's 0.428 (which is M with the deviator s1 - s2).
 #include "generate/sample.hpp"
 #include "measure/measurement_circle.hpp"
 #include "validation/cases.hpp"
@@ -44,7 +46,14 @@ double solid_area(const Simulation& sim) {
     return a;
 }
 
-CriticalState shear(double friction_generation, double rolling_generation) {
+// Shearing contact friction: the generic granular set (sliding 0.5, rolling 0.1) or the paper's
+// Table 3 (sliding 0.05: the liquid lubricates; rolling 0.5).
+struct ShearFriction {
+    double sliding = 0.5, rolling = 0.1;
+};
+
+CriticalState shear(double friction_generation, double rolling_generation,
+                    ShearFriction shearing = {}) {
     SampleSpec s;
     s.width = s.height = 10e-3;
     s.mean_diameter = 120e-6;
@@ -59,10 +68,10 @@ CriticalState shear(double friction_generation, double rolling_generation) {
     s.seed = 5;
     GenerationReport rep;
     Simulation sim = compress_sample(s, rep);
-    // Shearing: same stiffness as the generation, friction 0.5, moderate rolling resistance.
+    // Shearing: same stiffness as the generation, the chosen friction.
     Parameters p = sim.parameters();
-    p.contact.friction = 0.5;
-    p.contact.rolling = 0.1;
+    p.contact.friction = shearing.sliding;
+    p.contact.rolling = shearing.rolling;
     p.contact.wall_friction = 0;
     sim.set_parameters(p);
     auto& W = sim.walls();
@@ -138,9 +147,34 @@ mush::validation::Case critical_state() {
                 res.notes.push_back(line);
                 std::snprintf(line, sizeof line,
                               "M = q/p' with q = (s1 - s2)/2 (= sin phi); with q = s1 - s2 it is "
-                              "%.4f. Paper's regression q = 0.428 p' uses measurement circles "
-                              "ahead of the plate.",
+                              "%.4f. These contacts slide at friction 0.5; the paper's (0.05) are "
+                              "in dem.critical_state.paper_friction.",
                               2 * 0.5 * (dense.M + loose.M));
+                res.notes.push_back(line);
+                return res;
+            }};
+}
+
+mush::validation::Case critical_state_paper_friction() {
+    // Which q does the paper's q = 0.428 p' use? Its reference [22] is critical-state soil
+    // mechanics, where q = s1 - s3; in 2D with p' = (s1 + s2)/2 that is M = 2 sin(phi). The
+    // paper's Table 3 contacts (sliding 0.05, rolling 0.5) sheared to the critical state answer
+    // it: their M in either convention, against 0.428.
+    return {"dem.critical_state.paper_friction",
+            "the paper's Table 3 contact friction sheared biaxially to the critical state: M in "
+            "both conventions against the paper's 0.428",
+            [] {
+                const CriticalState cs = shear(0.0, 0.0, ShearFriction{0.05, 0.5});
+                CaseResult res;
+                res.metrics.push_back(Metric::within("M with q = s1 - s2 (2 sin phi) / 0.428",
+                                                     2 * cs.M / 0.428, 1.0, 0.25));
+                char line[400];
+                std::snprintf(line, sizeof line,
+                              "%d grains, sliding friction 0.05, rolling 0.5: e0 %.4f, peak M "
+                              "%.4f, critical M (q = (s1 - s2)/2, sin phi) %.4f, with q = s1 - s2 "
+                              "%.4f (phi = %.1f deg), e %.4f (central circle %.4f)",
+                              cs.grains, cs.e0, cs.peak_M, cs.M, 2 * cs.M,
+                              std::asin(std::min(1.0, cs.M)) * 180 / M_PI, cs.e, cs.e_circle);
                 res.notes.push_back(line);
                 return res;
             }};

@@ -13,6 +13,7 @@ void register_validation(mush::validation::Registry& r) {
     r.add(cases::energy());
     cases::add_generation_cases(r);
     r.add(cases::critical_state());
+    r.add(cases::critical_state_paper_friction());
 }
 
 } // namespace mush::dem
