@@ -34,6 +34,16 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
                   "k <= 12 mu / d^2 = %.3g Pa s/m^2: the gap h is at least the mean grain size "
                   "d = %.3g m",
                   k_max, d);
+    // A grain-window film thinner than the surfaces' roughness is a solid contact, not a
+    // lubricating film: c = 2 mu / h_f <= 2 mu / h_min. The 600-grain speed case (gravity
+    // undeclared) was otherwise put down first to c = 4e4 Pa s/m, a film of 85 nm. The
+    // signature run stays inside the range.
+    const double c_max = 2 * mu / s.min_film_thickness;
+    char c_reason[160];
+    std::snprintf(c_reason, sizeof c_reason,
+                  "c <= 2 mu / h_min = %.3g Pa s/m: a film no thinner than "
+                  "grain_liquid.min_film_thickness = %.3g m",
+                  c_max, s.min_film_thickness);
     std::vector<EffectDefinition> all = {
         {{"gravity_buoyancy",
           "gravity in the sample plane on the grains' buoyant weight (rho_S - rho_L) V g "
@@ -61,7 +71,8 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
         {{"window_friction",
           "grain-window friction F = -c A v of the liquid film between grains and windows "
           "(dem.window_friction)",
-          {{"c", "Pa s/m", 0, 5000.0, "c = 2 mu_L / film thickness"}}},
+          {bounded({"c", "Pa s/m", 0, std::min(5000.0, c_max), "c = 2 mu_L / film thickness"},
+                   0.0, c_max, c_reason)}},
          [](Knobs& k, const std::vector<double>& v) { k.window_friction = v[0]; }},
         {{"plate_tilt",
           "the push plate's face turned by an angle (positive: its right end higher), still "

@@ -41,6 +41,10 @@ void declare_setup_options(Options& o) {
     o.real("grain_liquid.friction", 0.05, "1",
            "base parameter: grain sliding friction dem.friction, start value", 0, 10);
     o.real("grain_liquid.friction_step", 0.05, "1", "its finite-difference step", 0, 10, true);
+    o.real("grain_liquid.min_film_thickness", 1e-6, "m",
+           "thinnest lubricating liquid film between a grain and a window (the roughness of "
+           "both): bounds window_friction c = 2 mu_L / h_f from above",
+           0, 1, true);
     o.real("render.mu_cell", 2400, "1/m", "absorption of the cell windows", 0);
     o.real("render.cell_thickness", 300e-6, "m", "both windows together", 0);
     o.real("render.incident_counts", 30000, "counts", "I_0 per pixel per exposure", 0, 1e9, true);
@@ -75,6 +79,7 @@ Setup make_setup(const Options& o) {
     s.candidates = split_list(o.get_text("grain_liquid.candidates"));
     s.friction_start = o.get_real("grain_liquid.friction");
     s.friction_step = o.get_real("grain_liquid.friction_step");
+    s.min_film_thickness = o.get_real("grain_liquid.min_film_thickness");
     s.liquid_density = ini_number(s.workflow_text, "lbm", "rho0", 2787);
     s.viscosity = ini_number(s.workflow_text, "lbm", "viscosity", 1.7e-3);
     s.cell_thickness = ini_number(s.workflow_text, "lbm", "thickness", 180e-6);

@@ -24,6 +24,7 @@ struct Setup {
     int bins = 8;                   // points per profile
     std::vector<std::string> candidates;
     double friction_start = 0.05, friction_step = 0.05;
+    double min_film_thickness = 1e-6; // m: bounds window_friction (c <= 2 mu / h_f)
     // Physical values from the workflow (its [lbm] and [dem] sections).
     double liquid_density = 2787, viscosity = 1.7e-3, cell_thickness = 180e-6,
            dem_thickness = 1.0;
