@@ -91,8 +91,13 @@ Eigen::MatrixXd model_jacobian(const Model& model, const Configuration& at,
         const ParameterSpec& s =
             p.first < 0 ? base.at(p.second) : effects.at(p.first).parameters.at(p.second);
         Configuration c = at;
-        // a backward difference where the forward step would leave the physical range
-        const double h = slot(c, p) + s.step > s.upper ? -s.step : s.step;
+        // The difference stays inside the physical range: forward where the step fits, else
+        // towards the side with more room, shortened to it (a presence of 0.5 in [0, 1] with a
+        // step of 1 is differenced over [0.5, 1]).
+        const double v = slot(c, p), up = s.upper - v, down = v - s.lower;
+        double h = s.step;
+        if (up < s.step && (up > 0 || down > 0))
+            h = up >= down ? up : -std::min(s.step, down);
         slot(c, p) += h;
         shifted.push_back(std::move(c));
         steps.push_back(h);
