@@ -82,7 +82,9 @@ struct PaperResult {
     // Critical state (late, steady part), q = (s1 - s2)/2 and q = s1 - s2.
     std::optional<ThroughOriginFit> M_half, M_full;
     // The fit in the settings' convention (settings.q_deviator).
-    const std::optional<ThroughOriginFit>& M() const { return settings.q_deviator ? M_full : M_half; }
+    const std::optional<ThroughOriginFit>& M() const {
+        return settings.q_deviator ? M_full : M_half;
+    }
     std::optional<LogLinearFit> csl;
     std::vector<std::string> notes; // what was skipped and why
     double wall_s_dem = 0, wall_s_liquid = 0;

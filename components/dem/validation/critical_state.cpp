@@ -147,8 +147,8 @@ mush::validation::Case critical_state() {
                 res.notes.push_back(line);
                 std::snprintf(line, sizeof line,
                               "M = q/p' with q = (s1 - s2)/2 (= sin phi); with q = s1 - s2 it is "
-                              "%.4f. These contacts slide at friction 0.5; the paper's (0.05) are "
-                              "in dem.critical_state.paper_friction.",
+                              "%.4f. These contacts slide at friction 0.5; the paper's (0.05) "
+                              "are in dem.critical_state.paper_friction.",
                               2 * 0.5 * (dense.M + loose.M));
                 res.notes.push_back(line);
                 return res;
@@ -171,8 +171,8 @@ mush::validation::Case critical_state_paper_friction() {
                 char line[400];
                 std::snprintf(line, sizeof line,
                               "%d grains, sliding friction 0.05, rolling 0.5: e0 %.4f, peak M "
-                              "%.4f, critical M (q = (s1 - s2)/2, sin phi) %.4f, with q = s1 - s2 "
-                              "%.4f (phi = %.1f deg), e %.4f (central circle %.4f)",
+                              "%.4f, critical M (q = (s1 - s2)/2, sin phi) %.4f, with "
+                              "q = s1 - s2 %.4f (phi = %.1f deg), e %.4f (central circle %.4f)",
                               cs.grains, cs.e0, cs.peak_M, cs.M, 2 * cs.M,
                               std::asin(std::min(1.0, cs.M)) * 180 / M_PI, cs.e, cs.e_circle);
                 res.notes.push_back(line);
