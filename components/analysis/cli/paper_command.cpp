@@ -87,14 +87,14 @@ int run_paper(int argc, char** argv) {
     };
     std::printf("paper analysis of %s: %zu DEM states to u_y = %.3g d, %zu LBM fields\n"
                 "  peak plate stress %s N/m at %s d; eps_vol final %s; mean dp final %s Pa\n"
-                "  peak q black %s, blue %s N/m; M (q = (s1-s2)/2) %s\n"
+                "  peak q black %s, blue %s N/m; M (q = %s) %s\n"
                 "wrote %s/ (summary.json, dem_series.dat, fig13*.png, maps, paper_fields.h5 + "
                 ".xmf)\n",
                 pos[0].c_str(), result.dem.size(), result.dem.back().u_over_d, result.liquid.size(),
                 show("peak_plate_stress").c_str(), show("peak_plate_stress_at_d").c_str(),
                 show("eps_vol_final").c_str(), show("mean_dp_final_Pa").c_str(),
-                show("peak_q_black").c_str(), show("peak_q_blue").c_str(), show("M_fit").c_str(),
-                out.c_str());
+                show("peak_q_black").c_str(), show("peak_q_blue").c_str(),
+                s.q_deviator ? "s1-s2" : "(s1-s2)/2", show("M_fit").c_str(), out.c_str());
     for (const auto& n : result.notes)
         std::printf("  note: %s\n", n.c_str());
     return 0;
