@@ -62,8 +62,8 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
         {{"hele_shaw",
           "through-thickness wall friction on the liquid, -k u with k = 12 mu / h^2 "
           "(lbm.hele_shaw_gap = h)",
-          {bounded({"k", "Pa s/m^2", 0, 12 * mu / (200e-6 * 200e-6),
-                    "friction coefficient 12 mu / h^2 (the step is h = 200 um)"},
+          {bounded({"k", "Pa s/m^2", 0, std::min(12 * mu / (200e-6 * 200e-6), k_max),
+                    "friction coefficient 12 mu / h^2 (the step is h = 200 um, or the bound)"},
                    0.0, k_max, k_reason)}},
          [mu](Knobs& k, const std::vector<double>& v) {
              k.hele_shaw_gap = v[0] > 0 ? std::sqrt(12 * mu / v[0]) : 0.0;
