@@ -49,8 +49,10 @@ class LineModel final : public Model {
     }
     std::vector<EffectSpec> candidate_effects() const override {
         ParameterSpec c{"c", "1", 0.0, 1e-2, ""};
-        c.upper = curvature_upper_;
-        c.bound_reason = "c <= " + std::to_string(curvature_upper_);
+        if (std::isfinite(curvature_upper_)) {
+            c.upper = curvature_upper_;
+            c.bound_reason = "c <= " + std::to_string(curvature_upper_);
+        }
         return {{"curvature", "c x^2", {c}},
                 {"step", "s [x > 0.6]", {{"s", "1", 0.0, 1e-2, ""}}},
                 {"oscillation", "o sin(6 pi x)", {{"o", "1", 0.0, 1e-2, ""}}}};

@@ -26,14 +26,18 @@ nlohmann::json candidate_json(const Attribution& a) {
             {"parameters", a.parameters}};
 }
 
-// Free parameters of `fit` that belong to effect `name` ("name.param").
-nlohmann::json effect_values(const FitResult& fit, const std::string& name, bool uncertainty) {
+// One field of the free parameters of `fit` that belong to effect `name` ("name.param"), keyed
+// by the parameter's name; `field(i)` gives it for parameter i, null leaves the key out.
+template <class Field>
+nlohmann::json effect_field(const FitResult& fit, const std::string& name, Field field) {
     nlohmann::json j = nlohmann::json::object();
     const std::string prefix = name + ".";
     for (size_t i = 0; i < fit.names.size(); ++i)
-        if (fit.names[i].rfind(prefix, 0) == 0)
-            j[fit.names[i].substr(prefix.size())] =
-                uncertainty ? fit.uncertainty[i] : fit.values[i];
+        if (fit.names[i].rfind(prefix, 0) == 0) {
+            nlohmann::json v = field(i);
+            if (!v.is_null())
+                j[fit.names[i].substr(prefix.size())] = std::move(v);
+        }
     return j;
 }
 
@@ -44,7 +48,7 @@ nlohmann::json parameter_table(const FitResult& fit) {
                             {"value", fit.values[i]},
                             {"uncertainty", fit.uncertainty[i]},
                             {"unit", fit.units[i]}};
-        if (i < fit.bound.size() && !fit.bound[i].empty())
+        if (!fit.bound[i].empty())
             p["at_bound"] = fit.bound[i];
         j.push_back(std::move(p));
     }
@@ -55,7 +59,7 @@ std::string md_parameters(const FitResult& fit) {
     std::ostringstream o;
     o << "| parameter | value | uncertainty (1 sigma) | unit |\n|---|---|---|---|\n";
     for (size_t i = 0; i < fit.names.size(); ++i) {
-        const bool bound = i < fit.bound.size() && !fit.bound[i].empty();
+        const bool bound = !fit.bound[i].empty();
         o << "| " << fit.names[i] << " | " << num(fit.values[i], "%.6g")
           << (bound ? " (at its bound: " + fit.bound[i] + ")" : "") << " | "
           << num(fit.uncertainty[i], "%.3g") << " | " << fit.units[i] << " |\n";
@@ -171,13 +175,16 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["added"] = nlohmann::json::array();
     for (int k : d.added) {
         const std::string name = model.candidate_effects()[k].name;
-        nlohmann::json added = {{"name", name},
-                                {"parameters", effect_values(d.final_fit, name, false)},
-                                {"uncertainty", effect_values(d.final_fit, name, true)}};
-        for (size_t i = 0; i < d.final_fit.names.size(); ++i)
-            if (d.final_fit.names[i].rfind(name + ".", 0) == 0 && !d.final_fit.bound[i].empty())
-                added["at_bound"][d.final_fit.names[i].substr(name.size() + 1)] =
-                    d.final_fit.bound[i];
+        const FitResult& f = d.final_fit;
+        nlohmann::json added = {
+            {"name", name},
+            {"parameters", effect_field(f, name, [&](size_t i) { return f.values[i]; })},
+            {"uncertainty", effect_field(f, name, [&](size_t i) { return f.uncertainty[i]; })}};
+        const nlohmann::json bound = effect_field(f, name, [&](size_t i) {
+            return f.bound[i].empty() ? nlohmann::json() : nlohmann::json(f.bound[i]);
+        });
+        if (!bound.empty())
+            added["at_bound"] = bound;
         j["added"].push_back(std::move(added));
     }
     j["base_parameters"] = parameter_table(d.base_fit);
