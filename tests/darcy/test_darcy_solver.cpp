@@ -219,6 +219,75 @@ TEST_CASE("a solid zone that retreats and advances: the liquid keeps its mass (n
     }
 }
 
+TEST_CASE("a disk translating through a closed box: the liquid keeps its mass") {
+    // A disk of radius 6 dx (its solid fraction sampled on 16 x 16 points per node) crosses 5
+    // spacings of a closed box of liquid at the lattice bulk modulus. At this K_f the pressure
+    // at the disk's faces is of order K_f itself, so the liquid a node holds,
+    // phi dx^2 (1 + p / K_f), must be balanced with the phi of each end of the step: with phi_new
+    // on both sides the box lost 0.57% of its liquid over these 5 spacings (1.3% over 10) and the
+    // mean pressure fell without bound.
+    const size_t nx = 60, ny = 60, n = nx * ny;
+    Parameters p = column(nx, ny);
+    p.bulk_modulus = p.rho0 * p.dx * p.dx / (3 * p.dt * p.dt); // the LBM's, 3.35 Pa
+    p.liquid_permeability = p.dx * p.dx / 12;
+    p.face_mean = mush::darcy::FaceMean::Arithmetic;
+    const double V = 3e-4, r = 6 * p.dx, phi_min = 1 - p.permeability.max_solid_fraction;
+    Solver s(p);
+    std::vector<double> eps(n), us(2 * n);
+    std::vector<NodeKind> kind(n);
+    auto place = [&](int k) {
+        const double x0 = 20 * p.dx + V * k * p.dt, y0 = 30.3 * p.dx;
+        for (size_t m = 0; m < n; ++m) {
+            const size_t x = m % nx, y = m / nx;
+            eps[m] = us[2 * m] = us[2 * m + 1] = 0;
+            kind[m] = NodeKind::Liquid;
+            if (x == 0 || y == 0 || x == nx - 1 || y == ny - 1) {
+                kind[m] = NodeKind::FixedWall;
+                continue;
+            }
+            int in = 0;
+            for (int j = 0; j < 16; ++j)
+                for (int i = 0; i < 16; ++i) {
+                    const double px = (x + (i + 0.5) / 16) * p.dx - x0,
+                                 py = (y + (j + 0.5) / 16) * p.dx - y0;
+                    in += px * px + py * py <= r * r;
+                }
+            if (in) {
+                eps[m] = in / 256.0;
+                us[2 * m] = V;
+                kind[m] = NodeKind::PartiallySaturated;
+            }
+        }
+        s.set_node_kind(kind);
+        s.set_solid(eps, us);
+    };
+    auto liquid = [&] { // nodes' worth of liquid at rho0, and the mean pressure of pure liquid
+        const auto dp = s.pressure_change();
+        double v = 0, pure = 0;
+        int count = 0;
+        for (size_t m = 0; m < n; ++m) {
+            if (kind[m] == NodeKind::FixedWall)
+                continue;
+            v += std::max(1 - eps[m], phi_min) * (1 + dp[m] / p.bulk_modulus);
+            if (eps[m] == 0) {
+                pure += dp[m];
+                ++count;
+            }
+        }
+        return std::pair{v, pure / count};
+    };
+    place(0);
+    s.step();
+    const double v0 = liquid().first;
+    for (int k = 1; k <= 1000; ++k) {
+        place(k);
+        s.step();
+    }
+    const auto [v1, pure_mean] = liquid();
+    CHECK(std::abs(v1 - v0) < 1e-9 * v0); // of 3250 nodes' worth
+    CHECK(std::abs(pure_mean) < 1e-3 * p.bulk_modulus);
+}
+
 TEST_CASE("the liquid's forces sum to zero in a periodic box with walls, zones and clusters") {
     const size_t nx = 48, ny = 40, n = nx * ny;
     for (double kl : {0.0, 1e-7}) {

@@ -357,13 +357,23 @@ void Solver::assemble_and_solve() {
         if (u < 0)
             continue;
         // liquid fraction clamped as in k(eps): a full node enclosed by walls keeps a storage
-        const double phi = std::max(1.0 - eps_[m], 1.0 - q.permeability.max_solid_fraction);
+        const double phi_min = 1.0 - q.permeability.max_solid_fraction;
+        const double phi = std::max(1.0 - eps_[m], phi_min);
+        const bool has_prev = eps_prev_valid_ && !newly_liquid_[m];
+        const double phi_old = has_prev ? std::max(1.0 - eps_prev_[m], phi_min) : phi;
+        // The liquid a node holds, phi dx^2 (1 + p / K_f), balanced over the step: the storage
+        // is phi_new p_new - phi_old p_old, so a node the solid sweeps through keeps the
+        // liquid its pressure had compressed or stretched (with phi_new on both sides the
+        // product dphi p / K_f went missing: at the lattice's K_f = 3.35 Pa, where the pressure
+        // at a moving grain's faces is of order K_f, a translating disk in a closed box lost
+        // 1.3% of the liquid over 10 spacings and the pressure drifted down without bound).
         const double st = phi * dx * dx * storage_per_area_;
         A[S.diagonal_slot(u)] += st;
-        b[u] += st * p_[m]; // storage-weighted: merging regions conserves the liquid's mass
-        // the solid's own volume balance: liquid leaves a node whose solid fraction grows
-        if (eps_prev_valid_ && !newly_liquid_[m])
-            b[u] += dx * dx * (eps_[m] - eps_prev_[m]) / q.dt;
+        b[u] += phi_old * dx * dx * storage_per_area_ * p_[m]; // storage-weighted: merging
+                                                               // regions conserves the mass
+        // the solid's own volume balance: liquid leaves a node whose liquid fraction shrinks
+        if (has_prev)
+            b[u] += dx * dx * (phi_old - phi) / q.dt;
     }
     const double gx = q.rho0 * q.body_acceleration[0], gy = q.rho0 * q.body_acceleration[1];
     face_T_.resize(faces_.size());
