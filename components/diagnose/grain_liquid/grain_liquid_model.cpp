@@ -198,8 +198,11 @@ std::string GrainLiquidModel::name() const {
 }
 
 std::vector<ParameterSpec> GrainLiquidModel::base_parameters() const {
-    return {{"friction", "1", setup_.friction_start, setup_.friction_step,
-             "grain sliding friction (dem.friction; the paper calibrates it)"}};
+    ParameterSpec friction{"friction", "1", setup_.friction_start, setup_.friction_step,
+                           "grain sliding friction (dem.friction; the paper calibrates it)"};
+    friction.lower = 0; // the fit used to report -0.077 (gravity fixture) with the prediction
+    friction.bound_reason = "a Coulomb friction coefficient is not negative";
+    return {friction};
 }
 
 std::vector<EffectSpec> GrainLiquidModel::candidate_effects() const {
