@@ -3,6 +3,7 @@
 #include "diagnose/loop.hpp"
 
 #include <catch2/catch.hpp>
+#include <gsl/gsl_cdf.h>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -170,4 +171,28 @@ TEST_CASE("a small effect below the noise is not added", "[diagnose]") {
     const LineModel m(t, 0.01, 9);
     const Diagnosis d = run_loop(m, LoopSettings{});
     CHECK(d.added.empty());
+}
+
+TEST_CASE("a residual consistent with the noise gets nothing added", "[diagnose]") {
+    // 400 observables; an oscillation of 0.4 sigma is worth a chi2 of about 32, which its own
+    // tests find significant, inside a total chi2 that a chi-square variable of 398 degrees of
+    // freedom exceeds often: the residual as a whole is noise, so nothing is fitted to it.
+    Truth t;
+    t.oscillation = 0.004;
+    const LineModel m(t, 0.01, 4, 400);
+    LoopSettings s;
+    const Diagnosis d = run_loop(m, s);
+    INFO("base chi2 " << d.base.chi2 << " for " << d.base.dof << " dof");
+    REQUIRE(gsl_cdf_chisq_Q(d.base.chi2, d.base.dof) >= s.attribution.alpha);
+    CHECK(d.added.empty());
+    CHECK(d.verdict == verdict_explained);
+    CHECK(d.stop_reason.find("consistent with the noise floor") != std::string::npos);
+    // the candidate itself passes its tests, and without the stop it would be added
+    REQUIRE_FALSE(d.steps.front().candidates.empty());
+    CHECK(d.steps.front().candidates.front().name == "oscillation");
+    CHECK(d.steps.front().candidates.front().significant);
+    s.stop_at_noise = false;
+    const Diagnosis d2 = run_loop(m, s);
+    REQUIRE(d2.added.size() == 1);
+    CHECK(d2.steps.front().added_name == "oscillation");
 }

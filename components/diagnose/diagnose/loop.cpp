@@ -56,6 +56,19 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             d.steps.push_back(std::move(step));
             break;
         }
+        // The candidates are scored and reported either way; a residual that is itself
+        // consistent with the noise has nothing to explain, and an effect fitted to it would be
+        // fitted to noise (a null fixture at 2 d added a side wall and a window friction to a
+        // chi2 of 56.7 for 41 degrees of freedom, p = 0.05).
+        const double p_noise = res.dof > 0 ? gsl_cdf_chisq_Q(res.chi2, res.dof) : 0.0;
+        if (s.stop_at_noise && p_noise >= s.attribution.alpha) {
+            d.stop_reason = "the residual is consistent with the noise floor (chi2 " +
+                            fmt("%.4g", res.chi2) + " for " + std::to_string(res.dof) +
+                            " degrees of freedom, p = " + fmt("%.3g", p_noise) +
+                            "): nothing is added";
+            d.steps.push_back(std::move(step));
+            break;
+        }
         // Switch it on from its linearised amplitude and refit every free parameter.
         Configuration start = current.config;
         for (size_t j = 0; j < best->amplitudes.size(); ++j)

@@ -4,7 +4,8 @@
 //   2. residual against the noise floor;
 //   3. attribution of the residual to the candidate effects (attribution.hpp);
 //   4. switch on the best significant candidate, refit everything, and repeat from 2 while a
-//      candidate is significant (the refit must itself lower chi2 significantly, same test);
+//      candidate is significant (the refit must itself lower chi2 significantly, same test)
+//      and the residual is not consistent with the noise floor (chi-square test of the fit);
 //   5. verdict (below); report.hpp writes it out.
 // Verdicts:
 //   "explained"        the error after (with the effects added, if any) is within
@@ -30,6 +31,9 @@ struct LoopSettings {
     AttributionSettings attribution;
     int max_effects = 4;           // at most this many effects are switched on
     double explained_factor = 1.5; // error <= this x noise floor counts as explained
+    // A residual whose chi2 a chi-square variable of its degrees of freedom exceeds with
+    // probability >= alpha is noise: nothing is added to it, however a candidate scores.
+    bool stop_at_noise = true;
 };
 
 struct LoopStep {

@@ -133,18 +133,21 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         }
     }
     // Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or
-    // over all profile means (means), times (1 + 1/N).
+    // over all profile means (means), times (1 + 1/N). A profile mean's noise is never below
+    // its own variance: the means are of unlike quantities (eps_vol spreads 2-3x as much as the
+    // displacement ratios across assemblies), and the pooled value alone put a 2 d fixture's
+    // eps_vol mean at 4 sigma from a model that was otherwise within its noise.
     std::vector<std::vector<double>> tm;
     for (const auto& mo : base_.member_obs)
         tm.push_back(transform(mo));
     const std::vector<double> tmean = transform(base_.obs);
     std::map<std::string, std::pair<double, int>> pooled;
+    std::vector<double> row_var(rows_.size(), 0.0);
     for (size_t r = 0; r < rows_.size(); ++r) {
-        double var = 0;
         for (const auto& t : tm)
-            var += std::pow(t[r] - tmean[r], 2) / (N - 1);
+            row_var[r] += std::pow(t[r] - tmean[r], 2) / (N - 1);
         auto& g = pooled[row_is_mean[r] ? std::string("means") : row_group[r]];
-        g.first += var;
+        g.first += row_var[r];
         g.second += 1;
     }
     std::vector<double> exp_kept;
@@ -153,7 +156,9 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     const std::vector<double> exp_t = transform(exp_kept);
     for (size_t r = 0; r < rows_.size(); ++r) {
         const auto& g = pooled[row_is_mean[r] ? std::string("means") : row_group[r]];
-        const double sigma = std::sqrt(g.first / g.second) * std::sqrt(1 + 1 / N);
+        const double var = row_is_mean[r] ? std::max(g.first / g.second, row_var[r])
+                                          : g.first / g.second;
+        const double sigma = std::sqrt(var) * std::sqrt(1 + 1 / N);
         obs_.labels.push_back(row_label[r]);
         obs_.values.push_back(exp_t[r]);
         obs_.noise.push_back(std::max(sigma, 1e-6));
@@ -169,7 +174,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     obs_.coordinate_unit = "m";
     obs_.noise_source = "ensemble spread of " + std::to_string(members.size()) +
                         " assemblies (generation seeds " + o.get_text("grain_liquid.seeds") +
-                        "), pooled per profile, x sqrt(1 + 1/N)";
+                        "), pooled per profile (a profile mean: at least its own), x sqrt(1 + 1/N)";
     obs_.error_metric = "RMS over the observables of (measured - model) / noise (profile means "
                         "and deviations of displacement / push-plate displacement and eps_vol)";
     facts_ = {{"experiment", fs::absolute(experiment_dir_).string()},
