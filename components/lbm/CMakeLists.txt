@@ -7,14 +7,23 @@ add_library(mush_lbm
   lbm/geometry/disk.cpp
   lbm/sweep_generic.cpp
 )
-# The hot loop once more for AVX2, chosen at run time when the CPU has it (lbm/isa.hpp).
+# The hot loop once more for AVX2 and for AVX-512, each chosen at run time when the CPU has it
+# (lbm/isa.hpp). GCC prefers 256-bit vectors even with AVX-512 unless told otherwise.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-mavx2 MUSH_LBM_COMPILER_HAS_AVX2)
+check_cxx_compiler_flag("-mavx512f -mprefer-vector-width=512" MUSH_LBM_COMPILER_HAS_AVX512)
 if(MUSH_LBM_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_sources(mush_lbm PRIVATE lbm/sweep_avx2.cpp)
   set_source_files_properties(lbm/sweep_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  set(mush_lbm_isa_builds MUSH_LBM_HAVE_AVX2_BUILD=1)
+  if(MUSH_LBM_COMPILER_HAS_AVX512)
+    target_sources(mush_lbm PRIVATE lbm/sweep_avx512.cpp)
+    set_source_files_properties(lbm/sweep_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                                "-mavx512f;-mprefer-vector-width=512;-ffp-contract=off")
+    list(APPEND mush_lbm_isa_builds MUSH_LBM_HAVE_AVX512_BUILD=1)
+  endif()
   set_source_files_properties(lbm/sweep_generic.cpp PROPERTIES COMPILE_DEFINITIONS
-                              MUSH_LBM_HAVE_AVX2_BUILD=1)
+                              "${mush_lbm_isa_builds}")
 endif()
 target_include_directories(mush_lbm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # "lbm/solver.hpp", "validation/register.hpp"
 target_link_libraries(mush_lbm PUBLIC mush_exchange OpenMP::OpenMP_CXX)

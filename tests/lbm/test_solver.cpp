@@ -117,7 +117,7 @@ TEST_CASE("bad geometry input is refused") {
     CHECK_THROWS_AS(Solver(p), mush::InputError);
 }
 
-TEST_CASE("the AVX2 and baseline builds of the sweep agree bit for bit") {
+TEST_CASE("the AVX-512, AVX2 and baseline builds of the sweep agree bit for bit") {
     const size_t n = 40;
     SolverParameters p = small(n, n);
     p.body_acceleration = {0.3, 0.1};
@@ -126,17 +126,23 @@ TEST_CASE("the AVX2 and baseline builds of the sweep agree bit for bit") {
              us);
     for (CollisionModel c : {CollisionModel::TRT, CollisionModel::BGK, CollisionModel::MRT}) {
         p.collision = c;
-        Solver fast(p);
+        Solver fast(p); // the widest build this CPU runs
+        setenv("MUSH_LBM_NO_AVX512", "1", 1);
+        Solver avx2(p);
+        unsetenv("MUSH_LBM_NO_AVX512");
         setenv("MUSH_LBM_NO_AVX2", "1", 1);
         Solver base(p);
         unsetenv("MUSH_LBM_NO_AVX2");
-        fast.set_solid(eps, us);
-        base.set_solid(eps, us);
-        fast.run(200);
-        base.run(200);
-        for (int i = 0; i < 9; ++i)
+        for (Solver* s : {&fast, &avx2, &base}) {
+            s->set_solid(eps, us);
+            s->run(200);
+        }
+        for (int i = 0; i < 9; ++i) {
             CHECK(fast.lattice().f[i] == base.lattice().f[i]);
+            CHECK(avx2.lattice().f[i] == base.lattice().f[i]);
+        }
         CHECK(fast.hydro_force() == base.hydro_force());
+        CHECK(avx2.hydro_force() == base.hydro_force());
     }
 }
 

@@ -16,7 +16,6 @@ namespace mush::lbm {
 
 inline namespace MUSH_LBM_ISA {
 
-
 // Nodes p in [p0, p1) (padded indices); m = p + interior_shift is the row-major interior index.
 template <class Collision, bool kPsm, bool kForce, SolidOperator kOp, bool kIncompressible>
 void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, size_t p1,
@@ -52,70 +51,79 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
     const double hs = a.hele_shaw, hs_phi = a.hele_shaw_phi;
     const Collision c = col;
 
+    // The node loop, with the Hele-Shaw friction on or off as a compile-time choice: a branch
+    // on it inside the loop (and phi(a) = -expm1(-a)/a, which GCC cannot vectorise) kept the
+    // whole forced loop scalar, 2.7x slower on bench_lbm (session 8).
+    const auto loop = [&]<bool kHeleShaw>() {
 #pragma GCC ivdep
-    for (size_t p = p0; p < p1; ++p) {
-        double f[q] = {s0[p], s1[p], s2[p], s3[p], s4[p], s5[p], s6[p], s7[p], s8[p]};
-        // f holds h = f - w: its sum is rho - 1
-        const double drho = f[0] + f[1] + f[2] + f[3] + f[4] + f[5] + f[6] + f[7] + f[8];
-        const double rho = 1.0 + drho;
-        const double jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8];
-        const double jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8];
-        // He & Luo's incompressible model: momentum and stress carry rho0 (= 1), not rho
-        const double rho_u = kIncompressible ? 1.0 : rho;
-        const double inv_rho = kIncompressible ? 1.0 : 1.0 / rho;
-        double b = 0.0;
-        if constexpr (kPsm)
-            b = weight_b[p];
-        double fx = 0.0, fy = 0.0;
-        if constexpr (kForce) {
-            fx = (1.0 - b) * rho_u * gx;
-            fy = (1.0 - b) * rho_u * gy;
-            if (hs > 0.0) {
-                const double a_b = (1.0 - b) * hs;
-                hele_shaw::add_friction(a_b, kPsm ? hele_shaw::step_factor(a_b) : hs_phi, jx, jy,
-                                        fx, fy);
+        for (size_t p = p0; p < p1; ++p) {
+            double f[q] = {s0[p], s1[p], s2[p], s3[p], s4[p], s5[p], s6[p], s7[p], s8[p]};
+            // f holds h = f - w: its sum is rho - 1
+            const double drho = f[0] + f[1] + f[2] + f[3] + f[4] + f[5] + f[6] + f[7] + f[8];
+            const double rho = 1.0 + drho;
+            const double jx = f[1] - f[3] + f[5] - f[6] - f[7] + f[8];
+            const double jy = f[2] - f[4] + f[5] + f[6] - f[7] - f[8];
+            // He & Luo's incompressible model: momentum and stress carry rho0 (= 1), not rho
+            const double rho_u = kIncompressible ? 1.0 : rho;
+            const double inv_rho = kIncompressible ? 1.0 : 1.0 / rho;
+            double b = 0.0;
+            if constexpr (kPsm)
+                b = weight_b[p];
+            double fx = 0.0, fy = 0.0;
+            if constexpr (kForce) {
+                fx = (1.0 - b) * rho_u * gx;
+                fy = (1.0 - b) * rho_u * gy;
+                if constexpr (kHeleShaw) {
+                    const double a_b = (1.0 - b) * hs;
+                    hele_shaw::add_friction(a_b, kPsm ? hele_shaw::step_factor(a_b) : hs_phi, jx,
+                                            jy, fx, fy);
+                }
             }
-        }
-        const double ux = (jx + 0.5 * fx) * inv_rho;
-        const double uy = (jy + 0.5 * fy) * inv_rho;
-        double feq[q], delta[q];
-        d2q9::equilibrium_deviation(drho, rho_u, ux, uy, feq);
-        c.relax(f, feq, delta);
-        if constexpr (kPsm) {
-            #pragma GCC unroll 9
-            for (int i = 0; i < q; ++i)
-                delta[i] *= (1.0 - b);
-        }
-        if constexpr (kForce) {
-            double src[q];
-            guo::source(ux, uy, fx, fy, src);
-            c.add_source(src, delta);
-        }
-        if constexpr (kPsm) {
-            double feq_s[q], omega_s[q];
-            d2q9::equilibrium_deviation(drho, rho_u, solid_ux[p], solid_uy[p], feq_s);
-            solid_operator<kOp>(f, feq, feq_s, omega, omega_s);
-            double px = 0.0, py = 0.0;
-            #pragma GCC unroll 9
-            for (int i = 0; i < q; ++i) {
-                const double t = b * omega_s[i];
-                delta[i] += t;
-                px += t * d2q9::cx[i];
-                py += t * d2q9::cy[i];
+            const double ux = (jx + 0.5 * fx) * inv_rho;
+            const double uy = (jy + 0.5 * fy) * inv_rho;
+            double feq[q], delta[q];
+            d2q9::equilibrium_deviation(drho, rho_u, ux, uy, feq);
+            c.relax(f, feq, delta);
+            if constexpr (kPsm) {
+#pragma GCC unroll 9
+                for (int i = 0; i < q; ++i)
+                    delta[i] *= (1.0 - b);
             }
-            force_x[p] = -px;
-            force_y[p] = -py;
+            if constexpr (kForce) {
+                double src[q];
+                guo::source(ux, uy, fx, fy, src);
+                c.add_source(src, delta);
+            }
+            if constexpr (kPsm) {
+                double feq_s[q], omega_s[q];
+                d2q9::equilibrium_deviation(drho, rho_u, solid_ux[p], solid_uy[p], feq_s);
+                solid_operator<kOp>(f, feq, feq_s, omega, omega_s);
+                double px = 0.0, py = 0.0;
+#pragma GCC unroll 9
+                for (int i = 0; i < q; ++i) {
+                    const double t = b * omega_s[i];
+                    delta[i] += t;
+                    px += t * d2q9::cx[i];
+                    py += t * d2q9::cy[i];
+                }
+                force_x[p] = -px;
+                force_y[p] = -py;
+            }
+            d0[p] = f[0] + delta[0];
+            d1[p] = f[1] + delta[1];
+            d2[p] = f[2] + delta[2];
+            d3[p] = f[3] + delta[3];
+            d4[p] = f[4] + delta[4];
+            d5[p] = f[5] + delta[5];
+            d6[p] = f[6] + delta[6];
+            d7[p] = f[7] + delta[7];
+            d8[p] = f[8] + delta[8];
         }
-        d0[p] = f[0] + delta[0];
-        d1[p] = f[1] + delta[1];
-        d2[p] = f[2] + delta[2];
-        d3[p] = f[3] + delta[3];
-        d4[p] = f[4] + delta[4];
-        d5[p] = f[5] + delta[5];
-        d6[p] = f[6] + delta[6];
-        d7[p] = f[7] + delta[7];
-        d8[p] = f[8] + delta[8];
-    }
+    };
+    if (kForce && hs > 0.0)
+        loop.template operator()<true>();
+    else
+        loop.template operator()<false>();
 }
 
 } // namespace MUSH_LBM_ISA

@@ -106,7 +106,10 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
         throw InputError("TRT magic parameter must be positive, got " +
                          std::to_string(p_.trt_magic));
     lat_ = Lattice(p_.nx, p_.ny);
+    // MUSH_LBM_NO_AVX2 runs the baseline build, MUSH_LBM_NO_AVX512 at most the AVX2 one (tests
+    // compare them bit for bit)
     use_avx2_ = cpu_has_avx2() && std::getenv("MUSH_LBM_NO_AVX2") == nullptr;
+    use_avx512_ = use_avx2_ && cpu_has_avx512() && std::getenv("MUSH_LBM_NO_AVX512") == nullptr;
     const size_t n = nodes();
     kind_.assign(n, static_cast<uint8_t>(NodeKind::Liquid));
     eps_.assign(n, 0.0);
@@ -555,7 +558,9 @@ void Solver::sweep() {
     // Small lattices step in well under a millisecond: there a thread team costs more than it
     // gains (and stalls when a core is shared), so they run on one thread.
     st.parallel = active_count_ > kParallelThreshold;
-    if (use_avx2_)
+    if (use_avx512_)
+        sweep_avx512(st);
+    else if (use_avx2_)
         sweep_avx2(st);
     else
         sweep_generic(st);

@@ -171,7 +171,7 @@ class Solver {
     double hele_shaw_rate_ = 0; // 12 nu dt / h^2, per step
     long step_ = 0;
     bool mach_warned_ = false;
-    bool use_avx2_ = false;
+    bool use_avx2_ = false, use_avx512_ = false; // the sweep builds this CPU runs (isa.hpp)
     std::function<double(size_t, size_t, int)> wall_fraction_;
 };
 

@@ -48,6 +48,8 @@ struct SweepSetup {
 
 void sweep_generic(const SweepSetup& s);
 void sweep_avx2(const SweepSetup& s);
+void sweep_avx512(const SweepSetup& s);
 bool cpu_has_avx2();
+bool cpu_has_avx512();
 
 } // namespace mush::lbm

@@ -14,8 +14,19 @@ bool cpu_has_avx2() {
 #endif
 }
 
+bool cpu_has_avx512() {
+#if defined(__x86_64__) && defined(__GNUC__) && defined(MUSH_LBM_HAVE_AVX512_BUILD)
+    return __builtin_cpu_supports("avx512f");
+#else
+    return false;
+#endif
+}
+
 #ifndef MUSH_LBM_HAVE_AVX2_BUILD
 void sweep_avx2(const SweepSetup& s) { sweep_generic(s); }
+#endif
+#ifndef MUSH_LBM_HAVE_AVX512_BUILD
+void sweep_avx512(const SweepSetup& s) { sweep_avx2(s); }
 #endif
 
 } // namespace mush::lbm
