@@ -231,6 +231,9 @@ TEST_CASE("a disk translating through a closed box: the liquid keeps its mass") 
     p.bulk_modulus = p.rho0 * p.dx * p.dx / (3 * p.dt * p.dt); // the LBM's, 3.35 Pa
     p.liquid_permeability = p.dx * p.dx / 12;
     p.face_mean = mush::darcy::FaceMean::Arithmetic;
+    // the discretisation's balance, not the solver's: at the default 1e-8 the CG residual
+    // itself adds 1.3e-9 of the liquid over these 1000 steps
+    p.cg_tolerance = 1e-12;
     const double V = 3e-4, r = 6 * p.dx, phi_min = 1 - p.permeability.max_solid_fraction;
     Solver s(p);
     std::vector<double> eps(n), us(2 * n);

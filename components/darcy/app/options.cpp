@@ -121,8 +121,10 @@ Options declare() {
               "enough), direct (Eigen SimplicialLDLT every step), cg (the kept factorisation "
               "from the start: LDLT up to 2e4 unknowns, incomplete Cholesky above)",
               {"auto", "direct", "cg"})
-        .real("darcy.cg_tolerance", 1e-12, "1", "relative residual of the conjugate gradient", 0, 1,
-              true)
+        .real("darcy.cg_tolerance", 1e-8, "1",
+              "relative residual of the conjugate gradient (1e-8: node forces within 2e-8 of the "
+              "largest against a 1e-12 solve, 35% fewer iterations)",
+              0, 1, true)
         .real("darcy.refactor_tolerance", 0.05, "1",
               "a factorisation kept as CG preconditioner is recomputed when diag(A) has changed "
               "by more than this (RMS relative change over the unknowns) since it was made",

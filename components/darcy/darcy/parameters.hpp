@@ -57,7 +57,13 @@ struct Parameters {
     // the liquid carried by the solid (Solver::hele_shaw_resistance, docs/darcy.md).
     double hele_shaw_gap = 0;
     LinearSolver linear_solver = LinearSolver::Automatic;
-    double cg_tolerance = 1e-12; // relative residual of the conjugate gradient
+    // Relative residual of the conjugate gradient. 1e-8 against 1e-12, 49 moving disks in a closed
+    // box at the lattice bulk modulus over 1500 steps: node forces within 2.0e-8 of the largest,
+    // pressures within 2.2e-8, 9.7 Jacobi-CG iterations a step instead of 15.0. The error does
+    // not grow from step to step (each solve is of the whole system from the last pressure); the
+    // liquid's mass, whose balance is the residual, drifts by 1.3e-9 over 1000 steps of a disk
+    // crossing a closed box (4e-10 at 1e-12).
+    double cg_tolerance = 1e-8;
     // Automatic: a factorisation used as CG preconditioner is refreshed when diag(A) has changed
     // by more than this (relative) since it was computed (PressureSystem).
     double refactor_tolerance = 0.05;
