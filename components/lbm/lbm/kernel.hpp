@@ -120,10 +120,13 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
             d8[p] = f[8] + delta[8];
         }
     };
-    if (kForce && hs > 0.0)
-        loop.template operator()<true>();
-    else
-        loop.template operator()<false>();
+    if constexpr (kForce) {
+        if (hs > 0.0) {
+            loop.template operator()<true>();
+            return;
+        }
+    }
+    loop.template operator()<false>();
 }
 
 } // namespace MUSH_LBM_ISA
