@@ -124,8 +124,13 @@ TEST_CASE("the AVX-512, AVX2 and baseline builds of the sweep agree bit for bit"
     std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
     add_disk({20 * p.dx, 18 * p.dx, 7.7 * p.dx, 2e-5, -1e-5, 3.0}, n, n, p.dx, true, false, eps,
              us);
-    for (CollisionModel c : {CollisionModel::TRT, CollisionModel::BGK, CollisionModel::MRT}) {
-        p.collision = c;
+    // the three collision models, then TRT with the Hele-Shaw friction (its own loop variant)
+    for (int pass = 0; pass < 4; ++pass) {
+        p.collision = pass == 1 ? CollisionModel::BGK
+                      : pass == 2 ? CollisionModel::MRT
+                                  : CollisionModel::TRT;
+        p.hele_shaw_gap = pass == 3 ? 3 * p.dx : 0.0;
+        INFO("pass " << pass);
         Solver fast(p); // the widest build this CPU runs
         setenv("MUSH_LBM_NO_AVX512", "1", 1);
         Solver avx2(p);

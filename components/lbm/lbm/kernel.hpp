@@ -49,11 +49,13 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
     double* __restrict force_y = a.force_y + interior_shift;
     const double gx = a.gx, gy = a.gy, omega = a.omega;
     const double hs = a.hele_shaw, hs_phi = a.hele_shaw_phi;
+    const double* __restrict hs_phi_b = a.hele_shaw_phi_b + interior_shift;
     const Collision c = col;
 
     // The node loop, with the Hele-Shaw friction on or off as a compile-time choice: a branch
-    // on it inside the loop (and phi(a) = -expm1(-a)/a, which GCC cannot vectorise) kept the
-    // whole forced loop scalar, 2.7x slower on bench_lbm (session 8).
+    // on it inside the loop kept the whole forced loop scalar, 2.7x slower on bench_lbm
+    // (session 8). phi((1 - B) a) = -expm1(-(1 - B) a) / ((1 - B) a) of a partially saturated
+    // node comes from an array the solver fills with B, as GCC cannot vectorise expm1.
     const auto loop = [&]<bool kHeleShaw>() {
 #pragma GCC ivdep
         for (size_t p = p0; p < p1; ++p) {
@@ -75,8 +77,7 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
                 fy = (1.0 - b) * rho_u * gy;
                 if constexpr (kHeleShaw) {
                     const double a_b = (1.0 - b) * hs;
-                    hele_shaw::add_friction(a_b, kPsm ? hele_shaw::step_factor(a_b) : hs_phi, jx,
-                                            jy, fx, fy);
+                    hele_shaw::add_friction(a_b, kPsm ? hs_phi_b[p] : hs_phi, jx, jy, fx, fy);
                 }
             }
             const double ux = (jx + 0.5 * fx) * inv_rho;

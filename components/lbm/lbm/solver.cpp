@@ -124,6 +124,8 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
                          std::to_string(p_.hele_shaw_gap));
     hele_shaw_rate_ =
         hele_shaw::lattice_rate(units_.kinematic_viscosity(), units_.dt, p_.hele_shaw_gap);
+    if (hele_shaw_rate_ > 0)
+        hele_shaw_phi_b_.assign(n, hele_shaw::step_factor(hele_shaw_rate_));
     rebuild();
     initialise_uniform(p_.rho0, 0.0, 0.0);
 }
@@ -411,6 +413,8 @@ void Solver::rebuild() {
                 b = psm_weight(p_.psm_weighting, eps_[m], tau);
         }
         weight_b_[m] = b;
+        if (hele_shaw_rate_ > 0)
+            hele_shaw_phi_b_[m] = hele_shaw::step_factor((1.0 - b) * hele_shaw_rate_);
         if (cls != 2) {
             force_x_[m] = 0.0;
             force_y_[m] = 0.0;
@@ -540,6 +544,8 @@ void Solver::sweep() {
     a.gy = gy_;
     a.hele_shaw = hele_shaw_rate_;
     a.hele_shaw_phi = hele_shaw::step_factor(hele_shaw_rate_);
+    // never read without the friction (the kernel's friction branch is not compiled in)
+    a.hele_shaw_phi_b = hele_shaw_rate_ > 0 ? hele_shaw_phi_b_.data() : weight_b_.data();
     a.omega = 1.0 / units_.tau();
     a.stride = static_cast<long>(lat_.stride);
     st.runs = runs_.data();
@@ -612,7 +618,7 @@ void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
             double fx = (1.0 - b) * ru * gx_, fy = (1.0 - b) * ru * gy_;
             if (hele_shaw_rate_ > 0) {
                 const double a_b = (1.0 - b) * hele_shaw_rate_;
-                hele_shaw::add_friction(a_b, hele_shaw::step_factor(a_b), jx, jy, fx, fy);
+                hele_shaw::add_friction(a_b, hele_shaw_phi_b_[m], jx, jy, fx, fy);
             }
             ux[m] = (jx + 0.5 * fx) / ru;
             uy[m] = (jy + 0.5 * fy) / ru;

@@ -160,6 +160,7 @@ class Solver {
     std::vector<double> eps_;        // [ny*nx]
     std::vector<double> us_x_, us_y_; // lattice units [ny*nx]
     std::vector<double> weight_b_;   // [ny*nx]
+    std::vector<double> hele_shaw_phi_b_; // [ny*nx] phi((1 - B) a), when the friction is on
     std::vector<uint8_t> node_class_; // [ny*nx] 0 inactive, 1 liquid, 2 PSM (rebuild's scratch)
     std::vector<double> force_x_, force_y_; // lattice momentum per step [ny*nx]
     std::vector<SweepRun> runs_;

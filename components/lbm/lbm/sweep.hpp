@@ -19,8 +19,10 @@ struct KernelArrays {
     double* force_x = nullptr; // momentum taken by the solid per step, lattice units
     double* force_y = nullptr;
     double gx = 0, gy = 0; // body acceleration, lattice units
-    // Hele-Shaw wall friction (forcing/hele_shaw.hpp): rate a per step, phi(a) at B = 0
+    // Hele-Shaw wall friction (forcing/hele_shaw.hpp): rate a per step, phi(a) at B = 0, and
+    // per node phi((1 - B) a) (not read when the friction is off)
     double hele_shaw = 0, hele_shaw_phi = 1;
+    const double* hele_shaw_phi_b = nullptr;
     double omega = 1;      // 1/tau (for the superposition operator)
     long stride = 0;       // padded row length
 };
