@@ -62,7 +62,7 @@ struct Parameters {
     // pressures within 2.2e-8, 9.7 Jacobi-CG iterations a step instead of 15.0. The error does
     // not grow from step to step (each solve is of the whole system from the last pressure); the
     // liquid's mass, whose balance is the residual, drifts by 1.3e-9 over 1000 steps of a disk
-    // crossing a closed box (4e-10 at 1e-12).
+    // crossing a closed box (1e-13 at 1e-12).
     double cg_tolerance = 1e-8;
     // Automatic: a factorisation used as CG preconditioner is refreshed when diag(A) has changed
     // by more than this (relative) since it was computed (PressureSystem).
