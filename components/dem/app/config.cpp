@@ -29,6 +29,10 @@ void declare_options(mush::Options& o) {
     o.real("sample.target_packing", 0.89, "1", "packing fraction f_S,pk^0 (sets the grain count)",
            0.1, 1);
     o.integer("sample.seed", 1, "1", "random seed", 0);
+    o.real("sample.size_gradient", 0, "1",
+           "grain size across the sample: diameters scaled by 1 + g (x/W - 1/2), left to right "
+           "(0: uniform, the paper)",
+           -1.9, 1.9);
     o.real("generate.initial_packing", 0.45, "1", "packing of the random placement", 0.05, 0.6);
     o.real("generate.kn", 1e4, "N/m", "generation normal stiffness (paper: 1e4)", 0, 1e12, true);
     o.real("generate.friction", 0.3, "1", "friction during compression", 0, 10);
@@ -147,6 +151,7 @@ SampleSpec sample_spec(const mush::Options& o) {
     s.measured_grains = int(o.get_integer("sample.measured_grains"));
     s.templates = int(o.get_integer("sample.templates"));
     s.seed = uint64_t(o.get_integer("sample.seed"));
+    s.size_gradient = o.get_real("sample.size_gradient");
     s.initial_packing = o.get_real("generate.initial_packing");
     s.kn_generation = o.get_real("generate.kn");
     s.settle_speed = o.get_real("generate.settle_speed");

@@ -90,7 +90,24 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
     }
     rep.mean_template_area = area_sum / double(templates.size());
     const double W = s.width * s.scale, H = s.height * s.scale;
-    const int n = int(std::lround(s.target_packing * W * H / rep.mean_template_area));
+    const double g = s.size_gradient;
+    if (!(std::fabs(g) < 2))
+        throw InputError("sample.size_gradient = " + std::to_string(g) +
+                         ": the smallest grain would have no size; expected |g| < 2");
+    // Grains scaled by f(u) = 1 + g (u - 1/2) at the relative position u = x/BW, placed with a
+    // number density ~ 1/f^2 so that every column of the box holds the same solid area (a
+    // uniform density sweeps the large grains' side past what random placement can fill). Over
+    // the grains the mean of f^2 is then 1 / int_0^1 f^-2 du = 1 - g^2/4.
+    const double area_factor = 1 - g * g / 4;
+    const double f_left = 1 - g / 2, f_right = 1 + g / 2;
+    auto column_of = [&](double uniform) { // inverse CDF of the density ~ 1/f^2
+        if (g == 0)
+            return uniform;
+        const double f = 1 / (1 / f_left - uniform * (1 / f_left - 1 / f_right));
+        return std::clamp((f - 1) / g + 0.5, 0.0, 1.0);
+    };
+    const int n =
+        int(std::lround(s.target_packing * W * H / (rep.mean_template_area * area_factor)));
     if (n < 10)
         throw InputError("sample too small: " + std::to_string(n) + " grains (raise scale)");
 
@@ -99,7 +116,7 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
     const double BW = W * grow, BH = H * grow;
     double r_max = 0;
     for (const auto& t : templates)
-        r_max = std::max(r_max, t.radius + t.half_separation);
+        r_max = std::max(r_max, (t.radius + t.half_separation) * (1 + 0.5 * std::fabs(g)));
     const double cell = 2 * r_max;
     const int gx = int(BW / cell) + 1, gy = int(BH / cell) + 1;
     std::vector<std::vector<CircleShape>> grid(size_t(gx * gy));
@@ -110,11 +127,23 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
     std::vector<Placed> placed;
     std::uniform_int_distribution<size_t> pick(0, templates.size() - 1);
     for (int k = 0; k < n; ++k) {
-        const auto& t = templates[pick(rng)];
+        const auto& t0 = templates[pick(rng)];
+        // With a gradient the grain's column (and so its size) is drawn once and only its height
+        // and angle are retried: redrawing the column at every failed try would favour the
+        // columns with room, those of the small grains. Without one the draws are those of the code
+        // before the gradient existed (same seeds, same packs).
+        const double column = g != 0 ? column_of(U(rng)) : 0.0;
         bool ok = false;
         for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
+            const double ux = g == 0 ? U(rng) : attempt < 10000 ? column : column_of(U(rng));
+            TwoCircleTemplate t = t0;
+            if (g != 0) {
+                const double f = 1 + g * (ux - 0.5);
+                t.radius *= f;
+                t.half_separation *= f;
+            }
             const double ext = t.radius + t.half_separation;
-            const Vec2 c{ext + (BW - 2 * ext) * U(rng), ext + (BH - 2 * ext) * U(rng)};
+            const Vec2 c{ext + (BW - 2 * ext) * ux, ext + (BH - 2 * ext) * U(rng)};
             const auto cs = t.circles(c, 2 * std::numbers::pi * U(rng));
             const int cx = int(c.x() / cell), cy = int(c.y() / cell);
             ok = true;

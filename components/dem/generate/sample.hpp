@@ -23,6 +23,11 @@ struct SampleSpec {
     int measured_grains = 120, templates = 20;
     double target_packing = 0.89;           // f_S,pk^0 (Table 3): sets the grain count
     uint64_t seed = 1;
+    // Grain size varying across the sample: a grain placed at x (0 at the left edge of the
+    // placement box, BW at the right) is its template scaled by f = 1 + size_gradient (x/BW - 1/2),
+    // from (1 - g/2) to (1 + g/2) left to right, with the number of grains per column ~ 1/f^2 so
+    // that the packing stays uniform. Segregated casts have such gradients; 0: none (the paper).
+    double size_gradient = 0;
     // Generation stage.
     double initial_packing = 0.45;          // packing of the random placement
     double kn_generation = 1e4;             // N/m
