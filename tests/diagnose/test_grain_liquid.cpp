@@ -101,6 +101,28 @@ TEST_CASE("grain-liquid fixture with an effect outside the library",
     CHECK(o.d.final.error > 1.5 * o.d.base.noise_floor);
 }
 
+// The issue's example of an effect outside the library: a grain-size gradient across the
+// sample (diameters 0.6 to 1.4 of the mean, at the same packing). The loop must end "no known
+// effect explains the residual". With the small grains on the left (a stiffer left side) a side
+// wall explains part of it (0.40 of chi2, measured): it may be added, but the chi2 it leaves is
+// not noise (70.3 for 41 dof, p = 0.003), so the verdict stays unexplained.
+void require_outside_effect_not_explained(const Outcome& o) {
+    for (int k : o.d.added)
+        WARN("added " << o.effects[size_t(k)].name << " (partly explained)");
+    CHECK(o.d.verdict == verdict_unexplained);
+    CHECK_FALSE(o.d.base_model_sufficient);
+}
+
+TEST_CASE("grain-liquid fixture with a grain-size gradient (larger on the right)",
+          "[grain_liquid][outside_size_gradient]") {
+    require_outside_effect_not_explained(diagnose_fixture("outside_size_gradient"));
+}
+
+TEST_CASE("grain-liquid fixture with a grain-size gradient (larger on the left)",
+          "[grain_liquid][outside_size_gradient_left]") {
+    require_outside_effect_not_explained(diagnose_fixture("outside_size_gradient_left"));
+}
+
 TEST_CASE("grain-liquid fixture with a side wall", "[grain_liquid][side_wall]") {
     require_found(diagnose_fixture("side_wall"), "side_wall", "presence", 1.0);
 }

@@ -23,6 +23,10 @@ void declare_loop_options(Options& o) {
     o.integer("diagnose.max_effects", 4, "1", "at most this many effects are added", 0, 20);
     o.real("diagnose.explained_factor", 1.5, "1",
            "the residual counts as explained when the error is within this x the noise floor", 1);
+    o.real("diagnose.explained_p", 0.01, "1",
+           "... and when a chi-square variable of its degrees of freedom exceeds its chi2 with at "
+           "least this probability (0: the error factor alone)",
+           0, 1);
     o.flag("diagnose.stop_at_noise", true,
            "add nothing to a residual whose chi2 is consistent with the noise floor (chi-square "
            "test of the fit, at diagnose.alpha)");
@@ -36,6 +40,7 @@ LoopSettings loop_settings(const Options& o) {
     s.attribution.refit = o.get_text("diagnose.attribution") == "refit";
     s.max_effects = int(o.get_integer("diagnose.max_effects"));
     s.explained_factor = o.get_real("diagnose.explained_factor");
+    s.explained_p = o.get_real("diagnose.explained_p");
     s.stop_at_noise = o.get_flag("diagnose.stop_at_noise");
     return s;
 }

@@ -97,7 +97,9 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
     }
     d.final_fit = current;
     d.final = res;
-    const bool at_floor = d.final.error <= s.explained_factor * d.final.noise_floor;
+    d.final_p_noise = d.final.dof > 0 ? gsl_cdf_chisq_Q(d.final.chi2, d.final.dof) : 1.0;
+    const bool at_floor = d.final.error <= s.explained_factor * d.final.noise_floor &&
+                          d.final_p_noise >= s.explained_p;
     // Two verdicts, as summary.json promises; a base model already at the floor is "explained"
     // with nothing added (`base_model_sufficient` says so).
     d.verdict = at_floor ? verdict_explained : verdict_unexplained;

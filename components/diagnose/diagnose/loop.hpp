@@ -9,8 +9,10 @@
 //   5. verdict (below); report.hpp writes it out.
 // Verdicts:
 //   "explained"        the error after (with the effects added, if any) is within
-//                      `explained_factor` of the noise floor; with nothing added (the base model
-//                      is at the floor and no candidate is significant) `base_model_sufficient`;
+//                      `explained_factor` of the noise floor and its chi2 is consistent with the
+//                      noise (a chi-square variable of its degrees of freedom exceeds it with
+//                      probability >= `explained_p`); with nothing added (the base model is at
+//                      the floor and no candidate is significant) `base_model_sufficient`;
 //   "no known effect explains the residual"  otherwise: no candidate is significant while the
 //                      residual is above the floor, or the added ones leave it above the floor
 //                      (then `partly_explained` is true: what was added is real, the rest is
@@ -31,6 +33,11 @@ struct LoopSettings {
     AttributionSettings attribution;
     int max_effects = 4;           // at most this many effects are switched on
     double explained_factor = 1.5; // error <= this x noise floor counts as explained
+    // ... and the chi2 left must be one that noise reaches with probability >= explained_p: with
+    // ~40 observables an RMS error of 1.5 x the floor is a chi2/dof of 2.25, which noise alone
+    // gives with p ~ 1e-5. A grain-size gradient (outside the library) was put down to a side
+    // wall that explained 0.40 of chi2 and left 70.3 for 41 dof (p = 0.003) at 1.28 x the floor.
+    double explained_p = 0.01;
     // A residual whose chi2 a chi-square variable of its degrees of freedom exceeds with
     // probability >= alpha is noise: nothing is added to it, however a candidate scores.
     bool stop_at_noise = true;
@@ -51,6 +58,7 @@ struct Diagnosis {
     std::vector<LoopStep> steps; // the last step adds nothing (why the loop stopped)
     FitResult final_fit;
     ResidualSummary final;
+    double final_p_noise = 1; // P(chi-square of final.dof > final.chi2)
     std::vector<int> added;
     std::string verdict;
     bool partly_explained = false;

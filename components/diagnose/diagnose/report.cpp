@@ -153,6 +153,7 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["model"] = model.name();
     j["verdict"] = d.verdict;
     j["partly_explained"] = d.partly_explained;
+    j["final_p_noise"] = d.final_p_noise;
     j["base_model_sufficient"] = d.base_model_sufficient;
     j["error_after_over_noise_floor"] =
         d.final.noise_floor > 0 ? d.final.error / d.final.noise_floor : 0.0;
@@ -210,7 +211,8 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
                      {"max_combination", s.attribution.max_combination},
                      {"attribution", s.attribution.refit ? "refit" : "linear"},
                      {"max_effects", s.max_effects},
-                     {"explained_factor", s.explained_factor}};
+                     {"explained_factor", s.explained_factor},
+                     {"explained_p", s.explained_p}};
     j["model_details"] = model.describe();
     return j;
 }
@@ -232,8 +234,9 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
     if (d.partly_explained)
         o << " Partly explained: the added effects lower the error from " << num(d.base.error)
           << " to " << num(d.final.error) << "; what remains is "
-          << num(d.final.error / d.final.noise_floor, "%.3g")
-          << " x the noise floor and no candidate explains it.";
+          << num(d.final.error / d.final.noise_floor, "%.3g") << " x the noise floor (chi2 "
+          << num(d.final.chi2) << " for " << d.final.dof << " degrees of freedom, p = "
+          << num(d.final_p_noise, "%.3g") << ") and no candidate explains it.";
     o << "\n\n";
     o << "| | error | noise floor | chi2 / dof |\n|---|---|---|---|\n";
     o << "| base model | " << num(d.base.error) << " | " << num(d.base.noise_floor) << " | "
@@ -262,7 +265,10 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
                 "with the parameters already free. ")
       << "Uncertainties are 1 sigma from the fit covariance, scaled by chi2/dof when that exceeds "
          "1. Verdict \"explained\" needs the error after within "
-      << num(s.explained_factor, "%.3g") << " x the noise floor.\n\n";
+      << num(s.explained_factor, "%.3g")
+      << " x the noise floor and its chi2 one that noise reaches with p >= "
+      << num(s.explained_p, "%.3g") << " (here p = " << num(d.final_p_noise, "%.3g")
+      << ").\n\n";
     o << "## Base fit\n\n" << md_parameters(d.base_fit) << "\n";
     for (size_t k = 0; k < d.steps.size(); ++k) {
         const auto& st = d.steps[k];
