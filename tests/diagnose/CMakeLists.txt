@@ -30,7 +30,9 @@ if(MUSH_GRAIN_LIQUID_FIXTURES)
   endforeach()
   # Measured short (docs/diagnose.md, grain-liquid fixtures): reported, not gating.
   mush_mark_known_short(diagnose.grain_liquid.gravity
-    "gravity ranks first and is added, but g = 0.65 +- 0.11 m/s^2 against 1.0, 1.78 x the floor")
+    "gravity ranks first and is added (g = 1.215 +- 0.079 m/s^2), the error falls to 0.52 of before")
+  mush_mark_known_short(diagnose.grain_liquid.side_wall
+    "at 1 d the side wall's error before is 1.93 x the floor: half of it is below the floor")
   mush_mark_known_short(diagnose.grain_liquid.hele_shaw
     "Hele-Shaw friction of a 200 um gap moves the displacement fields less than the noise floor")
 endif()

@@ -16,6 +16,8 @@
 #include "lbm/geometry/disk.hpp"
 #include "validation/cases.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -31,7 +33,7 @@ struct Coefficients {
 };
 
 Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool incompressible,
-                 bool interpolated, WallInterpolation scheme) {
+                 bool interpolated, WallInterpolation scheme, double steady_tolerance) {
     const double dx = kD / nodes_per_diameter;
     SolverParameters p;
     p.ny = static_cast<size_t>(std::lround(kH / dx));
@@ -141,14 +143,18 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool
     const double t0 = mush::wall_seconds();
     double previous_cd = 0;
     const long chunk = 500;
-    const int max_chunks = static_cast<int>(80 * nodes_per_diameter / 20 * 0.1 / u_max_lattice);
+    // The step budget grows by a factor 2 per decade of tolerance below 1e-5 (the slowest mode,
+    // viscous diffusion across the channel, decays over H^2 / (pi^2 nu), 3e4 steps at D = 60).
+    const double budget = std::max(1.0, std::pow(2.0, std::log10(1e-5 / steady_tolerance)));
+    const int max_chunks =
+        static_cast<int>(budget * 80 * nodes_per_diameter / 20 * 0.1 / u_max_lattice);
     for (int k = 0; k < max_chunks; ++k) {
         s.run(chunk);
         c.steps += chunk;
         const auto f = body_force();
         c.cd = f[0] * scale;
         c.cl = f[1] * scale;
-        if (k > 4 && std::abs(c.cd - previous_cd) < 1e-5 * std::abs(c.cd))
+        if (k > 4 && std::abs(c.cd - previous_cd) < steady_tolerance * std::abs(c.cd))
             break;
         previous_cd = c.cd;
     }
@@ -178,13 +184,18 @@ mush::validation::Case cylinder_2d1() {
                                                      : WallInterpolation::CentralLinear;
                 const size_t nd = env_d ? std::strtoul(env_d, nullptr, 10) : 60;
                 const double u_lattice = env_u ? std::strtod(env_u, nullptr) : 0.1;
+                // Steady when c_D changes by less than this (relative) over 500 steps.
+                const char* env_tol = std::getenv("MUSH_LBM_CYLINDER_STEADY");
+                const double tol = env_tol ? std::strtod(env_tol, nullptr) : 1e-5;
+                if (!(tol > 0 && tol < 1e-2))
+                    throw InputError("MUSH_LBM_CYLINDER_STEADY must be in (0, 1e-2)");
                 if (nd < 4 || nd % 10 != 0 || !(u_lattice > 0 && u_lattice < 0.3))
                     throw InputError("MUSH_LBM_CYLINDER_D must be a multiple of 10 (>= 10) and "
                                      "MUSH_LBM_CYLINDER_U in (0, 0.3)");
                 mush::validation::CaseResult res;
                 for (bool psm : {false, true}) {
                     const Coefficients c =
-                        run(nd, psm, u_lattice, incompressible, interpolated, scheme);
+                        run(nd, psm, u_lattice, incompressible, interpolated, scheme, tol);
                     const std::string tag = psm             ? " (PSM disk)"
                                             : !interpolated ? " (bounce-back)"
                                             : scheme == WallInterpolation::Bouzidi
@@ -205,7 +216,8 @@ mush::validation::Case cylinder_2d1() {
                        << " equilibrium, tau = "
                        << 3.0 * kNu * (u_lattice * (kD / nd) / kUmax) / ((kD / nd) * (kD / nd)) +
                               0.5
-                       << ", " << c.steps << " steps (" << c.wall_s << " s): c_D = " << c.cd
+                       << ", " << c.steps << " steps to a c_D change below " << tol
+                       << " per 500 (" << c.wall_s << " s): c_D = " << c.cd
                        << ", c_L = " << c.cl << ", dp = " << c.dp << " Pa";
                     res.notes.push_back(os.str());
                 }
