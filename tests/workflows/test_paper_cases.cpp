@@ -80,7 +80,7 @@ struct Outcome {
 // `mush run INI OPTIONS` for `travel` mean diameters of plate travel at 30 um/s, one coupling
 // step of 6.66e-4 s, then the figures of its analysis.
 Outcome run_workflow(const std::string& label, const std::string& ini_and_options, double travel,
-                     double d_mean);
+                     double d_mean, double coupling_dt = 6.66e-4);
 
 Outcome run_case(const std::string& name) {
     // B at 0.3: at 0.25 (about 440 grains) its plate stress, after the stress-free membrane
@@ -99,8 +99,8 @@ Outcome run_case(const std::string& name) {
 }
 
 Outcome run_workflow(const std::string& name, const std::string& ini_and_options, double travel,
-                     double d_mean) {
-    const long steps = std::lround(travel * d_mean / (30e-6 * 6.66e-4));
+                     double d_mean, double coupling_dt) {
+    const long steps = std::lround(travel * d_mean / (30e-6 * coupling_dt));
     const fs::path out =
         fs::temp_directory_path() / ("mush-paper-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(out);
@@ -183,7 +183,8 @@ TEST_CASE("paper case D (71% solid) is net dilative with suction (its peak is re
     WARN("D: peak then softening: " << (peaks_then_softens(o) ? "yes" : "NO (short)"));
 }
 
-TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's (issue 10)",
+TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's, also at 10 x its "
+          "coupling step (issue 10)",
           "[C_darcy]") {
     // workflows/demo.ini (case C at scale 0.3) to 2 d with each liquid. Measured (session 9):
     // eps_vol +0.0300 (LBM) and +0.0280 (Darcy) at 2 d, fastest grain 7.9e-5 / 8.5e-5 m/s.
@@ -199,4 +200,19 @@ TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's (issu
     CHECK(lbm.mean_dp_final < 0);
     CHECK(darcy.mean_dp_final < 0);
     CHECK(darcy.max_grain_speed < 10 * 30e-6); // no kick: the plate moves at 30 um/s
+
+    // The Darcy liquid has no inertia or sound to resolve: coupled at 10 x the LBM's step (the
+    // same DEM step, 50 substeps; K_f held at the LBM lattice's 3.351 Pa, which lbm-lattice
+    // storage would otherwise take from the longer step) it gives the same run. Measured
+    // (session 10): eps_vol +0.02803 against +0.02796, mean dp -0.2697 against -0.2677 Pa, shear
+    // stage 5.3 s against 15.7 s (the LBM's: 12.9 s).
+    const Outcome fast = run_workflow(
+        "C-darcy-10dt",
+        demo + " --components.lbm=mush-darcy --coupling.dt=6.66e-3 --coupling.n_sub=50"
+               " --lbm:darcy.storage=bulk-modulus --lbm:darcy.bulk_modulus=3.351",
+        2.0, 130e-6, 6.66e-3);
+    CHECK(fast.eps_vol_final == Approx(darcy.eps_vol_final).epsilon(0.02));
+    CHECK(fast.mean_dp_final == Approx(darcy.mean_dp_final).epsilon(0.03));
+    CHECK(fast.final_stress == Approx(darcy.final_stress).epsilon(0.05));
+    CHECK(fast.max_grain_speed < 10 * 30e-6);
 }
