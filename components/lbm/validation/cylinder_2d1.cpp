@@ -29,6 +29,7 @@ constexpr double kH = 0.41, kL = 2.2, kD = 0.1, kUmax = 0.3, kNu = 1e-3, kRho = 
 struct Coefficients {
     double cd = 0, cl = 0, dp = 0;
     long steps = 0;
+    long period = 0; // steps averaged over (one acoustic period of the channel)
     double wall_s = 0;
 };
 
@@ -139,28 +140,50 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool
         return value;
     };
 
-    Coefficients c;
+    // The impulsive start leaves the channel ringing as a quarter-wave resonator (velocity inlet
+    // closed, pressure outlet open): period 4 L / c_s, 9150 steps at D = 60, and its damping,
+    // nu k^2 at k = pi / (2 L), takes ~1e6 steps. Sampled every 500 steps, c_D passed a relative
+    // change of 1e-5 at a turning point of that ringing: the c_D, c_L and dp read off there
+    // moved by up to 0.8% (c_L) when the stop was tightened. So the coefficients are averaged
+    // over whole periods, and steady means two consecutive period means agree.
+    const double cs = 1.0 / std::sqrt(3.0);
+    const long sample = 100;
+    const long period = sample * std::max(1L, std::lround(4.0 * double(nx) / cs / double(sample)));
     const double t0 = mush::wall_seconds();
-    double previous_cd = 0;
-    const long chunk = 500;
-    // The step budget grows by a factor 2 per decade of tolerance below 1e-5 (the slowest mode,
-    // viscous diffusion across the channel, decays over H^2 / (pi^2 nu), 3e4 steps at D = 60).
-    const double budget = std::max(1.0, std::pow(2.0, std::log10(1e-5 / steady_tolerance)));
-    const int max_chunks =
-        static_cast<int>(budget * 80 * nodes_per_diameter / 20 * 0.1 / u_max_lattice);
-    for (int k = 0; k < max_chunks; ++k) {
-        s.run(chunk);
-        c.steps += chunk;
+    Coefficients c, window, previous;
+    long in_window = 0;
+    int windows = 0;
+    const long max_steps = static_cast<long>(
+        std::max(1.0, std::pow(2.0, std::log10(1e-5 / steady_tolerance))) * 500.0 * 80 *
+        double(nodes_per_diameter) / 20 * 0.1 / u_max_lattice);
+    while (c.steps < max_steps) {
+        s.run(sample);
+        c.steps += sample;
         const auto f = body_force();
-        c.cd = f[0] * scale;
-        c.cl = f[1] * scale;
-        if (k > 4 && std::abs(c.cd - previous_cd) < steady_tolerance * std::abs(c.cd))
+        const auto dp = s.pressure_change();
+        window.cd += f[0] * scale;
+        window.cl += f[1] * scale;
+        window.dp += surface_pressure(dp, x0 + 0.15, -1) - surface_pressure(dp, x0 + 0.25, +1);
+        if (++in_window * sample < period)
+            continue;
+        const double k = 1.0 / double(in_window);
+        window.cd *= k;
+        window.cl *= k;
+        window.dp *= k;
+        ++windows;
+        const bool steady =
+            windows > 2 && std::abs(window.cd - previous.cd) < steady_tolerance * std::abs(window.cd);
+        c.cd = window.cd;
+        c.cl = window.cl;
+        c.dp = window.dp;
+        previous = window;
+        window = Coefficients{};
+        in_window = 0;
+        if (steady)
             break;
-        previous_cd = c.cd;
     }
+    c.period = period;
     s.check_health();
-    const auto dp = s.pressure_change();
-    c.dp = surface_pressure(dp, x0 + 0.15, -1) - surface_pressure(dp, x0 + 0.25, +1);
     c.wall_s = mush::wall_seconds() - t0;
     return c;
 }
@@ -184,7 +207,7 @@ mush::validation::Case cylinder_2d1() {
                                                      : WallInterpolation::CentralLinear;
                 const size_t nd = env_d ? std::strtoul(env_d, nullptr, 10) : 60;
                 const double u_lattice = env_u ? std::strtod(env_u, nullptr) : 0.1;
-                // Steady when c_D changes by less than this (relative) over 500 steps.
+                // Steady when the means of c_D over two consecutive acoustic periods agree to this.
                 const char* env_tol = std::getenv("MUSH_LBM_CYLINDER_STEADY");
                 const double tol = env_tol ? std::strtod(env_tol, nullptr) : 1e-5;
                 if (!(tol > 0 && tol < 1e-2))
@@ -216,8 +239,9 @@ mush::validation::Case cylinder_2d1() {
                        << " equilibrium, tau = "
                        << 3.0 * kNu * (u_lattice * (kD / nd) / kUmax) / ((kD / nd) * (kD / nd)) +
                               0.5
-                       << ", " << c.steps << " steps to a c_D change below " << tol
-                       << " per 500 (" << c.wall_s << " s): c_D = " << c.cd
+                       << ", " << c.steps << " steps, means over the last " << c.period
+                       << " (the channel's acoustic period), steady to " << tol << " ("
+                       << c.wall_s << " s): c_D = " << c.cd
                        << ", c_L = " << c.cl << ", dp = " << c.dp << " Pa";
                     res.notes.push_back(os.str());
                 }
