@@ -10,7 +10,7 @@ mush_add_catch_test(test_lbm_interpolated_walls test_interpolated_walls.cpp LIBS
 set(MUSH_LBM_CASES lbm.poiseuille lbm.couette lbm.taylor_green lbm.permeability lbm.moving_disk lbm.cylinder_2d1 lbm.hele_shaw lbm.mrt)
 add_executable(lbm_validate_runner validate_runner.cpp)
 target_link_libraries(lbm_validate_runner PRIVATE mush_lbm_validation)
-# The limit guards against a hang: lbm.cylinder_2d1 takes 75 s alone (D = 60); in a CI run with a
+# The limit guards against a hang: lbm.cylinder_2d1 takes 141 s alone (D 60 and 40); in a CI run with a
 # coupled run beside it, it printed no report rows (most likely it ran past 120 s; known short,
 # not gating, so the suite did not notice).
 if(TARGET mush)
@@ -25,7 +25,9 @@ else()
   endforeach()
 endif()
 mush_mark_known_short(validation.lbm.cylinder_2d1
-  "D 60: c_D 5.5714 / 5.5708 and c_L 0.010843 / 0.010838 in range (links / PSM disk); dp 0.11703 / 0.11694 Pa, 0.14% / 0.2% below 0.1172")
+  "D 60, period-averaged: links dp 0.11705 Pa 0.12% below 0.1172, PSM disk c_D 5.5690 0.02% below 5.57 and dp 0.11690 0.25% below; Richardson D 40-60: all six in their intervals")
+# D 60 and D 40 for each representation: 141 s alone.
+set_tests_properties(validation.lbm.cylinder_2d1 PROPERTIES TIMEOUT 600)
 
 # The executable end to end: a short run of each example, a restart, and a refused input.
 foreach(ex disk_array cylinder couette moving_disk)

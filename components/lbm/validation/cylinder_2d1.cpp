@@ -192,10 +192,10 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool
 mush::validation::Case cylinder_2d1() {
     return {"lbm.cylinder_2d1", "Schaefer-Turek 2D-1 (Re 20): drag, lift, pressure difference", [] {
                 using mush::validation::Metric;
-                // D = 60 nodes at u_max = 0.1 (tau 1.1, 75 s on 2 cores): c_D and c_L inside their
-                // intervals in both representations (at D = 40, u_max = 0.15, 17 s: c_L 1.3% high
-                // with the bounce-back links, c_D 0.17% low with the PSM disk); resolution
-                // studies: MUSH_LBM_CYLINDER_D=20 MUSH_LBM_CYLINDER_U=0.05 mush validate ...; set
+                // D = 60 nodes at u_max = 0.1 (tau 1.1, 112 s on 2 cores, period-averaged):
+                // links c_D and c_L inside their intervals, dp 0.12% low; PSM disk c_L inside,
+                // c_D 0.02% and dp 0.25% low (docs/lbm.md); resolution studies:
+                // MUSH_LBM_CYLINDER_D=20 MUSH_LBM_CYLINDER_U=0.05 mush validate ...; set
                 // MUSH_LBM_CYLINDER_COMPRESSIBLE=1 for the standard (compressible) equilibrium
                 const char* env_d = std::getenv("MUSH_LBM_CYLINDER_D");
                 const char* env_u = std::getenv("MUSH_LBM_CYLINDER_U");
@@ -216,6 +216,34 @@ mush::validation::Case cylinder_2d1() {
                     throw InputError("MUSH_LBM_CYLINDER_D must be a multiple of 10 (>= 10) and "
                                      "MUSH_LBM_CYLINDER_U in (0, 0.3)");
                 mush::validation::CaseResult res;
+                auto note = [&](bool psm, size_t d, const Coefficients& c) {
+                    std::ostringstream os;
+                    os << (psm             ? "PSM disk"
+                           : !interpolated ? "bounce-back"
+                           : scheme == WallInterpolation::Bouzidi
+                               ? "Bouzidi interpolated bounce-back"
+                               : "central-linear interpolated bounce-back")
+                       << ": D = " << d << " nodes, u_max = " << u_lattice
+                       << " lattice, TRT Lambda = 3/16, "
+                       << (incompressible ? "incompressible" : "compressible")
+                       << " equilibrium, tau = "
+                       << 3.0 * kNu * (u_lattice * (kD / d) / kUmax) / ((kD / d) * (kD / d)) + 0.5
+                       << ", " << c.steps << " steps, means over the last " << c.period
+                       << " (the channel's acoustic period), steady to " << tol << " ("
+                       << c.wall_s << " s): c_D = " << c.cd << ", c_L = " << c.cl
+                       << ", dp = " << c.dp << " Pa";
+                    res.notes.push_back(os.str());
+                };
+                auto metrics = [&](const std::string& tag, const Coefficients& c) {
+                    res.metrics.push_back(Metric::within("c_D" + tag, c.cd, 5.58, 0.01));
+                    res.metrics.push_back(Metric::within("c_L" + tag, c.cl, 0.0107, 0.0003));
+                    res.metrics.push_back(Metric::within("dp" + tag, c.dp, 0.1174, 0.0002, "Pa"));
+                };
+                // A second run at 2/3 of the resolution gives the grid-converged estimate
+                // (Richardson, second order; the benchmark's own reference values are
+                // extrapolated too). Measured (session 10) over D 40-60-80 the links' dp
+                // converges at order 1.7 and c_L at 1.75, so the estimate is close to the limit.
+                const size_t coarse = 10 * static_cast<size_t>(std::lround(double(nd) / 15.0));
                 for (bool psm : {false, true}) {
                     const Coefficients c =
                         run(nd, psm, u_lattice, incompressible, interpolated, scheme, tol);
@@ -224,26 +252,21 @@ mush::validation::Case cylinder_2d1() {
                                             : scheme == WallInterpolation::Bouzidi
                                                 ? " (Bouzidi bounce-back)"
                                                 : " (interpolated bounce-back)";
-                    res.metrics.push_back(Metric::within("c_D" + tag, c.cd, 5.58, 0.01));
-                    res.metrics.push_back(Metric::within("c_L" + tag, c.cl, 0.0107, 0.0003));
-                    res.metrics.push_back(Metric::within("dp" + tag, c.dp, 0.1174, 0.0002, "Pa"));
-                    std::ostringstream os;
-                    os << (psm             ? "PSM disk"
-                           : !interpolated ? "bounce-back"
-                           : scheme == WallInterpolation::Bouzidi
-                               ? "Bouzidi interpolated bounce-back"
-                               : "central-linear interpolated bounce-back")
-                       << ": D = " << nd << " nodes, u_max = " << u_lattice
-                       << " lattice, TRT Lambda = 3/16, "
-                       << (incompressible ? "incompressible" : "compressible")
-                       << " equilibrium, tau = "
-                       << 3.0 * kNu * (u_lattice * (kD / nd) / kUmax) / ((kD / nd) * (kD / nd)) +
-                              0.5
-                       << ", " << c.steps << " steps, means over the last " << c.period
-                       << " (the channel's acoustic period), steady to " << tol << " ("
-                       << c.wall_s << " s): c_D = " << c.cd
-                       << ", c_L = " << c.cl << ", dp = " << c.dp << " Pa";
-                    res.notes.push_back(os.str());
+                    metrics(tag, c);
+                    note(psm, nd, c);
+                    if (coarse < 20)
+                        continue;
+                    const Coefficients k =
+                        run(coarse, psm, u_lattice, incompressible, interpolated, scheme, tol);
+                    note(psm, coarse, k);
+                    const double r = double(nd) / double(coarse), w = 1.0 / (r * r - 1.0);
+                    Coefficients e;
+                    e.cd = c.cd + w * (c.cd - k.cd);
+                    e.cl = c.cl + w * (c.cl - k.cl);
+                    e.dp = c.dp + w * (c.dp - k.dp);
+                    metrics(tag.substr(0, tag.size() - 1) + ", Richardson D " +
+                                std::to_string(coarse) + "-" + std::to_string(nd) + ")",
+                            e);
                 }
                 return res;
             }};
