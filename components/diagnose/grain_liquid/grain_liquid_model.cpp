@@ -1,6 +1,7 @@
 #include "grain_liquid/grain_liquid_model.hpp"
 
 #include "common/error.hpp"
+#include "common/ini_text.hpp"
 #include "common/plot.hpp"
 #include "common/run_directory.hpp"
 #include "tiff/tiff_io.hpp"
@@ -198,8 +199,11 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
 }
 
 std::string GrainLiquidModel::name() const {
-    return "grain-liquid: coupled LBM-DEM ensemble of " + std::to_string(setup_.seeds.size()) +
-           " assemblies, imaged by XIP + DIC";
+    // The members' liquid and grain engines, as their workflow names them.
+    const auto liquid = ini_lookup(setup_.workflow_text, "components", "lbm").value_or("mush-lbm");
+    const auto grains = ini_lookup(setup_.workflow_text, "components", "dem").value_or("mush-dem");
+    return "grain-liquid: coupled ensemble (" + liquid + " + " + grains + ") of " +
+           std::to_string(setup_.seeds.size()) + " assemblies, imaged by XIP + DIC";
 }
 
 std::vector<ParameterSpec> GrainLiquidModel::base_parameters() const {
