@@ -196,3 +196,29 @@ TEST_CASE("a residual consistent with the noise gets nothing added", "[diagnose]
     REQUIRE(d2.added.size() == 1);
     CHECK(d2.steps.front().added_name == "oscillation");
 }
+
+TEST_CASE("an effect that leaves a residual above the noise does not explain it, even within "
+          "1.5 x the floor",
+          "[diagnose]") {
+    // The curvature is real; a narrow bump in no candidate is left after it. Its RMS stays under
+    // 1.5 x the floor, but its chi2 is one noise reaches with p < 0.01: "explained" would claim
+    // more than the data allow (the grain-size gradient put down to a side wall, docs/diagnose.md).
+    // Measured: error 0.0215 -> 0.0134 against a floor of 0.01, chi2 72.1 for 37 dof, p 5e-4.
+    Truth t;
+    t.curvature = 0.3;
+    t.bump = 0.08;
+    const LineModel m(t, 0.01, 5);
+    LoopSettings s;
+    const Diagnosis d = run_loop(m, s);
+    INFO("error " << d.base.error << " -> " << d.final.error << ", chi2 " << d.final.chi2
+                  << " for " << d.final.dof << " dof, p " << d.final_p_noise);
+    REQUIRE(d.added.size() == 1);
+    CHECK(d.steps.front().added_name == "curvature");
+    REQUIRE(d.final.error <= s.explained_factor * d.final.noise_floor);
+    CHECK(d.final_p_noise < s.explained_p);
+    CHECK(d.verdict == verdict_unexplained);
+    CHECK(d.partly_explained);
+    // With the error factor alone (the rule before session 10) the same fit was "explained".
+    s.explained_p = 0;
+    CHECK(run_loop(m, s).verdict == verdict_explained);
+}
