@@ -30,6 +30,7 @@ struct Coefficients {
     double cd = 0, cl = 0, dp = 0;
     long steps = 0;
     long period = 0; // steps averaged over (one acoustic period of the channel)
+    bool steady = false;
     double wall_s = 0;
 };
 
@@ -179,8 +180,10 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool
         previous = window;
         window = Coefficients{};
         in_window = 0;
-        if (steady)
+        if (steady) {
+            c.steady = true;
             break;
+        }
     }
     c.period = period;
     s.check_health();
@@ -229,7 +232,9 @@ mush::validation::Case cylinder_2d1() {
                        << " equilibrium, tau = "
                        << 3.0 * kNu * (u_lattice * (kD / d) / kUmax) / ((kD / d) * (kD / d)) + 0.5
                        << ", " << c.steps << " steps, means over the last " << c.period
-                       << " (the channel's acoustic period), steady to " << tol << " ("
+                       << " (the channel's acoustic period), "
+                       << (c.steady ? "steady to " : "NOT steady (step budget spent) at ") << tol
+                       << " ("
                        << c.wall_s << " s): c_D = " << c.cd << ", c_L = " << c.cl
                        << ", dp = " << c.dp << " Pa";
                     res.notes.push_back(os.str());
