@@ -25,7 +25,7 @@ else()
   endforeach()
 endif()
 mush_mark_known_short(validation.lbm.cylinder_2d1
-  "D 60, period-averaged: links dp 0.11705 Pa 0.12% below 0.1172, PSM disk c_D 5.5690 0.02% below 5.57 and dp 0.11690 0.25% below; Richardson D 40-60: all six in their intervals")
+  "D 60, period-averaged: links dp 0.11705 Pa 0.12% below 0.1172, PSM disk c_D 5.5690 0.02% below 5.57 and dp 0.11690 0.25% below; Richardson D 40-60: all six in their intervals; at D 100 (30 min, by hand) all pass")
 # D 60 and D 40 for each representation: 141 s alone.
 set_tests_properties(validation.lbm.cylinder_2d1 PROPERTIES TIMEOUT 600)
 
