@@ -58,9 +58,10 @@ TEST_CASE("a size gradient makes the right third's grains larger, at the same pa
     const auto s0 = sizes_by_third(uniform, spec_0.density, spec_0.shear.thickness);
     REQUIRE(rep_g.settled);
     REQUIRE(rep_0.settled);
-    INFO("graded: " << sg.grains << " grains, " << sg.solid_area << " m^2, " << rep_g.steps << " steps, box "
-                    << rep_g.box_width << " x " << rep_g.box_height << " m; uniform: " << s0.grains
-                    << " grains, " << s0.solid_area << " m^2, " << rep_0.steps << " steps, box " << rep_0.box_width << " x "
+    INFO("graded: " << sg.grains << " grains, " << sg.solid_area << " m^2, " << rep_g.steps
+                    << " steps, box " << rep_g.box_width << " x " << rep_g.box_height
+                    << " m; uniform: " << s0.grains << " grains, " << s0.solid_area << " m^2, "
+                    << rep_0.steps << " steps, box " << rep_0.box_width << " x "
                     << rep_0.box_height << " m");
     // Grains are placed with a number density ~ 1/f^2, f = 1 + g (u - 1/2), and compression
     // keeps their order across the box: the mean f over [a, b] is

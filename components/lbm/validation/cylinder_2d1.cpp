@@ -172,8 +172,8 @@ Coefficients run(size_t nodes_per_diameter, bool psm, double u_max_lattice, bool
         window.cl *= k;
         window.dp *= k;
         ++windows;
-        const bool steady =
-            windows > 2 && std::abs(window.cd - previous.cd) < steady_tolerance * std::abs(window.cd);
+        const bool steady = windows > 2 && std::abs(window.cd - previous.cd) <
+                                               steady_tolerance * std::abs(window.cd);
         c.cd = window.cd;
         c.cl = window.cl;
         c.dp = window.dp;
