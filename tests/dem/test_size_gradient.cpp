@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <iomanip>
 
 using namespace mush::dem;
 
@@ -80,19 +81,27 @@ TEST_CASE("a size gradient makes the right third's grains larger, at the same pa
           Approx(rep_0.box_width * rep_0.box_height).epsilon(0.05));
 }
 
-TEST_CASE("size_gradient = 0 draws the same pack as a spec without it") {
+TEST_CASE("size_gradient = 0 draws the packs of the code before the option") {
+    // The option draws nothing when it is off. The figures below are this spec's pack after 200
+    // compression steps (seed 1) as this code makes it; dem.generation.C made the same pack as
+    // before the option (session 10's CI: packing 0.897468, F_0 1.52e-8 N, 22800 steps, as
+    // session 9's). A change of the draws moves the grains by their size; the tolerance only
+    // allows for rounding.
     SampleSpec plain;
     plain.scale = 0.1;
-    plain.measurement_circles = 0;
     plain.initial_packing = 0.35;
-    plain.max_steps = 400; // placement and a few steps are enough to compare
-    SampleSpec zero = plain;
-    zero.size_gradient = 0.0;
-    GenerationReport ra, rb;
-    const Simulation a = compress_sample(plain, ra), b = compress_sample(zero, rb);
-    REQUIRE(a.bodies().size() == b.bodies().size());
-    for (size_t k = 0; k < a.bodies().size(); ++k)
-        REQUIRE(a.bodies().position[k] == b.bodies().position[k]);
+    plain.measurement_circles = 0;
+    plain.max_steps = 200;
+    GenerationReport rep;
+    const Simulation a = compress_sample(plain, rep);
+    const auto& B = a.bodies();
+    INFO(std::setprecision(17) << "grains " << B.size() << ", body 0 at " << B.position[0].x()
+                               << ", " << B.position[0].y() << ", body 7 at "
+                               << B.position[7].x() << ", " << B.position[7].y());
+    CHECK(B.size() == 51u);
+    CHECK(B.position[0].x() == Approx(0.00033334991646788659).epsilon(1e-9));
+    CHECK(B.position[0].y() == Approx(0.00014933576547762186).epsilon(1e-9));
+    CHECK(B.position[7].x() == Approx(0.00087172435776730389).epsilon(1e-9));
 }
 
 TEST_CASE("a size gradient of 2 or more is refused, naming the key") {
