@@ -145,6 +145,7 @@ int run_command(int argc, char** argv) {
         summary.set("membrane_grains", rep.membrane_grains);
         summary.set("membrane_contacts_installed_stress_free", rep.membrane_contacts_installed);
         summary.set("generation_steps", rep.steps);
+        summary.set("placement_box_growths", rep.placement_box_growths);
         // The values used: a sample.preset fills these where the INI left the defaults, so the
         // config section alone would show the defaults.
         summary.set("generation_stress_N_per_m", spec.target_stress);

@@ -113,18 +113,47 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
 
     // --- random placement without overlap in the enlarged box ---
     const double grow = std::sqrt(s.target_packing / s.initial_packing);
-    const double BW = W * grow, BH = H * grow;
+    double BW = W * grow, BH = H * grow;
     double r_max = 0;
     for (const auto& t : templates)
         r_max = std::max(r_max, (t.radius + t.half_separation) * (1 + 0.5 * std::fabs(g)));
     const double cell = 2 * r_max;
-    const int gx = int(BW / cell) + 1, gy = int(BH / cell) + 1;
+    int gx = int(BW / cell) + 1, gy = int(BH / cell) + 1;
     std::vector<std::vector<CircleShape>> grid(size_t(gx * gy));
     struct Placed {
         std::vector<CircleShape> circles;
         Vec2 c;
     };
     std::vector<Placed> placed;
+    auto file = [&](const CircleShape& m) {
+        const int mx = std::clamp(int(m.center.x() / cell), 0, gx - 1);
+        const int my = std::clamp(int(m.center.y() / cell), 0, gy - 1);
+        grid[size_t(my * gx + mx)].push_back(m);
+    };
+    // Random sequential placement jams near a packing of ~0.5, sooner in a small box whose walls
+    // exclude a band one grain wide: when a grain finds no room, every placed grain moves out
+    // with the box by 2% (its centroid's distance to the origin grows by 2%, its circles keep
+    // their shape) and the grain tries again. Centroid gaps grow, so an overlap could only come
+    // from two clumps' offsets and stays below 2% of a half separation; the linear generation
+    // contacts push it apart. The compression removes the difference; seeds that never jam draw
+    // as before.
+    auto grow_box = [&] {
+        constexpr double factor = 1.02;
+        BW *= factor;
+        BH *= factor;
+        gx = int(BW / cell) + 1;
+        gy = int(BH / cell) + 1;
+        grid.assign(size_t(gx * gy), {});
+        for (auto& p : placed) {
+            const Vec2 shift = p.c * (factor - 1);
+            p.c += shift;
+            for (auto& m : p.circles) {
+                m.center += shift;
+                file(m);
+            }
+        }
+        ++rep.placement_box_growths;
+    };
     std::uniform_int_distribution<size_t> pick(0, templates.size() - 1);
     for (int k = 0; k < n; ++k) {
         const auto& t0 = templates[pick(rng)];
@@ -156,17 +185,20 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
                                 break;
                             }
             if (ok) {
-                for (const auto& m : cs) {
-                    const int mx = std::clamp(int(m.center.x() / cell), 0, gx - 1);
-                    const int my = std::clamp(int(m.center.y() / cell), 0, gy - 1);
-                    grid[size_t(my * gx + mx)].push_back(m);
-                }
+                for (const auto& m : cs)
+                    file(m);
                 placed.push_back({cs, c});
             }
         }
-        if (!ok)
-            throw RuntimeFailure("random placement failed at grain " + std::to_string(k) +
-                                 " of " + std::to_string(n) + "; lower generate.initial_packing");
+        if (!ok) {
+            if (rep.placement_box_growths >= 20) // 1.02^20: the box is 1.5x larger in area
+                throw RuntimeFailure("random placement failed at grain " + std::to_string(k) +
+                                     " of " + std::to_string(n) + " after " +
+                                     std::to_string(rep.placement_box_growths) +
+                                     " box growths; lower generate.initial_packing");
+            grow_box();
+            --k; // the same grain again (its template and column are drawn anew)
+        }
     }
     // Sorted for locality: row-major order of cells one grain wide.
     std::sort(placed.begin(), placed.end(), [&](const Placed& a, const Placed& b) {

@@ -67,6 +67,7 @@ struct SampleSpec {
 struct GenerationReport {
     int grains = 0, circles = 0, membrane_grains = 0, bonds = 0;
     int membrane_contacts_installed = 0;    // contacts given a stress-free reference overlap
+    int placement_box_growths = 0;          // 2% growths of the placement box (jammed draws)
     double mean_template_area = 0;          // m^2
     double max_template_shape_error = 0, mean_template_area_error = 0;
     double box_width = 0, box_height = 0;   // m, at the end of compression
