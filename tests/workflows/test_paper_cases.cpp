@@ -171,8 +171,9 @@ TEST_CASE("paper case C (66% solid) is net dilative with suction (its peak is re
     const Outcome o = run_case("C");
     CHECK(o.eps_vol_final > 0);
     CHECK(o.mean_dp_final < 0); // Fig. 13c: suction with the dilation
-    // Reported, not asserted: at this scale the softening is not robust (run to 4 d the stress
-    // peaks at 2.3 d and falls 40%; run to 5 d it rises again to its maximum at the end).
+    // Reported, not asserted: at this scale (~300 grains) the plate stress is contact noise
+    // around a plateau. With the calibrated generation (session 11), seeds 1-3: 0.5 d means
+    // between 1.1e-4 and 1.9e-4 N/m, no peak then softening on any (scale 1: docs/paper-cases.md).
     WARN("C: peak then softening: " << (peaks_then_softens(o) ? "yes" : "NO (short)"));
 }
 
@@ -180,14 +181,20 @@ TEST_CASE("paper case D (71% solid) is net dilative with suction (its peak is re
     const Outcome o = run_case("D");
     CHECK(o.eps_vol_final > 0);
     CHECK(o.mean_dp_final < 0);
+    // Reported, not asserted: at this scale D peaks at 0.5-1 d and falls 25-30% by 5 d (seeds 1-3,
+    // session 11), but at scale 1 it rises to 3 d and holds: the small sample's peak is not the
+    // paper's.
     WARN("D: peak then softening: " << (peaks_then_softens(o) ? "yes" : "NO (short)"));
 }
 
 TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's, also at 10 x its "
           "coupling step (issue 10)",
           "[C_darcy]") {
-    // workflows/demo.ini (case C at scale 0.3) to 2 d with each liquid. Measured (session 9):
-    // eps_vol +0.0300 (LBM) and +0.0280 (Darcy) at 2 d, fastest grain 7.9e-5 / 8.5e-5 m/s.
+    // workflows/demo.ini (case C at scale 0.3) to 2 d with each liquid. Measured (session 11,
+    // the calibrated generation): eps_vol +0.0179 (LBM) and +0.0141 (Darcy), mean dp -0.051 and
+    // -0.118 Pa, fastest grain 5.0e-5 / 4.9e-5 m/s; a friction change of 1e-5 moves the Darcy
+    // eps_vol by 1e-6 (with the previous generation, whose pack relaxed first, by 0.003).
+    // Session 9, that generation: +0.0300 and +0.0280.
     // Before the wall-face fixes of docs/darcy.md the push plate kicked a grain to 8.1e-3 m/s
     // (270 x the plate's speed) at 0.31 d and the Darcy outcome swung with any perturbation.
     const std::string demo = std::string(MUSH_WORKFLOWS) + "/demo.ini";
@@ -204,8 +211,9 @@ TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's, also
     // The Darcy liquid has no inertia or sound to resolve: coupled at 10 x the LBM's step (the
     // same DEM step, 50 substeps; K_f held at the LBM lattice's 3.351 Pa, which lbm-lattice
     // storage would otherwise take from the longer step) it gives the same run. Measured
-    // (session 10): eps_vol +0.02803 against +0.02796, mean dp -0.2697 against -0.2677 Pa, shear
-    // stage 5.3 s against 15.7 s (the LBM's: 12.9 s).
+    // (session 10, the previous generation): eps_vol +0.02803 against +0.02796, mean dp -0.2697
+    // against -0.2677 Pa, shear stage 5.3 s against 15.7 s (the LBM's: 12.9 s); session 11:
+    // +0.0141 against +0.0141, -0.1177 against -0.1175 Pa.
     const Outcome fast = run_workflow(
         "C-darcy-10dt",
         demo + " --components.lbm=mush-darcy --coupling.dt=6.66e-3 --coupling.n_sub=50"
