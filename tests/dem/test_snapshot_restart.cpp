@@ -9,6 +9,28 @@
 
 using namespace mush::dem;
 
+namespace {
+
+// The uninterrupted run and the one continued from its snapshot after `before` steps, both
+// advanced `after` more steps: same positions, velocities, angles and spins.
+bool continues_bit_for_bit(Simulation& sim, int before, int after,
+                           const std::filesystem::path& snapshot) {
+    sim.advance(before);
+    io::write_snapshot(sim, snapshot);
+    Simulation resumed = io::read_snapshot(snapshot);
+    sim.advance(after);
+    resumed.advance(after);
+    bool same = resumed.time() == sim.time() && resumed.step_count() == sim.step_count();
+    for (size_t b = 0; b < sim.bodies().size(); ++b)
+        same = same && sim.bodies().position[b] == resumed.bodies().position[b] &&
+               sim.bodies().velocity[b] == resumed.bodies().velocity[b] &&
+               sim.bodies().angle[b] == resumed.bodies().angle[b] &&
+               sim.bodies().angular_velocity[b] == resumed.bodies().angular_velocity[b];
+    return same;
+}
+
+} // namespace
+
 TEST_CASE("restart from a snapshot continues bit for bit") {
     SampleSpec spec;
     spec.scale = 0.12;
@@ -23,26 +45,36 @@ TEST_CASE("restart from a snapshot continues bit for bit") {
     std::vector<Vec2> f(sim.bodies().size(), Vec2{1e-10, -2e-10});
     std::vector<double> t(sim.bodies().size(), 1e-15);
     sim.set_external_loads(f, t);
-    sim.advance(300);
     const auto dir = std::filesystem::temp_directory_path() / "mush_dem_restart_test";
     std::filesystem::create_directories(dir);
-    io::write_snapshot(sim, dir / "a.h5");
-    Simulation resumed = io::read_snapshot(dir / "a.h5");
-    sim.advance(400);
-    resumed.advance(400);
-    REQUIRE(resumed.time() == sim.time());
-    REQUIRE(resumed.step_count() == sim.step_count());
-    bool same = true;
-    for (size_t b = 0; b < sim.bodies().size(); ++b)
-        same = same && sim.bodies().position[b] == resumed.bodies().position[b] &&
-               sim.bodies().velocity[b] == resumed.bodies().velocity[b] &&
-               sim.bodies().angle[b] == resumed.bodies().angle[b] &&
-               sim.bodies().angular_velocity[b] == resumed.bodies().angular_velocity[b];
-    CHECK(same);
+    CHECK(continues_bit_for_bit(sim, 300, 400, dir / "a.h5"));
     // The run has plastic contacts and sliding, so the history really was exercised.
     int plastic = 0;
     for (const auto& c : sim.contacts())
         plastic += c.residual_overlap > 0 ? 1 : 0;
     CHECK(plastic > 0);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a snapshot keeps gravity, buoyancy and window friction for the restart") {
+    SampleSpec spec;
+    spec.scale = 0.12;
+    spec.measurement_circles = 0;
+    spec.shear.dt = 2e-4;
+    GenerationReport rep;
+    Simulation sim = generate_sample(spec, rep);
+    add_push_plate(sim, 0.2, 0.8, 2e-3);
+    Parameters p = sim.parameters();
+    p.gravity = {0, -9.81};
+    p.liquid_density = 2500; // kg/m^3: buoyancy
+    p.window_friction = 340; // Pa s/m: 2 mu / h_f for mu 1.7e-3 Pa s, h_f 10 um
+    sim.set_parameters(p);
+    const auto dir = std::filesystem::temp_directory_path() / "mush_dem_restart_window_test";
+    std::filesystem::create_directories(dir);
+    CHECK(continues_bit_for_bit(sim, 200, 300, dir / "b.h5"));
+    const Parameters q = io::read_snapshot(dir / "b.h5").parameters();
+    CHECK(q.window_friction == 340);
+    CHECK(q.liquid_density == 2500);
+    CHECK(q.gravity.y() == -9.81);
     std::filesystem::remove_all(dir);
 }

@@ -206,7 +206,8 @@ int run_command(int argc, char** argv) {
             p.dt = opts.get_real("dem.dt");
         if (opts.source("dem.damping") != "default")
             p.local_damping = opts.get_real("dem.damping");
-        // Not stored in snapshots: always the run's own value.
+        // A run from a generated sample takes the option (the generation has no window
+        // friction); a restart continues with the value its snapshot stored.
         p.window_friction = opts.get_real("dem.window_friction");
         sim.set_parameters(p);
     }

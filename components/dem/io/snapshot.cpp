@@ -160,6 +160,7 @@ void each_parameter(Parameters& p, F&& f) {
     f("liquid_density", p.liquid_density);
     f("skin", p.skin);
     f("membrane_force", p.membrane_force);
+    f("window_friction", p.window_friction);
     auto& c = p.contact;
     double plastic = c.plastic ? 1 : 0;
     f("contact.plastic", plastic);
@@ -341,8 +342,9 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         h5::Handle g = h5::open_group(f, "parameters");
         double gx = 0, gy = 0;
         each_parameter(p, [&](const char* name, double& v) {
-            // Snapshots from before the buoyancy option have no liquid_density: none.
-            if (std::string(name) == "liquid_density" && !h5::has_attr(g, name)) {
+            // Snapshots from before the buoyancy and window-friction options have neither: off.
+            if ((std::string(name) == "liquid_density" || std::string(name) == "window_friction") &&
+                !h5::has_attr(g, name)) {
                 v = 0;
                 return;
             }
