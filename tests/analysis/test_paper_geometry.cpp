@@ -142,6 +142,22 @@ TEST_CASE("M by least squares through the origin, and the e - ln p' line") {
     CHECK(c.gamma == Approx(0.12).epsilon(1e-10));
     CHECK(c.lambda == Approx(0.015).epsilon(1e-10));
     CHECK(c.r2 == Approx(1.0).epsilon(1e-12));
+    CHECK(fit_stress_ratio(pp, qq).ratio_cv == Approx(0.01).epsilon(1e-9)); // +-1% about 0.428
     CHECK_THROWS(fit_stress_ratio({1}, {1}));
     CHECK_THROWS(fit_critical_state_line({-1, 0}, {0.1, 0.2}));
+}
+
+TEST_CASE("a steady state: q/p' constant to 2%, p' nearly constant: r2 is low, ratio_cv says 2%") {
+    // What a late, steady window looks like (case B at scale 1: R^2 0.09, q/p' within 5%):
+    // p' wanders by 1% and q/p' by 2%, so q varies by no more than its scatter about M p'.
+    std::vector<double> p, q;
+    for (int k = 0; k < 40; ++k) {
+        const double pk = 3e-5 * (1 + 0.01 * std::sin(0.7 * k));
+        p.push_back(pk);
+        q.push_back(0.4 * pk * (1 + 0.02 * ((k % 2) ? 1 : -1)));
+    }
+    const auto f = fit_stress_ratio(p, q);
+    CHECK(f.slope == Approx(0.4).epsilon(2e-3));
+    CHECK(f.r2 < 0.5);                               // the line "explains" little of q's spread
+    CHECK(f.ratio_cv == Approx(0.02).epsilon(1e-9)); // and yet q/p' is constant to 2%
 }

@@ -31,6 +31,18 @@ ThroughOriginFit fit_stress_ratio(const std::vector<double>& p, const std::vecto
     f.slope = c1;
     f.slope_sd = std::sqrt(cov);
     f.r2 = r_squared(q, ss);
+    std::vector<double> ratio;
+    for (size_t k = 0; k < p.size(); ++k)
+        if (p[k] > 0)
+            ratio.push_back(q[k] / p[k]);
+    if (!ratio.empty()) {
+        double mean = 0, var = 0;
+        for (double v : ratio)
+            mean += v / double(ratio.size());
+        for (double v : ratio)
+            var += (v - mean) * (v - mean) / double(ratio.size());
+        f.ratio_cv = mean != 0 ? std::sqrt(var) / std::fabs(mean) : NAN;
+    }
     f.points = int(p.size());
     return f;
 }

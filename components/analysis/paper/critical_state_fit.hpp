@@ -9,6 +9,10 @@ struct ThroughOriginFit {
     double slope = 0;    // M
     double slope_sd = 0; // standard error of M
     double r2 = 0;       // 1 - SS_res / SS_tot about the mean of q
+    // Standard deviation of q/p' over its mean (points with p' > 0): how constant the ratio is.
+    // In a steady state q hardly varies, SS_tot is small and r2 is low even when q/p' is
+    // constant; ratio_cv is the measure of "a constant q/p'".
+    double ratio_cv = 0;
     int points = 0;
 };
 // q = M p'; InputError with fewer than 2 points or all p' = 0.

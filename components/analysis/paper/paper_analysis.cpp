@@ -243,18 +243,25 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
     // --- critical state fits on the late part (both circles) ---------------------------------
     const double u_end = r.dem.back().u_y_m;
     std::vector<double> p, qh, qf, e;
+    std::vector<double> p_circle[2], q_circle[2]; // black, blue; the headline convention
     for (const auto& row : r.dem)
         if (row.u_y_m >= s.steady_from_fraction * u_end && u_end > 0)
-            for (const CircleReading* c : {&row.black, &row.blue})
+            for (int k = 0; k < 2; ++k) {
+                const CircleReading* c = k == 0 ? &row.black : &row.blue;
                 if (c->bodies > 0) {
                     p.push_back(c->p);
                     qh.push_back(c->q_half);
                     qf.push_back(c->q_full);
                     e.push_back(c->void_ratio);
+                    p_circle[k].push_back(c->p);
+                    q_circle[k].push_back(c->q(s.q_deviator));
                 }
+            }
     try {
         r.M_half = fit_stress_ratio(p, qh);
         r.M_full = fit_stress_ratio(p, qf);
+        r.M_black = fit_stress_ratio(p_circle[0], q_circle[0]);
+        r.M_blue = fit_stress_ratio(p_circle[1], q_circle[1]);
     } catch (const InputError& ex) {
         note(r, log, std::string("M not fitted: ") + ex.what());
     }

@@ -81,6 +81,9 @@ struct PaperResult {
     std::vector<LiquidRow> liquid;              // empty for a DEM-only run
     // Critical state (late, steady part), q = (s1 - s2)/2 and q = s1 - s2.
     std::optional<ThroughOriginFit> M_half, M_full;
+    // The same fit per circle, in the settings' convention (the two circles can sit at
+    // different stress ratios: pooled, their difference reads as scatter).
+    std::optional<ThroughOriginFit> M_black, M_blue;
     // The fit in the settings' convention (settings.q_deviator).
     const std::optional<ThroughOriginFit>& M() const {
         return settings.q_deviator ? M_full : M_half;

@@ -75,8 +75,8 @@ std::string compare_table(const std::vector<AnalysedRun>& runs) {
     std::ostringstream t;
     t << "| run | grains | e0 | f_pk0 | F0 [N] | peak plate stress [N/m] | at u_y/d | peak beyond "
          "1 d [N/m] | at u_y/d | eps_vol final | mean dp final [Pa] | peak q black [N/m] | peak q "
-         "blue [N/m] | M fit | final u_y/d |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-         "---|---|\n";
+         "blue [N/m] | M fit | q/p' cv | M black | M blue | final u_y/d |\n|---|---|---|---|---|"
+         "---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : runs) {
         const auto& f = r.figures;
         t << "| " << r.name << " | " << cell(f, "grains") << " | " << cell(f, "e0") << " | "
@@ -86,7 +86,8 @@ std::string compare_table(const std::vector<AnalysedRun>& runs) {
           << cell(f, "peak_plate_stress_beyond_1d_at_d", 3) << " | " << cell(f, "eps_vol_final")
           << " | " << cell(f, "mean_dp_final_Pa") << " | " << cell(f, "peak_q_black") << " | "
           << cell(f, "peak_q_blue") << " | " << cell(f, "M_fit") << " | "
-          << cell(f, "final_u_over_d", 3) << " |\n";
+          << cell(f, "M_fit_ratio_cv", 2) << " | " << cell(f, "M_fit_black", 3) << " | "
+          << cell(f, "M_fit_blue", 3) << " | " << cell(f, "final_u_over_d", 3) << " |\n";
     }
     return t.str();
 }

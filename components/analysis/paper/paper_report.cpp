@@ -525,6 +525,11 @@ nlohmann::json headline_figures(const PaperResult& r) {
     j["M_fit"] = r.M() ? num(r.M()->slope) : nlohmann::json();
     j["M_fit_sd"] = r.M() ? num(r.M()->slope_sd) : nlohmann::json();
     j["M_fit_r2"] = r.M() ? num(r.M()->r2) : nlohmann::json();
+    j["M_fit_ratio_cv"] = r.M() ? num(r.M()->ratio_cv) : nlohmann::json();
+    j["M_fit_black"] = r.M_black ? num(r.M_black->slope) : nlohmann::json();
+    j["M_fit_black_ratio_cv"] = r.M_black ? num(r.M_black->ratio_cv) : nlohmann::json();
+    j["M_fit_blue"] = r.M_blue ? num(r.M_blue->slope) : nlohmann::json();
+    j["M_fit_blue_ratio_cv"] = r.M_blue ? num(r.M_blue->ratio_cv) : nlohmann::json();
     j["M_fit_points"] = r.M() ? r.M()->points : 0;
     j["M_fit_q_full"] = r.M_full ? num(r.M_full->slope) : nlohmann::json();
     j["M_fit_q_half"] = r.M_half ? num(r.M_half->slope) : nlohmann::json();
