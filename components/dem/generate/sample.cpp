@@ -133,10 +133,11 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
     // Random sequential placement jams near a packing of ~0.5, sooner in a small box whose walls
     // exclude a band one grain wide: when a grain finds no room, every placed grain moves out
     // with the box by 2% (its centroid's distance to the origin grows by 2%, its circles keep
-    // their shape) and the grain tries again. Centroid gaps grow, so an overlap could only come
-    // from two clumps' offsets and stays below 2% of a half separation; the linear generation
-    // contacts push it apart. The compression removes the difference; seeds that never jam draw
-    // as before.
+    // their shape) and the grain tries again. Two clumps' circles move apart by 2% of their
+    // centroids' separation along it; only where that runs against the circles' own contact
+    // normal (elongated clumps side by side) can they come to overlap, by at most 2% of the
+    // centroid distance (a grain length), which the linear generation contacts push apart. The
+    // compression removes the difference; seeds that never jam draw as before.
     auto grow_box = [&] {
         constexpr double factor = 1.02;
         BW *= factor;
@@ -191,7 +192,7 @@ Simulation compress_sample(const SampleSpec& s, GenerationReport& rep,
             }
         }
         if (!ok) {
-            if (rep.placement_box_growths >= 20) // 1.02^20: the box is 1.5x larger in area
+            if (rep.placement_box_growths >= 20) // 1.02^20: 1.49x wider and higher
                 throw RuntimeFailure("random placement failed at grain " + std::to_string(k) +
                                      " of " + std::to_string(n) + " after " +
                                      std::to_string(rep.placement_box_growths) +
