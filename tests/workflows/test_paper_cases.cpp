@@ -173,7 +173,8 @@ TEST_CASE("paper case C (66% solid) is net dilative with suction (its peak is re
     CHECK(o.mean_dp_final < 0); // Fig. 13c: suction with the dilation
     // Reported, not asserted: at this scale (~300 grains) the plate stress is contact noise
     // around a plateau. With the calibrated generation (session 11), seeds 1-3: 0.5 d means
-    // between 1.1e-4 and 1.9e-4 N/m, no peak then softening on any (scale 1: docs/paper-cases.md).
+    // between 1.1e-4 and 1.9e-4 N/m; the criterion below reads no, no, yes (maxima at 4.2, 4.9
+    // and 3.2 d: where the noise puts them). Scale 0.5 and 1: docs/paper-cases.md.
     WARN("C: peak then softening: " << (peaks_then_softens(o) ? "yes" : "NO (short)"));
 }
 
