@@ -18,15 +18,18 @@ namespace {
 struct Truth {
     double a = 1.0, b = 0.5;
     double curvature = 0, step = 0, oscillation = 0, bump = 0;
+    // The scatter grows with the curvature: sigma (1 + noise_growth c), as an ensemble's spread
+    // grows with an effect that makes assemblies differ more.
+    double noise_growth = 0;
 };
 
 class LineModel final : public Model {
   public:
     LineModel(const Truth& t, double sigma, unsigned seed, int n = 40,
               double curvature_upper = std::numeric_limits<double>::infinity())
-        : curvature_upper_(curvature_upper) {
+        : curvature_upper_(curvature_upper), sigma_(sigma), noise_growth_(t.noise_growth) {
         std::mt19937 rng(seed);
-        std::normal_distribution<double> noise(0.0, sigma);
+        std::normal_distribution<double> noise(0.0, sigma * (1 + t.noise_growth * t.curvature));
         for (int i = 0; i < n; ++i) {
             const double x = (i + 0.5) / n;
             x_.push_back(x);
@@ -66,8 +69,14 @@ class LineModel final : public Model {
         return y;
     }
 
+    std::vector<double> noise_at(const Configuration& c) const override {
+        return std::vector<double>(x_.size(),
+                                   sigma_ * (1 + noise_growth_ * std::max(0.0, c.effects[0][0])));
+    }
+    std::string noise_at_source() const override { return "sigma (1 + growth c)"; }
+
   private:
-    double curvature_upper_;
+    double curvature_upper_, sigma_, noise_growth_;
     std::vector<double> x_;
     Observables obs_;
 };
@@ -221,4 +230,30 @@ TEST_CASE("an effect that leaves a residual above the noise does not explain it,
     // With the error factor alone (the rule before session 10) the same fit was "explained".
     s.explained_p = 0;
     CHECK(run_loop(m, s).verdict == verdict_explained);
+}
+
+TEST_CASE("the final fit is judged against the noise at its own configuration", "[diagnose]") {
+    // The curvature (0.3) also makes the scatter 2.5 x the base model's (growth 5): the data
+    // are one draw at the truth. Against the base noise the right fit leaves chi2/dof ~6 and
+    // would read "no known effect explains the residual"; against the noise the model has at
+    // the fitted curvature it is noise.
+    Truth t;
+    t.curvature = 0.3;
+    t.noise_growth = 5;
+    const LineModel m(t, 0.01, 11);
+    const Diagnosis d = run_loop(m, LoopSettings{});
+    INFO("error " << d.base.error << " -> " << d.final.error << ", floor "
+                  << d.final_at_base_noise.noise_floor << " (base) " << d.final.noise_floor
+                  << " (final), chi2 " << d.final_at_base_noise.chi2 << " / " << d.final.chi2);
+    REQUIRE(d.added.size() == 1);
+    CHECK(d.steps.front().added_name == "curvature");
+    CHECK(value_of(d.final_fit, "curvature.c") == Approx(0.3).margin(0.15));
+    CHECK(d.final.noise_floor == Approx(2.5 * d.base.noise_floor).epsilon(0.1));
+    CHECK(d.final_at_base_noise.noise_floor == Approx(d.base.noise_floor));
+    CHECK(d.final_at_base_noise.reduced_chi2() > 3);
+    CHECK(gsl_cdf_chisq_Q(d.final_at_base_noise.chi2, d.final.dof) < 1e-6);
+    CHECK(d.final_p_noise >= 0.01);
+    CHECK(d.verdict == verdict_explained);
+    // The error itself keeps its metric: the same before and after the noise changes.
+    CHECK(d.final.error == Approx(d.final_at_base_noise.error));
 }

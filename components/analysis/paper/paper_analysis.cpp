@@ -257,14 +257,21 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
                     q_circle[k].push_back(c->q(s.q_deviator));
                 }
             }
-    try {
-        r.M_half = fit_stress_ratio(p, qh);
-        r.M_full = fit_stress_ratio(p, qf);
-        r.M_black = fit_stress_ratio(p_circle[0], q_circle[0]);
-        r.M_blue = fit_stress_ratio(p_circle[1], q_circle[1]);
-    } catch (const InputError& ex) {
-        note(r, log, std::string("M not fitted: ") + ex.what());
-    }
+    // Each fit on its own: a circle with no grains in the late window loses its own M only,
+    // not the pooled one or the other circle's.
+    const auto fit_or_note = [&](const char* what, const std::vector<double>& pp,
+                                 const std::vector<double>& qq,
+                                 std::optional<ThroughOriginFit>& into) {
+        try {
+            into = fit_stress_ratio(pp, qq);
+        } catch (const InputError& ex) {
+            note(r, log, std::string(what) + " not fitted: " + ex.what());
+        }
+    };
+    fit_or_note("M (pooled, q half)", p, qh, r.M_half);
+    fit_or_note("M (pooled, q full)", p, qf, r.M_full);
+    fit_or_note("M (black circle)", p_circle[0], q_circle[0], r.M_black);
+    fit_or_note("M (blue circle)", p_circle[1], q_circle[1], r.M_blue);
     try {
         r.csl = fit_critical_state_line(p, e);
     } catch (const InputError& ex) {

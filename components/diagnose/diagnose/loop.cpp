@@ -96,7 +96,20 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         d.steps.push_back(std::move(step));
     }
     d.final_fit = current;
+    d.final_at_base_noise = res;
     d.final = res;
+    {
+        Observables at_final = m;
+        at_final.noise = model.noise_at(current.config);
+        if (at_final.noise.size() == m.size() && at_final.noise != m.noise) {
+            d.final = summarize_residual(at_final, current.prediction, int(current.values.size()));
+            say(log, "final fit against the noise at its configuration: floor " +
+                         fmt("%.4g", d.final.noise_floor) + " (base " +
+                         fmt("%.4g", res.noise_floor) + "), chi2/dof " +
+                         fmt("%.4g", d.final.reduced_chi2()) + " (" +
+                         fmt("%.4g", res.reduced_chi2()) + " against the base noise)");
+        }
+    }
     d.final_p_noise = d.final.dof > 0 ? gsl_cdf_chisq_Q(d.final.chi2, d.final.dof) : 1.0;
     const bool at_floor = d.final.error <= s.explained_factor * d.final.noise_floor &&
                           d.final_p_noise >= s.explained_p;

@@ -69,6 +69,17 @@ class Model {
     // concurrently. The default runs predict() one after the other.
     virtual std::vector<std::vector<double>>
     predict_many(const std::vector<Configuration>& cs) const;
+    // The noise floor (one standard deviation per observable) under the hypothesis that this
+    // configuration is the truth; the loop judges its final fit against it. The default is the
+    // measurement's own noise (replicates do not depend on the model). An ensemble model whose
+    // noise is the assemblies' spread returns the spread at this configuration: an effect can
+    // make assemblies differ more (buoyant packs that rise spread 1.5 x more in their mean
+    // displacement than packs at rest), and a residual at the truth is one more draw of that.
+    virtual std::vector<double> noise_at(const Configuration& /*c*/) const {
+        return measured().noise;
+    }
+    // How noise_at() was measured, when it differs from measured().noise_source.
+    virtual std::string noise_at_source() const { return {}; }
     // Model-specific facts for report.md / summary.json (e.g. the steps found and their sizes).
     virtual nlohmann::json describe() const { return nlohmann::json::object(); }
     // Model-specific section of report.md (markdown), e.g. how the observables were measured.

@@ -163,6 +163,12 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["error_before"] = d.base.error;
     j["error_after"] = d.final.error;
     j["noise_floor"] = d.base.noise_floor;
+    // The verdict's floor: the noise at the final configuration (Model::noise_at; the same as
+    // noise_floor for a model whose noise does not depend on it).
+    j["noise_floor_final"] = d.final.noise_floor;
+    j["noise_source_final"] = model.noise_at_source().empty() ? model.measured().noise_source
+                                                              : model.noise_at_source();
+    j["chi2_after_at_base_noise"] = d.final_at_base_noise.chi2;
     j["error_ratio"] = d.base.error > 0 ? d.final.error / d.base.error : 0.0;
     j["chi2_before"] = d.base.chi2;
     j["chi2_after"] = d.final.chi2;
@@ -249,6 +255,12 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
     o << "\nError metric: " << m.error_metric << ". Error after / before: "
       << num(d.base.error > 0 ? d.final.error / d.base.error : 0, "%.4f") << ".\n\n";
     o << "Noise floor: " << m.noise_source << "\n\n";
+    if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
+        o << "The final fit is judged against the noise at its own configuration ("
+          << model.noise_at_source() << "): floor " << num(d.final.noise_floor)
+          << ", chi2 " << num(d.final.chi2) << " / " << d.final.dof << " (against the base "
+          << "noise: floor " << num(d.final_at_base_noise.noise_floor) << ", chi2 "
+          << num(d.final_at_base_noise.chi2) << ").\n\n";
     o << "Tests: a candidate is significant when switching it on lowers chi2 (noise-floor "
          "weighted) by more than a chi-square variable with as many degrees of freedom k as its "
          "parameters exceeds with probability alpha = "

@@ -133,40 +133,21 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
             row_is_mean.push_back(false);
         }
     }
-    // Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or
-    // over all profile means (means), times (1 + 1/N). A profile mean's noise is never below
-    // its own variance: the means are of unlike quantities (eps_vol spreads 2-3x as much as the
-    // displacement ratios across assemblies), and the pooled value alone put a 2 d fixture's
-    // eps_vol mean at 4 sigma from a model that was otherwise within its noise.
-    std::vector<std::vector<double>> tm;
-    for (const auto& mo : base_.member_obs)
-        tm.push_back(transform(mo));
-    const std::vector<double> tmean = transform(base_.obs);
-    std::map<std::string, std::pair<double, int>> pooled;
-    std::vector<double> row_var(rows_.size(), 0.0);
-    for (size_t r = 0; r < rows_.size(); ++r) {
-        for (const auto& t : tm)
-            row_var[r] += std::pow(t[r] - tmean[r], 2) / (N - 1);
-        auto& g = pooled[row_is_mean[r] ? std::string("means") : row_group[r]];
-        g.first += row_var[r];
-        g.second += 1;
-    }
+    row_group_ = row_group;
+    row_is_mean_ = row_is_mean;
+    const std::vector<double> sigma = noise_of(base_.member_obs);
     std::vector<double> exp_kept;
     for (size_t i : kept_)
         exp_kept.push_back(ea.profiles.value[i]);
     const std::vector<double> exp_t = transform(exp_kept);
     for (size_t r = 0; r < rows_.size(); ++r) {
-        const auto& g = pooled[row_is_mean[r] ? std::string("means") : row_group[r]];
-        const double var = row_is_mean[r] ? std::max(g.first / g.second, row_var[r])
-                                          : g.first / g.second;
-        const double sigma = std::sqrt(var) * std::sqrt(1 + 1 / N);
         obs_.labels.push_back(row_label[r]);
         obs_.values.push_back(exp_t[r]);
-        obs_.noise.push_back(std::max(sigma, 1e-6));
+        obs_.noise.push_back(sigma[r]);
         // The error is measured in units of each observable's noise: the profiles' means and
         // their deviations differ in spread by a factor of 3, and an unweighted RMS would be
         // the noisiest observables' alone.
-        obs_.scale.push_back(std::max(sigma, 1e-6));
+        obs_.scale.push_back(sigma[r]);
         obs_.coordinate.push_back(row_coord[r]);
         obs_.group.push_back(row_group[r]);
     }
@@ -196,6 +177,59 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
               {"base_ensemble_wall_s", wall_seconds() - t0 - t_exp},
               {"workflow", fs::absolute(setup_.workflow).string()},
               {"cache", setup_.cache.string()}};
+}
+
+// Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or over
+// all profile means (means), times (1 + 1/N): the experiment is one more assembly, the model a
+// mean of N. A profile mean's noise is never below its own variance: the means are of unlike
+// quantities (eps_vol spreads 2-3x as much as the displacement ratios across assemblies), and
+// the pooled value alone put a 2 d fixture's eps_vol mean at 4 sigma from a model that was
+// otherwise within its noise.
+std::vector<double>
+GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs) const {
+    const double N = double(member_obs.size());
+    std::vector<double> kept_mean(kept_.size(), 0.0);
+    for (const auto& mo : member_obs)
+        for (size_t q = 0; q < kept_.size(); ++q)
+            kept_mean[q] += mo[q] / N;
+    std::vector<std::vector<double>> tm;
+    for (const auto& mo : member_obs)
+        tm.push_back(transform(mo));
+    const std::vector<double> tmean = transform(kept_mean);
+    std::map<std::string, std::pair<double, int>> pooled;
+    std::vector<double> row_var(rows_.size(), 0.0);
+    for (size_t r = 0; r < rows_.size(); ++r) {
+        for (const auto& t : tm)
+            row_var[r] += std::pow(t[r] - tmean[r], 2) / (N - 1);
+        auto& g = pooled[row_is_mean_[r] ? std::string("means") : row_group_[r]];
+        g.first += row_var[r];
+        g.second += 1;
+    }
+    std::vector<double> sigma(rows_.size());
+    for (size_t r = 0; r < rows_.size(); ++r) {
+        const auto& g = pooled[row_is_mean_[r] ? std::string("means") : row_group_[r]];
+        const double var = row_is_mean_[r] ? std::max(g.first / g.second, row_var[r])
+                                           : g.first / g.second;
+        sigma[r] = std::max(std::sqrt(var) * std::sqrt(1 + 1 / N), 1e-6);
+    }
+    return sigma;
+}
+
+std::vector<double> GrainLiquidModel::noise_at(const Configuration& c) const {
+    // With every effect off the base ensemble's spread is the noise (a refitted friction is
+    // the base model's own parameter: its ensemble is not rerun for the noise).
+    Knobs k = knobs(c), k0 = knobs(base_configuration());
+    k.friction = k0.friction;
+    if (k == k0)
+        return obs_.noise;
+    // The ensemble of the real model at c (write_artifacts' verification ensemble: cached).
+    return noise_of(run_ensemble(knobs(c)).member_obs);
+}
+
+std::string GrainLiquidModel::noise_at_source() const {
+    return "ensemble spread of the " + std::to_string(setup_.seeds.size()) +
+           " assemblies run at the final configuration (the real model, not the linearised "
+           "one), pooled as the base noise";
 }
 
 std::string GrainLiquidModel::name() const {

@@ -37,6 +37,8 @@ class GrainLiquidModel final : public Model {
     std::vector<double> predict(const Configuration& c) const override;
     std::vector<std::vector<double>>
     predict_many(const std::vector<Configuration>& cs) const override;
+    std::vector<double> noise_at(const Configuration& c) const override;
+    std::string noise_at_source() const override;
     nlohmann::json describe() const override;
     std::string report_section() const override;
     void write_artifacts(const std::filesystem::path& dir, const Configuration& base,
@@ -65,6 +67,10 @@ class GrainLiquidModel final : public Model {
     // Profile points -> observables (per profile its mean and the deviations from it).
     std::vector<double> transform(const std::vector<double>& kept) const;
     std::vector<std::vector<std::pair<size_t, double>>> rows_;
+    std::vector<std::string> row_group_; // a profile's name (its deviations) or "<name> mean"
+    std::vector<bool> row_is_mean_;
+    // Per-row noise (1 sigma) from member observables (kept profile points), pooled per profile.
+    std::vector<double> noise_of(const std::vector<std::vector<double>>& member_obs) const;
 
     Setup setup_;
     Frames frames_;
