@@ -14,8 +14,9 @@ target_link_libraries(test_diagnose_grain_liquid PRIVATE mush_catch_main mush_di
 target_compile_definitions(test_diagnose_grain_liquid PRIVATE
   MUSH_GRAIN_LIQUID_TRUTH_DIR="${CMAKE_SOURCE_DIR}/workflows/experiments/grain_liquid"
   MUSH_GRAIN_LIQUID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/grain_liquid_cache")
-# A cold cache costs about 4 minutes for the first fixture and 1-2 for each other one on the
-# shared 2-core machine: more than the CI budget, so ctest runs them only when asked:
+# The fixtures are the issue's small experiment (about 600 grains, 5 d): a cold cache costs
+# about 10 minutes for the first fixture and 1-3 for each other one on 2 cores, more than the
+# CI budget, so ctest runs them only when asked:
 #   cmake --preset release -DMUSH_GRAIN_LIQUID_FIXTURES=ON && ctest --preset release -R grain_liquid
 # or directly: test_diagnose_grain_liquid "[null],[side_wall],[outside_magnification]"
 option(MUSH_GRAIN_LIQUID_FIXTURES "ctest runs the grain-liquid fixtures (minutes)" OFF)
@@ -29,10 +30,6 @@ if(MUSH_GRAIN_LIQUID_FIXTURES)
       ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
   endforeach()
   # Measured short (docs/diagnose.md, grain-liquid fixtures): reported, not gating.
-  mush_mark_known_short(diagnose.grain_liquid.gravity
-    "gravity ranks first and is added (g = 1.215 +- 0.079 m/s^2), the error falls to 0.52 of before")
-  mush_mark_known_short(diagnose.grain_liquid.side_wall
-    "at 1 d the side wall's error before is 1.93 x the floor: half of it is below the floor")
   mush_mark_known_short(diagnose.grain_liquid.hele_shaw
     "Hele-Shaw friction of a 200 um gap moves the displacement fields less than the noise floor")
 endif()

@@ -1,7 +1,9 @@
 // The grain-liquid diagnosis on synthetic experiments whose truth is known: each fixture is made
 // by `mush synth-experiment` from a truth file in workflows/experiments/grain_liquid (one
 // assembly, its radiographs with detector noise; the experiment directory names no effect),
-// then diagnosed by the loop with the ensemble model (3 other assemblies). The member runs are
+// then diagnosed by the loop with the ensemble model (3 other assemblies). The fixtures are the
+// issue's small experiment: about 600 grains (member_600.ini, case C at scale 0.35), 5 d of
+// plate travel in 11 frames. The member runs are
 // cached in MUSH_GRAIN_LIQUID_TEST_CACHE (the environment variable, else a folder of the build;
 // shared by the fixtures: the base and signature
 // ensembles are the same for all; ctest runs them one at a time, RESOURCE_LOCK).
@@ -38,12 +40,13 @@ Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>
     const fs::path cache = test_cache();
     const fs::path dir = cache / ("experiment_" + name);
     const std::string c = "--grain_liquid.cache=" + cache.string();
+    const std::string w = "--grain_liquid.workflow=" + (src / "member_600.ini").string();
     REQUIRE(grain_liquid::synth_experiment_command(
                 {"--truth", (src / ("truth_" + name + ".ini")).string(), "--out", dir.string(),
-                 c}) == 0);
+                 c, w}) == 0);
     // The experiment directory declares no effect.
     REQUIRE(fs::exists(dir / "experiment.ini"));
-    std::vector<std::string> overrides = {c};
+    std::vector<std::string> overrides = {c, w};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     OpenedExperiment e = open_experiment(dir, "", overrides, default_data_dir());
     Outcome o;
@@ -106,9 +109,10 @@ TEST_CASE("grain-liquid fixture with an effect outside the library",
 
 // The issue's example of an effect outside the library: a grain-size gradient across the
 // sample (diameters 0.6 to 1.4 of the mean, at the same packing). The loop must end "no known
-// effect explains the residual". With the small grains on the left (a stiffer left side) a side
-// wall explains part of it (0.40 of chi2, measured): it may be added, but the chi2 it leaves is
-// not noise (70.3 for 41 dof, p = 0.003), so the verdict stays unexplained.
+// effect explains the residual". On the 200-grain 1 d fixtures, with the small grains on the
+// left (a stiffer left side), a side wall explained part of it (0.40 of chi2) and was added;
+// the chi2 it left was not noise (p = 0.003). At 600 grains and 5 d nothing is added to either
+// (side_wall 0.17 and window_friction 0.07 of chi2, not significant; measured).
 void require_outside_effect_not_explained(const Outcome& o) {
     for (int k : o.d.added)
         WARN("added " << o.effects[size_t(k)].name << " (partly explained)");

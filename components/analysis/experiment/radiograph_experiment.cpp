@@ -44,13 +44,14 @@ std::vector<double> binned(size_t n, Coord coord, Value value, Keep keep, double
     return sum;
 }
 
-void add(ProfileSet& p, const std::string& group, const std::vector<double>& values, double lo,
-         double hi, const std::string& axis) {
+void add(ProfileSet& p, const std::string& group, const std::string& quantity,
+         const std::vector<double>& values, double lo, double hi, const std::string& axis) {
     const int bins = int(values.size());
     for (int b = 0; b < bins; ++b) {
         const double c = lo + (b + 0.5) * (hi - lo) / bins;
         p.labels.push_back(group + " " + axis + "=" + mm(c));
         p.group.push_back(group);
+        p.quantity.push_back(quantity);
         p.coordinate_m.push_back(c);
         p.value.push_back(values[size_t(b)]);
     }
@@ -75,8 +76,7 @@ void declare_experiment_options(Options& o, bool common) {
     o.real("sample.width", 0, "m", "sample width", 0);
     o.real("sample.height", 0, "m", "sample height", 0);
     o.real("sample.thickness", 180e-6, "m", "sample (alloy) thickness", 0, 1, true);
-    o.real("sample.mean_grain_size", 130e-6, "m", "mean equivalent grain diameter d", 0, 1,
-           true);
+    o.real("sample.mean_grain_size", 130e-6, "m", "mean equivalent grain diameter d", 0, 1, true);
     o.real("sample.solid_fraction", 0.66, "1", "solid fraction", 0, 1);
     o.real("sample.mu_liquid", 4910, "1/m", "X-ray absorption of the liquid mu_L", 0);
     o.real("sample.mu_solid", 2130, "1/m", "X-ray absorption of the solid mu_S", 0);
@@ -191,7 +191,7 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
     a.delta_last = displacement_profile(f, line, up);
     const auto rel = a.delta_last.relative();
     ProfileSet& ps = a.profiles;
-    add(ps, "delta_ahead",
+    add(ps, "delta_ahead", "displacement / u_p",
         binned(
             rel.size(), [&](size_t k) { return a.delta_last.Y_m[k]; },
             [&](size_t k) { return rel[k]; }, [](size_t) { return true; }, line.y1_m, line.y2_m,
@@ -207,24 +207,36 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
     auto band = [&](double lo, double hi) {
         return [&, lo, hi](size_t k) { return f.valid(k) && above(k) >= lo && above(k) < hi; };
     };
-    add(ps, "uy_near", binned(f.size(), gx, uy, band(0, Hm / 3), xa, xb, bins), xa, xb, "x");
-    add(ps, "uy_far", binned(f.size(), gx, uy, band(2 * Hm / 3, Hm), xa, xb, bins), xa, xb, "x");
-    add(ps, "ux_mid", binned(f.size(), gx, ux, band(0, Hm), xa, xb, bins), xa, xb, "x");
-    // eps_vol above the plate, averaged over the plate's width, along y.
+    add(ps, "uy_near", "displacement / u_p",
+        binned(f.size(), gx, uy, band(0, Hm / 3), xa, xb, bins), xa, xb, "x");
+    add(ps, "uy_far", "displacement / u_p",
+        binned(f.size(), gx, uy, band(2 * Hm / 3, Hm), xa, xb, bins), xa, xb, "x");
+    add(ps, "ux_mid", "displacement / u_p", binned(f.size(), gx, ux, band(0, Hm), xa, xb, bins), xa,
+        xb, "x");
+    // eps_vol above the plate, averaged over the plate's width, along y. XIP's field is of the
+    // last frame as it is (not of the reference like DIC's): Y is measured from where the plate
+    // is then. From its frame-0 place, the rows it has swept (5 d of travel: the first 650 um)
+    // read g_S0 / g_S of the plate itself (the plate is not the pack: up to 37 there).
+    const double plate_row_last = plate_row - up / p;
+    const double eps_y2_m = height_above_m - up;
+    if (!(eps_y2_m > 2 * d.mean_grain_size_m))
+        throw InputError("experiment: less than two grains of field of view above the plate's "
+                         "last position (the plate travels " +
+                         mm(up) + ")");
     const Image& e = a.eps_vol.back();
     const int x0 = std::max(0, int(std::floor(d.plate_x_min_m / p)));
     const int x1 = std::min(W, int(std::ceil(d.plate_x_max_m / p)));
     const size_t n = size_t(W) * size_t(H);
-    add(ps, "eps_vol",
+    add(ps, "eps_vol", "volumetric strain",
         binned(
-            n, [&](size_t k) { return (plate_row - double(k / size_t(W))) * p; },
+            n, [&](size_t k) { return (plate_row_last - double(k / size_t(W))) * p; },
             [&](size_t k) { return double(e.pixels[k]); },
             [&](size_t k) {
                 const int x = int(k % size_t(W));
                 return x >= x0 && x < x1;
             },
-            line.y1_m, line.y2_m, bins),
-        line.y1_m, line.y2_m, "Y");
+            line.y1_m, eps_y2_m, bins),
+        line.y1_m, eps_y2_m, "Y");
     a.wall_s = wall_seconds() - t0;
     return a;
 }

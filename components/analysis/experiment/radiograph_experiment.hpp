@@ -48,6 +48,9 @@ ExperimentDeclaration experiment_declaration(const Options& o);
 // Observables of one analysed experiment (or model run), in a fixed order.
 struct ProfileSet {
     std::vector<std::string> labels, group;
+    // What each value is ("displacement / u_p", "volumetric strain"): profiles of one quantity
+    // can share a noise estimate, profiles of unlike ones cannot.
+    std::vector<std::string> quantity;
     std::vector<double> coordinate_m, value;
     size_t size() const { return value.size(); }
 };

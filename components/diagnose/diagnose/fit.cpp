@@ -44,6 +44,7 @@ double& slot(Configuration& c, std::pair<int, int> p) {
 // Internal coordinates x = (value - reference) / step keep the problem well scaled.
 struct Problem {
     const Model* model;
+    const Observables* observed; // the measurement and the noise the fit weights by
     const FreeParameters* free;
     Configuration reference;
     Configuration config_at(const gsl_vector* x) const {
@@ -60,7 +61,7 @@ struct Problem {
 int residual_f(const gsl_vector* x, void* params, gsl_vector* f) {
     const auto* p = static_cast<const Problem*>(params);
     const auto pred = p->model->predict(p->config_at(x));
-    const auto w = weighted_residual(p->model->measured(), pred);
+    const auto w = weighted_residual(*p->observed, pred);
     for (size_t i = 0; i < w.size(); ++i)
         gsl_vector_set(f, i, -w[i]); // (model - measured) / noise
     return GSL_SUCCESS;
@@ -71,7 +72,7 @@ int residual_df(const gsl_vector* x, void* params, gsl_matrix* J) {
     const Configuration c = p->config_at(x);
     const auto pred = p->model->predict(c);
     const Eigen::MatrixXd jac = model_jacobian(*p->model, c, p->free->index, pred);
-    const auto& noise = p->model->measured().noise;
+    const auto& noise = p->observed->noise;
     for (int i = 0; i < jac.rows(); ++i)
         for (int j = 0; j < jac.cols(); ++j)
             gsl_matrix_set(J, i, j, jac(i, j) * p->free->spec[j].step / noise[i]);
@@ -94,10 +95,11 @@ Eigen::MatrixXd model_jacobian(const Model& model, const Configuration& at,
         // The difference stays inside the physical range: forward where the step fits, else
         // towards the side with more room, shortened to it (a presence of 0.5 in [0, 1] with a
         // step of 1 is differenced over [0.5, 1]).
+        const double step = s.step * model.jacobian_step_fraction();
         const double v = slot(c, p), up = s.upper - v, down = v - s.lower;
-        double h = s.step;
-        if (up < s.step && (up > 0 || down > 0))
-            h = up >= down ? up : -std::min(s.step, down);
+        double h = step;
+        if (up < step && (up > 0 || down > 0))
+            h = up >= down ? up : -std::min(step, down);
         slot(c, p) += h;
         shifted.push_back(std::move(c));
         steps.push_back(h);
@@ -110,14 +112,15 @@ Eigen::MatrixXd model_jacobian(const Model& model, const Configuration& at,
     return J;
 }
 
-FitResult fit_model(const Model& model, const Configuration& start,
-                    const std::vector<int>& active) {
+FitResult fit_model(const Model& model, const Configuration& start, const std::vector<int>& active,
+                    const Observables* against) {
+    const Observables& observed = against ? *against : model.measured();
     const FreeParameters free = free_parameters(model, active);
-    const size_t n = model.measured().size(), k = free.index.size();
+    const size_t n = observed.size(), k = free.index.size();
     if (n <= k)
         throw InputError("diagnose: " + std::to_string(n) + " observables cannot fit " +
                          std::to_string(k) + " free parameters");
-    Problem problem{&model, &free, start};
+    Problem problem{&model, &observed, &free, start};
     // GSL's default handler aborts the process; a failed fit is reported through its status.
     gsl_set_error_handler_off();
 
@@ -148,7 +151,7 @@ FitResult fit_model(const Model& model, const Configuration& start,
         r.bound.push_back(free.spec[j].at_bound(r.values.back()) ? free.spec[j].bound_reason
                                                                   : std::string());
     }
-    const ResidualSummary res = summarize_residual(model.measured(), r.prediction, int(k));
+    const ResidualSummary res = summarize_residual(observed, r.prediction, int(k));
     r.chi2 = res.chi2;
     r.dof = res.dof;
     r.iterations = int(gsl_multifit_nlinear_niter(w));

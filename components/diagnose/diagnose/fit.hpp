@@ -29,8 +29,10 @@ struct FitResult {
 };
 
 // The free parameters: all base parameters, then every parameter of each effect in `active`
-// (indices into candidate_effects()). Starts from `start`.
-FitResult fit_model(const Model& model, const Configuration& start, const std::vector<int>& active);
+// (indices into candidate_effects()). Starts from `start`. Weighted by the model's measured()
+// noise, or by `against` (the same measurement with another noise: Model::noise_at).
+FitResult fit_model(const Model& model, const Configuration& start, const std::vector<int>& active,
+                    const Observables* against = nullptr);
 
 // d(model_i)/d(p) by forward differences for the listed (effect, parameter) pairs at `at`
 // (effect -1 = base parameter). One predict_many call; returns n x pairs.size().

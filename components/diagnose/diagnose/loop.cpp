@@ -1,5 +1,6 @@
 #include "diagnose/loop.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <gsl/gsl_cdf.h>
 
@@ -98,17 +99,39 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
     d.final_fit = current;
     d.final_at_base_noise = res;
     d.final = res;
-    {
-        Observables at_final = m;
-        at_final.noise = model.noise_at(current.config);
-        if (at_final.noise.size() == m.size() && at_final.noise != m.noise) {
-            d.final = summarize_residual(at_final, current.prediction, int(current.values.size()));
+    // The fit and its verdict against the noise at the fitted configuration (Model::noise_at):
+    // an effect can change the scatter (a buoyant pack's ensemble spreads half as much as one
+    // at rest). The fit is reweighted by the noise there and refitted until it moves less than
+    // half its uncertainty (at most 3 times: each new configuration may cost an ensemble of the
+    // real model); the verdict is judged on the noise of the configuration it ends at.
+    if (!d.added.empty()) {
+        Observables at = m;
+        at.noise = model.noise_at(current.config);
+        for (int pass = 0; pass < 3 && at.noise.size() == m.size() && at.noise != m.noise;
+             ++pass) {
+            const FitResult refit = fit_model(model, current.config, d.added, &at);
+            bool moved = false;
+            for (size_t j = 0; j < refit.values.size(); ++j)
+                moved = moved || std::abs(refit.values[j] - current.values[j]) >
+                                     0.5 * refit.uncertainty[j];
+            say(log, "refit against the noise at the fitted configuration (pass " +
+                         std::to_string(pass + 1) + "): chi2 " + fmt("%.4g", refit.chi2) +
+                         (moved ? ", moved" : ", settled"));
+            current = refit;
+            if (!moved)
+                break;
+            at.noise = model.noise_at(current.config);
+        }
+        d.final_fit = current;
+        d.final = summarize_residual(at, current.prediction, int(current.values.size()));
+        d.final_at_base_noise = summarize_residual(m, current.prediction, int(current.values.size()));
+        if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
             say(log, "final fit against the noise at its configuration: floor " +
                          fmt("%.4g", d.final.noise_floor) + " (base " +
-                         fmt("%.4g", res.noise_floor) + "), chi2/dof " +
+                         fmt("%.4g", d.final_at_base_noise.noise_floor) + "), chi2/dof " +
                          fmt("%.4g", d.final.reduced_chi2()) + " (" +
-                         fmt("%.4g", res.reduced_chi2()) + " against the base noise)");
-        }
+                         fmt("%.4g", d.final_at_base_noise.reduced_chi2()) +
+                         " against the base noise)");
     }
     d.final_p_noise = d.final.dof > 0 ? gsl_cdf_chisq_Q(d.final.chi2, d.final.dof) : 1.0;
     const bool at_floor = d.final.error <= s.explained_factor * d.final.noise_floor &&

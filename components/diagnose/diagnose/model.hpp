@@ -78,6 +78,11 @@ class Model {
     virtual std::vector<double> noise_at(const Configuration& /*c*/) const {
         return measured().noise;
     }
+    // The fit's Jacobian differences each parameter over this fraction of its declared step.
+    // 1 for a model whose runs are noisy (a smaller difference would be the noise's); a
+    // model that predicts by combining runs (piecewise linear between them) takes a small
+    // one, since a whole step's chord crosses the next run's kink.
+    virtual double jacobian_step_fraction() const { return 1.0; }
     // How noise_at() was measured, when it differs from measured().noise_source.
     virtual std::string noise_at_source() const { return {}; }
     // Model-specific facts for report.md / summary.json (e.g. the steps found and their sizes).

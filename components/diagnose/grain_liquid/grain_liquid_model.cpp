@@ -61,6 +61,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     for (long s : setup_.seeds)
         jobs.push_back({k0, s, uint64_t(1000 + s)});
     const auto members = run_members(setup_, frames_, jobs, &own_log_);
+    check_sample_size(coupled_run(setup_, frames_, k0, setup_.seeds.front()));
     const size_t n_all = ea.profiles.size();
     for (const auto& m : members)
         if (m.profiles.size() != n_all)
@@ -116,6 +117,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
             c += ea.profiles.coordinate_m[kept_[q]] / double(in.size());
         }
         rows_.push_back(mrow);
+        row_pool_.push_back("means of " + ea.profiles.quantity[kept_[in.front()]]);
         row_label.push_back(g + " mean");
         row_group.push_back(g + " mean");
         row_coord.push_back(c);
@@ -127,13 +129,13 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
             for (size_t q2 : in)
                 r.push_back({q2, (q2 == q ? 1.0 : 0.0) - 1.0 / double(in.size())});
             rows_.push_back(r);
+            row_pool_.push_back(g);
             row_label.push_back(ea.profiles.labels[kept_[q]] + " - mean");
             row_group.push_back(g);
             row_coord.push_back(ea.profiles.coordinate_m[kept_[q]]);
             row_is_mean.push_back(false);
         }
     }
-    row_group_ = row_group;
     row_is_mean_ = row_is_mean;
     const std::vector<double> sigma = noise_of(base_.member_obs);
     std::vector<double> exp_kept;
@@ -156,7 +158,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     obs_.coordinate_unit = "m";
     obs_.noise_source = "ensemble spread of " + std::to_string(members.size()) +
                         " assemblies (generation seeds " + o.get_text("grain_liquid.seeds") +
-                        "), pooled per profile (a profile mean: at least its own), x sqrt(1 + 1/N)";
+                        "), pooled per profile (the means: per quantity, each at least its own), x sqrt(1 + 1/N)";
     obs_.error_metric = "RMS over the observables of (measured - model) / noise (profile means "
                         "and deviations of displacement / push-plate displacement and eps_vol)";
     facts_ = {{"experiment", fs::absolute(experiment_dir_).string()},
@@ -180,11 +182,11 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
 }
 
 // Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or over
-// all profile means (means), times (1 + 1/N): the experiment is one more assembly, the model a
-// mean of N. A profile mean's noise is never below its own variance: the means are of unlike
-// quantities (eps_vol spreads 2-3x as much as the displacement ratios across assemblies), and
-// the pooled value alone put a 2 d fixture's eps_vol mean at 4 sigma from a model that was
-// otherwise within its noise.
+// the means of the profiles of one quantity (the four displacement / u_p profiles; eps_vol's
+// alone), times (1 + 1/N): the experiment is one more assembly, the model a mean of N. A
+// profile mean's noise is never below its own variance. Pooled over unlike quantities, the
+// noisiest set every mean's floor: at 5 d eps_vol's spread (0.4) made the displacement means'
+// floor 1.15 u_p, and how far the pack moves counted for nothing.
 std::vector<double>
 GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs) const {
     const double N = double(member_obs.size());
@@ -201,13 +203,13 @@ GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs) c
     for (size_t r = 0; r < rows_.size(); ++r) {
         for (const auto& t : tm)
             row_var[r] += std::pow(t[r] - tmean[r], 2) / (N - 1);
-        auto& g = pooled[row_is_mean_[r] ? std::string("means") : row_group_[r]];
+        auto& g = pooled[row_pool_[r]];
         g.first += row_var[r];
         g.second += 1;
     }
     std::vector<double> sigma(rows_.size());
     for (size_t r = 0; r < rows_.size(); ++r) {
-        const auto& g = pooled[row_is_mean_[r] ? std::string("means") : row_group_[r]];
+        const auto& g = pooled[row_pool_[r]];
         const double var = row_is_mean_[r] ? std::max(g.first / g.second, row_var[r])
                                            : g.first / g.second;
         sigma[r] = std::max(std::sqrt(var) * std::sqrt(1 + 1 / N), 1e-6);
@@ -230,6 +232,27 @@ std::string GrainLiquidModel::noise_at_source() const {
     return "ensemble spread of the " + std::to_string(setup_.seeds.size()) +
            " assemblies run at the final configuration (the real model, not the linearised "
            "one), pooled as the base noise";
+}
+
+void GrainLiquidModel::check_sample_size(const fs::path& member_run) const {
+    // A member of another size models another experiment: its profiles are binned over the
+    // same field of view, but the pack beside and above it, how far the push reaches and the
+    // number of grains the noise floor averages over are not the experiment's.
+    const SampleExtent e = sample_extent(member_run);
+    const auto& d = frames_.decl;
+    const std::pair<const char*, std::pair<double, double>> sizes[] = {
+        {"width", {d.sample_width_m, e.width()}}, {"height", {d.sample_height_m, e.height()}}};
+    for (const auto& [what, wm] : sizes) {
+        const auto [declared, member] = wm;
+        if (declared > 0 && std::abs(member / declared - 1) > 0.25)
+            throw InputError(
+                "grain_liquid.workflow: the ensemble's sample (" + setup_.workflow.string() +
+                ") is " + num(member) + " m in " + what + ", the experiment's [sample] " + what +
+                " is " + num(declared) + " m: the model would be of another sample. Use a member "
+                "workflow of the experiment's size (workflows/experiments/grain_liquid: "
+                "member.ini is case C at scale 0.2, 1.5 x 2.1 mm; member_600.ini at scale 0.35, "
+                "2.5 x 3.6 mm), or set its [dem:sample] scale.");
+    }
 }
 
 std::string GrainLiquidModel::name() const {
@@ -279,13 +302,26 @@ GrainLiquidModel::Ensemble GrainLiquidModel::run_ensemble(const Knobs& k) const 
     const double N = double(members.size());
     en.obs.assign(kept_.size(), 0.0);
     en.delta.assign(experiment_delta_.size(), 0.0);
+    // A profile point a member could not measure (DIC lost it) takes the mean of the members
+    // that did, and the base value only when none did. (The base value alone put a buoyant
+    // pack's far corner at 0.2 u_p where its measured members read 0.93: a 7.7 sigma residual
+    // that the fit of g avoided by fitting g 21% low.)
+    std::vector<double> measured_mean(kept_.size(), 0.0);
+    for (size_t q = 0; q < kept_.size(); ++q) {
+        int n = 0;
+        for (const auto& m : members)
+            if (std::isfinite(m.profiles.value.at(kept_[q]))) {
+                measured_mean[q] += m.profiles.value.at(kept_[q]);
+                ++n;
+            }
+        measured_mean[q] = n ? measured_mean[q] / n : base_.obs[q];
+    }
     for (const auto& m : members) {
         en.member_obs.push_back({});
         for (size_t q = 0; q < kept_.size(); ++q) {
             double v = m.profiles.value.at(kept_[q]);
-            // A profile point this run could not measure (DIC lost it) keeps the base value.
             if (!std::isfinite(v))
-                v = base_.obs[q];
+                v = measured_mean[q];
             en.obs[q] += v / N;
             en.member_obs.back().push_back(v);
         }
@@ -542,11 +578,13 @@ void GrainLiquidModel::write_artifacts(const fs::path& dir, const Configuration&
     }
     write_file_atomic(dir / "verification.json", v.dump(2));
     std::ostringstream csv;
-    csv << "label,group,coordinate_m,measured,noise,base,final,final_run\n";
+    const std::vector<double> noise_final = noise_at(final_fit);
+    csv << "label,group,coordinate_m,measured,noise,noise_final,base,final,final_run\n";
     for (size_t q = 0; q < obs_.size(); ++q)
         csv << obs_.labels[q] << "," << obs_.group[q] << "," << obs_.coordinate[q] << ","
-            << obs_.values[q] << "," << obs_.noise[q] << "," << base_obs[q] << "," << fin_obs[q]
-            << "," << (ver_obs.empty() ? NAN : ver_obs[q]) << "\n";
+            << obs_.values[q] << "," << obs_.noise[q] << "," << noise_final[q] << ","
+            << base_obs[q] << "," << fin_obs[q] << "," << (ver_obs.empty() ? NAN : ver_obs[q])
+            << "\n";
     write_file_atomic(dir / "grain_liquid_profiles.csv", csv.str());
     std::ostringstream dat;
     dat << "# Y_m experiment base final (delta/u_p, Eq. 11 scan)\n";

@@ -38,6 +38,10 @@ class GrainLiquidModel final : public Model {
     std::vector<std::vector<double>>
     predict_many(const std::vector<Configuration>& cs) const override;
     std::vector<double> noise_at(const Configuration& c) const override;
+    // The prediction is piecewise linear between ensembles at 1, 2, 4, .. steps: the fit's
+    // Jacobian over a whole step from g = 0.89 m/s^2 took the slope of the segment beyond the
+    // run at 1.0 (a pack floating off the plate) and stopped the fit 11% short of the truth.
+    double jacobian_step_fraction() const override { return 0.01; }
     std::string noise_at_source() const override;
     nlohmann::json describe() const override;
     std::string report_section() const override;
@@ -67,8 +71,11 @@ class GrainLiquidModel final : public Model {
     // Profile points -> observables (per profile its mean and the deviations from it).
     std::vector<double> transform(const std::vector<double>& kept) const;
     std::vector<std::vector<std::pair<size_t, double>>> rows_;
-    std::vector<std::string> row_group_; // a profile's name (its deviations) or "<name> mean"
+    std::vector<std::string> row_pool_; // rows that share a noise estimate: a profile's name
+                                        // (its deviations) or "means of <quantity>"
     std::vector<bool> row_is_mean_;
+    // Refuses a member workflow whose sample differs from the declared one by more than 25%.
+    void check_sample_size(const std::filesystem::path& member_run) const;
     // Per-row noise (1 sigma) from member observables (kept profile points), pooled per profile.
     std::vector<double> noise_of(const std::vector<std::vector<double>>& member_obs) const;
 

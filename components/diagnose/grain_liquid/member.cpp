@@ -137,11 +137,24 @@ std::string observables_key(const Setup& s, const Frames& f, const Knobs& k, uin
       << num(f.decl.mu_liquid_per_m) << " " << num(f.decl.mu_solid_per_m) << " det "
       << num(s.detector.blur_sigma_px) << s.detector.poisson << num(s.detector.read_noise_counts)
       << num(s.detector.dark_counts) << num(s.detector.flat_amplitude) << " ss " << s.supersample
-      << " I0 " << num(s.sample.incident_counts) << " pipeline 3";
+      // pipeline 4: eps_vol along Y from the plate's last position
+      << " I0 " << num(s.sample.incident_counts) << " pipeline 4";
     return o.str();
 }
 
 } // namespace
+
+SampleExtent sample_extent(const fs::path& run) {
+    const analysis::GrainState g0 = analysis::read_dem_snapshot(run / "generate" / "sample.h5");
+    SampleExtent e{1e300, -1e300, 1e300, -1e300};
+    for (size_t i = 0; i < g0.size(); ++i) {
+        e.x_min = std::min(e.x_min, g0.x[i] - g0.r[i]);
+        e.x_max = std::max(e.x_max, g0.x[i] + g0.r[i]);
+        e.y_min = std::min(e.y_min, g0.y[i] - g0.r[i]);
+        e.y_max = std::max(e.y_max, g0.y[i] + g0.r[i]);
+    }
+    return e;
+}
 
 PlateGeometry run_plate(const Setup& s, const Frames& f, const fs::path& run) {
     return plate_of(snapshot_path(run, dem_steps_per_frame(s, f)), f.decl.plate_speed_m_per_s,

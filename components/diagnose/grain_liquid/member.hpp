@@ -77,6 +77,14 @@ struct PlateGeometry {
 };
 PlateGeometry run_plate(const Setup& s, const Frames& f, const std::filesystem::path& run_dir);
 
+// The generated sample's extent (m): the bounding box of its grains before the plate moves.
+struct SampleExtent {
+    double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+    double width() const { return x_max - x_min; }
+    double height() const { return y_max - y_min; }
+};
+SampleExtent sample_extent(const std::filesystem::path& run_dir);
+
 // Runs one `mush run` (or reuses it) and returns its directory.
 std::filesystem::path coupled_run(const Setup& s, const Frames& f, const Knobs& k, long seed,
                                   bool* reused = nullptr);

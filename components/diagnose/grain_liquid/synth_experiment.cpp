@@ -9,7 +9,6 @@
 #include "common/error.hpp"
 #include "common/run_directory.hpp"
 #include "grain_liquid/grain_liquid_model.hpp"
-#include "synth/grain_state.hpp"
 #include "tiff/tiff_io.hpp"
 
 #include <algorithm>
@@ -129,14 +128,7 @@ int synth_experiment_command(const std::vector<std::string>& args) {
     analysis::write_tiff(out / "radiographs.tif", st, 16);
     analysis::write_tiff(out / "dark.tif", r.dark, 16, f.decl.pixel_size_m);
     analysis::write_tiff(out / "open_beam.tif", r.open_beam, 16, f.decl.pixel_size_m);
-    const analysis::GrainState g0 = analysis::read_dem_snapshot(run / "generate" / "sample.h5");
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (size_t i = 0; i < g0.size(); ++i) {
-        x0 = std::min(x0, g0.x[i] - g0.r[i]);
-        x1 = std::max(x1, g0.x[i] + g0.r[i]);
-        y0 = std::min(y0, g0.y[i] - g0.r[i]);
-        y1 = std::max(y1, g0.y[i] + g0.r[i]);
-    }
+    const SampleExtent ext = sample_extent(run);
     std::ostringstream ini;
     ini << "# A grain-liquid radiography experiment (written by mush synth-experiment).\n"
         << "# Run: mush diagnose --experiment " << out.string() << " --out DIR\n"
@@ -147,7 +139,7 @@ int synth_experiment_command(const std::vector<std::string>& args) {
         << "frame_interval = " << num(f.decl.frame_interval_s) << "\n"
         << "window_only_rows = " << f.decl.window_only_rows << "\n"
         << "stack = radiographs.tif\ndark = dark.tif\nopen_beam = open_beam.tif\n\n"
-        << "[sample]\nwidth = " << num(x1 - x0) << "\nheight = " << num(y1 - y0)
+        << "[sample]\nwidth = " << num(ext.width()) << "\nheight = " << num(ext.height())
         << "\nthickness = " << num(f.decl.sample_thickness_m)
         << "\nmean_grain_size = " << num(f.decl.mean_grain_size_m)
         << "\nsolid_fraction = " << num(f.decl.solid_fraction)
