@@ -8,6 +8,7 @@
 // shared by the fixtures: the base and signature
 // ensembles are the same for all; ctest runs them one at a time, RESOURCE_LOCK).
 // Run one: test_diagnose_grain_liquid "[gravity]".
+#include "common/error.hpp"
 #include "diagnose/experiment.hpp"
 #include "diagnose/loop.hpp"
 #include "grain_liquid/grain_liquid_model.hpp"
@@ -146,4 +147,26 @@ TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate
     require_found(diagnose_fixture("plate_tilt", {"--grain_liquid.candidates=gravity_buoyancy,"
                                                   "side_wall,hele_shaw,window_friction,plate_tilt"}),
                   "plate_tilt", "angle", 0.18);
+}
+
+TEST_CASE("a member workflow of another sample size is refused before any ensemble runs",
+          "[grain_liquid][member_size]") {
+    // The null fixture's experiment (600 grains, 2.5 mm wide) with the 200-grain member
+    // workflow (1.5 mm): an InputError that names both sizes, after one generate stage.
+    const fs::path src = MUSH_GRAIN_LIQUID_TRUTH_DIR;
+    const fs::path cache = test_cache();
+    const fs::path dir = cache / "experiment_null";
+    const std::string c = "--grain_liquid.cache=" + cache.string();
+    REQUIRE(grain_liquid::synth_experiment_command(
+                {"--truth", (src / "truth_null.ini").string(), "--out", dir.string(), c,
+                 "--grain_liquid.workflow=" + (src / "member_600.ini").string()}) == 0);
+    try {
+        open_experiment(dir, "", {c, "--grain_liquid.workflow=" + (src / "member.ini").string()},
+                        default_data_dir());
+        FAIL("a 1.5 mm wide ensemble was accepted for a 2.5 mm wide experiment");
+    } catch (const mush::InputError& e) {
+        const std::string what = e.what();
+        CHECK(what.find("another sample") != std::string::npos);
+        CHECK(what.find("width") != std::string::npos);
+    }
 }

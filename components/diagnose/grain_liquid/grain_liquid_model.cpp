@@ -60,8 +60,8 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     std::vector<Job> jobs;
     for (long s : setup_.seeds)
         jobs.push_back({k0, s, uint64_t(1000 + s)});
+    check_sample_size(generated_sample(setup_, setup_.seeds.front()));
     const auto members = run_members(setup_, frames_, jobs, &own_log_);
-    check_sample_size(coupled_run(setup_, frames_, k0, setup_.seeds.front()));
     const size_t n_all = ea.profiles.size();
     for (const auto& m : members)
         if (m.profiles.size() != n_all)

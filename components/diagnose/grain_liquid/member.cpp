@@ -199,12 +199,14 @@ std::vector<std::string> run_overrides(const Setup& s, const Frames& f, const Kn
     return o;
 }
 
-fs::path coupled_run(const Setup& s, const Frames& f, const Knobs& k, long seed, bool* reused) {
-    const auto args = run_overrides(s, f, k, seed);
+namespace {
+// `mush run` of the setup's workflow with these overrides, in the cache under prefix_<fingerprint>.
+fs::path cached_run(const Setup& s, const std::vector<std::string>& args, const std::string& prefix,
+                    bool* reused) {
     std::string text = s.workflow_text;
     for (const auto& a : args)
         text += "\n" + a;
-    const fs::path dir = s.cache / ("run_" + fingerprint(text));
+    const fs::path dir = s.cache / (prefix + "_" + fingerprint(text));
     const fs::path done = dir / "member_done.json";
     if (fs::exists(done)) {
         if (reused)
@@ -226,6 +228,16 @@ fs::path coupled_run(const Setup& s, const Frames& f, const Knobs& k, long seed,
     if (reused)
         *reused = false;
     return dir;
+}
+} // namespace
+
+fs::path coupled_run(const Setup& s, const Frames& f, const Knobs& k, long seed, bool* reused) {
+    return cached_run(s, run_overrides(s, f, k, seed), "run", reused);
+}
+
+fs::path generated_sample(const Setup& s, long seed) {
+    return cached_run(s, {"--workflow.stages=generate", "--dem:sample.seed=" + std::to_string(seed)},
+                      "gen", nullptr);
 }
 
 Rendered render_run(const Setup& s, const Frames& f, const fs::path& run, const Knobs& k,

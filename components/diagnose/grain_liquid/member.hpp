@@ -85,6 +85,10 @@ struct SampleExtent {
 };
 SampleExtent sample_extent(const std::filesystem::path& run_dir);
 
+// The generate stage alone of the member workflow for one seed (a second or two): its
+// generate/sample.h5 says the member's sample size before any ensemble runs.
+std::filesystem::path generated_sample(const Setup& s, long seed);
+
 // Runs one `mush run` (or reuses it) and returns its directory.
 std::filesystem::path coupled_run(const Setup& s, const Frames& f, const Knobs& k, long seed,
                                   bool* reused = nullptr);
