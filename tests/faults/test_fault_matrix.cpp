@@ -125,7 +125,10 @@ void check_trial(const Trial& t, Tally& tally) {
         }
         if (t.fault == "stop") {
             // Components wait 2 timeout + 2 s on the coupler (so the coupler names a culprit).
-            CHECK(notice_s > 2 * timeout_s + 2 - 0.05);
+            // Its silence starts at its last heartbeat (stamped while it waits on a channel),
+            // which precedes the fault's time stamp by the step's work: 0.11 s once in a
+            // fresh-clone CI run (2.92 s noticed, the components saying 3.03 s of silence).
+            CHECK(notice_s > 2 * timeout_s + 2 - 0.25);
             CHECK(notice_s < 2 * timeout_s + 2 + 2.0);
         } else {
             CHECK(notice_s < (late_start ? 2 * timeout_s + 2 + 1.0 : 2.0));
