@@ -55,8 +55,8 @@ Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>
     o.effects = e.model->candidate_effects();
     if (!o.d.steps.empty() && !o.d.steps.front().candidates.empty())
         o.first = o.d.steps.front().candidates.front().name;
-    std::printf("%s: verdict '%s', error before %.4g after %.4g, noise floor %.4g (at the final "
-                "configuration %.4g, chi2 %.4g / %d, p %.3g), first %s\n",
+    std::printf("%s: verdict '%s', error before %.4g after %.4g, noise floor %.4g (judged: "
+                "%.4g, chi2 %.4g / %d, p %.3g), first %s\n",
                 name.c_str(), o.d.verdict.c_str(), o.d.base.error, o.d.final.error,
                 o.d.base.noise_floor, o.d.final.noise_floor, o.d.final.chi2, o.d.final.dof,
                 o.d.final_p_noise, o.first.c_str());
@@ -82,7 +82,8 @@ void require_found(const Outcome& o, const std::string& effect, const std::strin
     CHECK(o.effects[size_t(o.d.added.front())].name == effect);
     CHECK(fitted(o, effect + "." + parameter) == Approx(truth).epsilon(0.25));
     CHECK(o.d.final.error <= 0.5 * o.d.base.error);
-    // The floor the final fit is judged against: the ensemble's spread at its configuration.
+    // The floor the final fit is judged against: per observable the smaller of the base
+    // ensemble's spread and the spread at the fitted configuration.
     CHECK(o.d.final.error <= 1.5 * o.d.final.noise_floor);
     CHECK(o.d.verdict == verdict_explained);
 }

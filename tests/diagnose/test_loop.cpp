@@ -232,28 +232,40 @@ TEST_CASE("an effect that leaves a residual above the noise does not explain it,
     CHECK(run_loop(m, s).verdict == verdict_explained);
 }
 
-TEST_CASE("the final fit is judged against the noise at its own configuration", "[diagnose]") {
-    // The curvature (0.3) also makes the scatter 2.5 x the base model's (growth 5): the data
-    // are one draw at the truth. Against the base noise the right fit leaves chi2/dof ~6 and
-    // would read "no known effect explains the residual"; against the noise the model has at
-    // the fitted curvature it is noise.
+TEST_CASE("the final fit is refitted against the noise at its own configuration and judged "
+          "against the smaller noise",
+          "[diagnose]") {
+    // growth -0.5: the curvature (0.3) shrinks the scatter to 0.85 x the base model's, and the
+    // data are one draw at the truth: judged at that noise the right fit is noise.
     Truth t;
     t.curvature = 0.3;
-    t.noise_growth = 5;
-    const LineModel m(t, 0.01, 11);
-    const Diagnosis d = run_loop(m, LoopSettings{});
+    t.noise_growth = -0.5;
+    const LineModel shrinking(t, 0.01, 11);
+    const Diagnosis d = run_loop(shrinking, LoopSettings{});
     INFO("error " << d.base.error << " -> " << d.final.error << ", floor "
                   << d.final_at_base_noise.noise_floor << " (base) " << d.final.noise_floor
-                  << " (final), chi2 " << d.final_at_base_noise.chi2 << " / " << d.final.chi2);
+                  << " (judged), chi2 " << d.final_at_base_noise.chi2 << " / " << d.final.chi2);
     REQUIRE(d.added.size() == 1);
     CHECK(d.steps.front().added_name == "curvature");
-    CHECK(value_of(d.final_fit, "curvature.c") == Approx(0.3).margin(0.15));
-    CHECK(d.final.noise_floor == Approx(2.5 * d.base.noise_floor).epsilon(0.1));
+    CHECK(value_of(d.final_fit, "curvature.c") == Approx(0.3).margin(0.065));
+    CHECK(d.final.noise_floor == Approx(0.85 * d.base.noise_floor).epsilon(0.05));
     CHECK(d.final_at_base_noise.noise_floor == Approx(d.base.noise_floor));
-    CHECK(d.final_at_base_noise.reduced_chi2() > 3);
-    CHECK(gsl_cdf_chisq_Q(d.final_at_base_noise.chi2, d.final.dof) < 1e-6);
     CHECK(d.final_p_noise >= 0.01);
     CHECK(d.verdict == verdict_explained);
-    // The error itself keeps its metric: the same before and after the noise changes.
+    // The error keeps its metric: the same whichever noise it is judged against.
     CHECK(d.final.error == Approx(d.final_at_base_noise.error));
+
+    // growth 5: the curvature makes the scatter 2.5 x the base's. An effect whose model
+    // scatters more cannot make a residual look like noise: judged at the base noise the
+    // residual's chi2/dof is ~6, "no known effect explains the residual" (partly explained).
+    t.noise_growth = 5;
+    const LineModel growing(t, 0.01, 11);
+    const Diagnosis g = run_loop(growing, LoopSettings{});
+    INFO("growing: chi2 " << g.final.chi2 << " / " << g.final.dof);
+    REQUIRE(g.added.size() >= 1);
+    CHECK(g.steps.front().added_name == "curvature");
+    CHECK(g.final.noise_floor == Approx(g.base.noise_floor));
+    CHECK(g.final.reduced_chi2() > 3);
+    CHECK(g.verdict == verdict_unexplained);
+    CHECK(g.partly_explained);
 }

@@ -1,5 +1,6 @@
 #include "diagnose/loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <gsl/gsl_cdf.h>
@@ -103,7 +104,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
     // an effect can change the scatter (a buoyant pack's ensemble spreads half as much as one
     // at rest). The fit is reweighted by the noise there and refitted until it moves less than
     // half its uncertainty (at most 3 times: each new configuration may cost an ensemble of the
-    // real model); the verdict is judged on the noise of the configuration it ends at.
+    // real model).
     if (!d.added.empty()) {
         Observables at = m;
         at.noise = model.noise_at(current.config);
@@ -123,7 +124,14 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             at.noise = model.noise_at(current.config);
         }
         d.final_fit = current;
-        d.final = summarize_residual(at, current.prediction, int(current.values.size()));
+        // Judged per observable against the smaller of the two noises: an effect whose ensemble
+        // scatters more cannot make a residual look like noise (with 3 members a side wall's
+        // ensemble on one assembly put the floor at 8.4 x the base's and read "explained" for
+        // an error that had not halved).
+        Observables judged = at;
+        for (size_t i = 0; i < judged.size() && i < m.size(); ++i)
+            judged.noise[i] = std::min(at.noise[i], m.noise[i]);
+        d.final = summarize_residual(judged, current.prediction, int(current.values.size()));
         d.final_at_base_noise = summarize_residual(m, current.prediction, int(current.values.size()));
         if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
             say(log, "final fit against the noise at its configuration: floor " +

@@ -9,9 +9,9 @@
 //   5. verdict (below); report.hpp writes it out.
 // Verdicts:
 //   "explained"        the error after (with the effects added, if any) is within
-//                      `explained_factor` of the noise floor at the final configuration
-//                      (Model::noise_at) and its chi2 there is consistent with the
-//                      noise (a chi-square variable of its degrees of freedom exceeds it with
+//                      `explained_factor` of the noise floor (per observable the smaller of
+//                      the base's and the final configuration's, Model::noise_at) and its
+//                      chi2 there is consistent with the noise (a chi-square variable of its degrees of freedom exceeds it with
 //                      probability >= `explained_p`); with nothing added (the base model is at
 //                      the floor and no candidate is significant) `base_model_sufficient`;
 //   "no known effect explains the residual"  otherwise: no candidate is significant while the
@@ -58,9 +58,10 @@ struct Diagnosis {
     ResidualSummary base;
     std::vector<LoopStep> steps; // the last step adds nothing (why the loop stopped)
     FitResult final_fit;
-    // The final fit against the noise at its own configuration (Model::noise_at): the error in
-    // the same metric (scale) as before, the noise floor, chi2 and its p at that noise. The
-    // verdict is judged on it; final_at_base_noise is the same fit against the base noise.
+    // The final fit against, per observable, the smaller of the base noise and the noise at its
+    // own configuration (Model::noise_at): the error in the same metric (scale) as before, the
+    // noise floor, chi2 and its p at that noise. The verdict is judged on it;
+    // final_at_base_noise is the same fit against the base noise.
     ResidualSummary final;
     ResidualSummary final_at_base_noise;
     double final_p_noise = 1; // P(chi-square of final.dof > final.chi2)

@@ -163,8 +163,9 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["error_before"] = d.base.error;
     j["error_after"] = d.final.error;
     j["noise_floor"] = d.base.noise_floor;
-    // The verdict's floor: the noise at the final configuration (Model::noise_at; the same as
-    // noise_floor for a model whose noise does not depend on it).
+    // The verdict's floor: per observable the smaller of the base noise and the noise at the
+    // final configuration (Model::noise_at; the same as noise_floor for a model whose noise
+    // does not depend on it).
     j["noise_floor_final"] = d.final.noise_floor;
     j["noise_source_final"] = model.noise_at_source().empty() ? model.measured().noise_source
                                                               : model.noise_at_source();
@@ -256,8 +257,9 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
       << num(d.base.error > 0 ? d.final.error / d.base.error : 0, "%.4f") << ".\n\n";
     o << "Noise floor: " << m.noise_source << "\n\n";
     if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
-        o << "The final fit is judged against the noise at its own configuration ("
-          << model.noise_at_source() << "): floor " << num(d.final.noise_floor)
+        o << "The final fit is refitted against the noise at its own configuration ("
+          << model.noise_at_source() << ") and judged against the smaller of that and the "
+          << "base noise, per observable: floor " << num(d.final.noise_floor)
           << ", chi2 " << num(d.final.chi2) << " / " << d.final.dof << " (against the base "
           << "noise: floor " << num(d.final_at_base_noise.noise_floor) << ", chi2 "
           << num(d.final_at_base_noise.chi2) << ").\n\n";
