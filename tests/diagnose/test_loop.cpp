@@ -269,3 +269,70 @@ TEST_CASE("the final fit is refitted against the noise at its own configuration 
     CHECK(g.verdict == verdict_unexplained);
     CHECK(g.partly_explained);
 }
+
+// The noise test when the noise floor is itself an estimate: an experiment that is one more
+// draw of the same assemblies, a model that is the mean of 3 members and a noise from the
+// members' spread pooled as the grain-liquid model pools it (a 4-row and a 1-row pool of
+// profile means, five 7-row pools of deviations). The chi-square test that takes that noise as
+// exact rejects far more often than its level; chi2_calibrated rejects at its level.
+TEST_CASE("with a noise floor estimated from 3 members the noise test keeps its level",
+          "[diagnose]") {
+    const int members = 3;
+    const std::vector<int> pool_rows = {4, 1, 7, 7, 7, 7, 7};
+    std::mt19937 rng(20261223);
+    std::normal_distribution<double> draw(0.0, 1.0);
+    const int trials = 4000;
+    const double level = 0.01;
+    int rejected_exact = 0, rejected_calibrated = 0;
+    for (int t = 0; t < trials; ++t) {
+        Observables m;
+        std::vector<double> prediction;
+        for (size_t p = 0; p < pool_rows.size(); ++p) {
+            std::vector<double> means;
+            double ss = 0;
+            for (int i = 0; i < pool_rows[p]; ++i) {
+                std::vector<double> x(members);
+                double mean = 0;
+                for (double& v : x)
+                    mean += (v = draw(rng)) / members;
+                for (double v : x)
+                    ss += (v - mean) * (v - mean);
+                means.push_back(mean);
+            }
+            const double dof = double((members - 1) * pool_rows[p]);
+            const double sigma = std::sqrt(ss / dof) * std::sqrt(1 + 1.0 / members);
+            for (double mean : means) {
+                m.values.push_back(draw(rng));
+                prediction.push_back(mean);
+                m.noise.push_back(sigma);
+                m.scale.push_back(sigma);
+                m.noise_pool.push_back(int(p));
+                m.noise_dof.push_back(dof);
+            }
+        }
+        const ResidualSummary r = summarize_residual(m, prediction, 0);
+        rejected_exact += gsl_cdf_chisq_Q(r.chi2, r.dof) < level;
+        rejected_calibrated += r.p_noise < level;
+        // Never more than the chi2 itself: estimated noise makes large values likelier.
+        REQUIRE(r.chi2_calibrated <= r.chi2 + 1e-9);
+    }
+    const double exact = double(rejected_exact) / trials;
+    const double calibrated = double(rejected_calibrated) / trials;
+    INFO("rejected at p < 0.01: taking the noise as exact " << exact << ", calibrated "
+                                                             << calibrated);
+    CHECK(exact > 0.1);
+    // 4000 trials: one binomial standard deviation at 1% is 0.0016.
+    CHECK(calibrated > 0.005);
+    CHECK(calibrated < 0.016);
+}
+
+TEST_CASE("with the noise known the calibrated chi2 is the chi2", "[diagnose]") {
+    Observables m;
+    m.values = {1.0, -2.0, 0.5};
+    m.noise = {1.0, 2.0, 0.5};
+    m.scale = m.noise;
+    const ResidualSummary r = summarize_residual(m, {0.0, 0.0, 0.0}, 1);
+    CHECK(r.chi2 == Approx(3.0));
+    CHECK(r.chi2_calibrated == Approx(3.0));
+    CHECK(r.p_noise == Approx(gsl_cdf_chisq_Q(3.0, 2)));
+}

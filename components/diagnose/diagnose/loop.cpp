@@ -62,12 +62,14 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         // consistent with the noise has nothing to explain, and an effect fitted to it would be
         // fitted to noise (a null fixture at 2 d added a side wall and a window friction to a
         // chi2 of 56.7 for 41 degrees of freedom, p = 0.05).
-        const double p_noise = res.dof > 0 ? gsl_cdf_chisq_Q(res.chi2, res.dof) : 0.0;
+        // The test takes the noise floor's own uncertainty into account (chi2_calibrated).
+        const double p_noise = res.dof > 0 ? res.p_noise : 0.0;
         if (s.stop_at_noise && p_noise >= s.attribution.alpha) {
             d.stop_reason = "the residual is consistent with the noise floor (chi2 " +
-                            fmt("%.4g", res.chi2) + " for " + std::to_string(res.dof) +
-                            " degrees of freedom, p = " + fmt("%.3g", p_noise) +
-                            "): nothing is added";
+                            fmt("%.4g", res.chi2) + ", " + fmt("%.4g", res.chi2_calibrated) +
+                            " with the noise's own uncertainty, for " +
+                            std::to_string(res.dof) + " degrees of freedom, p = " +
+                            fmt("%.3g", p_noise) + "): nothing is added";
             d.steps.push_back(std::move(step));
             break;
         }
@@ -141,7 +143,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
                          fmt("%.4g", d.final_at_base_noise.reduced_chi2()) +
                          " against the base noise)");
     }
-    d.final_p_noise = d.final.dof > 0 ? gsl_cdf_chisq_Q(d.final.chi2, d.final.dof) : 1.0;
+    d.final_p_noise = d.final.dof > 0 ? d.final.p_noise : 1.0;
     const bool at_floor = d.final.error <= s.explained_factor * d.final.noise_floor &&
                           d.final_p_noise >= s.explained_p;
     // Two verdicts, as summary.json promises; a base model already at the floor is "explained"

@@ -11,8 +11,10 @@
 //   "explained"        the error after (with the effects added, if any) is within
 //                      `explained_factor` of the noise floor (per observable the smaller of
 //                      the base's and the final configuration's, Model::noise_at) and its
-//                      chi2 there is consistent with the noise (a chi-square variable of its degrees of freedom exceeds it with
-//                      probability >= `explained_p`); with nothing added (the base model is at
+//                      chi2 there is consistent with the noise (a chi-square variable of its
+//                      degrees of freedom exceeds its chi2_calibrated, which allows for a
+//                      noise floor that is itself estimated, with probability >=
+//                      `explained_p`); with nothing added (the base model is at
 //                      the floor and no candidate is significant) `base_model_sufficient`;
 //   "no known effect explains the residual"  otherwise: no candidate is significant while the
 //                      residual is above the floor, or the added ones leave it above the floor
@@ -64,7 +66,7 @@ struct Diagnosis {
     // final_at_base_noise is the same fit against the base noise.
     ResidualSummary final;
     ResidualSummary final_at_base_noise;
-    double final_p_noise = 1; // P(chi-square of final.dof > final.chi2)
+    double final_p_noise = 1; // P(chi-square of final.dof > final.chi2_calibrated)
     std::vector<int> added;
     std::string verdict;
     bool partly_explained = false;

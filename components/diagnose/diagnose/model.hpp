@@ -44,6 +44,13 @@ struct Observables {
     std::vector<double> coordinate;  // abscissa for plots (thickness, position)
     std::vector<std::string> group;  // series for plots (data set, profile)
     std::string unit = "1", coordinate_name = "index", coordinate_unit = "1";
+    // How well the noise itself is known. Observables of one pool share one estimate of their
+    // noise with noise_dof degrees of freedom (an ensemble of N members pooled over n rows:
+    // (N - 1) n). With 3 members the estimate is itself uncertain by tens of percent, and a
+    // chi-square test that takes it as exact calls noise a residual (residual.hpp). Empty, or
+    // a dof of 0: the noise is known (many replicates, a stated detector noise).
+    std::vector<int> noise_pool;
+    std::vector<double> noise_dof;
     std::string noise_source; // how the noise floor was measured (for the report)
     std::string error_metric; // what the error numbers measure (for summary.json)
     size_t size() const { return values.size(); }

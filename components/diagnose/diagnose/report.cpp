@@ -173,6 +173,10 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["error_ratio"] = d.base.error > 0 ? d.final.error / d.base.error : 0.0;
     j["chi2_before"] = d.base.chi2;
     j["chi2_after"] = d.final.chi2;
+    // The chi2 the noise tests use: with the estimated noise floor's own uncertainty.
+    j["chi2_calibrated_before"] = d.base.chi2_calibrated;
+    j["chi2_calibrated_after"] = d.final.chi2_calibrated;
+    j["p_noise_before"] = d.base.dof > 0 ? d.base.p_noise : 0.0;
     j["dof_before"] = d.base.dof;
     j["dof_after"] = d.final.dof;
     j["candidates"] = nlohmann::json::array();
@@ -242,20 +246,28 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
         o << " Partly explained: the added effects lower the error from " << num(d.base.error)
           << " to " << num(d.final.error) << "; what remains is "
           << num(d.final.error / d.final.noise_floor, "%.3g") << " x the noise floor (chi2 "
-          << num(d.final.chi2) << " for " << d.final.dof << " degrees of freedom, p = "
+          << num(d.final.chi2) << " for " << d.final.dof << " degrees of freedom; "
+          << num(d.final.chi2_calibrated) << " with the noise's own uncertainty, p = "
           << num(d.final_p_noise, "%.3g") << ") and no candidate explains it.";
     o << "\n\n";
-    o << "| | error | noise floor | chi2 / dof |\n|---|---|---|---|\n";
+    o << "| | error | noise floor | chi2 / dof | chi2 calibrated (p) |\n|---|---|---|---|---|\n";
+    auto calibrated = [&](const ResidualSummary& r) {
+        return num(r.chi2_calibrated) + " (" + num(r.dof > 0 ? r.p_noise : 0.0, "%.3g") + ")";
+    };
     o << "| base model | " << num(d.base.error) << " | " << num(d.base.noise_floor) << " | "
-      << num(d.base.chi2) << " / " << d.base.dof << " |\n";
+      << num(d.base.chi2) << " / " << d.base.dof << " | " << calibrated(d.base) << " |\n";
     for (const auto& st : d.steps)
         if (st.added >= 0)
             o << "| + " << st.added_name << " | " << num(st.residual.error) << " | "
               << num(st.residual.noise_floor) << " | " << num(st.residual.chi2) << " / "
-              << st.residual.dof << " |\n";
+              << st.residual.dof << " | " << calibrated(st.residual) << " |\n";
     o << "\nError metric: " << m.error_metric << ". Error after / before: "
       << num(d.base.error > 0 ? d.final.error / d.base.error : 0, "%.4f") << ".\n\n";
     o << "Noise floor: " << m.noise_source << "\n\n";
+    if (!m.noise_dof.empty())
+        o << "The noise floor is itself estimated (per pool of observables from a few degrees "
+             "of freedom), so the tests against it use chi2 calibrated: per pool its F "
+             "statistic mapped to the chi-square value of the same tail probability.\n\n";
     if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
         o << "The final fit is refitted against the noise at its own configuration ("
           << model.noise_at_source() << ") and judged against the smaller of that and the "

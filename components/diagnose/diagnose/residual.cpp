@@ -3,6 +3,8 @@
 #include "common/error.hpp"
 
 #include <cmath>
+#include <gsl/gsl_cdf.h>
+#include <map>
 
 namespace mush::diagnose {
 
@@ -21,6 +23,34 @@ std::vector<double> weighted_residual(const Observables& m, const std::vector<do
     return r;
 }
 
+double calibrated_chi2(const Observables& m, const std::vector<double>& w) {
+    const bool pooled = m.noise_pool.size() == w.size() && m.noise_dof.size() == w.size();
+    std::map<int, std::pair<double, int>> pool; // sum of squares, rows
+    std::map<int, double> dof;
+    double known = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+        if (!pooled || !(m.noise_dof[i] > 0)) {
+            known += w[i] * w[i];
+            continue;
+        }
+        auto& p = pool[m.noise_pool[i]];
+        p.first += w[i] * w[i];
+        p.second += 1;
+        dof[m.noise_pool[i]] = m.noise_dof[i];
+    }
+    double total = known;
+    for (const auto& [id, p] : pool) {
+        const auto [ss, n] = p;
+        // ss / n over a noise of nu dof is F(n, nu) distributed under "the residual is noise".
+        const double q = gsl_cdf_fdist_Q(ss / n, n, dof[id]);
+        // An F far out in its tail (q underflows) is no less than the chi-square it would be
+        // with the noise known: F's tail is the heavier one.
+        const double z = q > 0 ? gsl_cdf_chisq_Qinv(q, n) : ss;
+        total += std::isfinite(z) ? std::min(z, ss) : ss;
+    }
+    return total;
+}
+
 ResidualSummary summarize_residual(const Observables& m, const std::vector<double>& model,
                                    int free_parameters) {
     ResidualSummary s;
@@ -37,6 +67,8 @@ ResidualSummary summarize_residual(const Observables& m, const std::vector<doubl
     s.error = std::sqrt(e2 / n);
     s.noise_floor = std::sqrt(n2 / n);
     s.dof = int(m.size()) - free_parameters;
+    s.chi2_calibrated = calibrated_chi2(m, w);
+    s.p_noise = s.dof > 0 ? gsl_cdf_chisq_Q(s.chi2_calibrated, s.dof) : 0.0;
     return s;
 }
 

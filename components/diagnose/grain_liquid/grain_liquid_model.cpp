@@ -153,6 +153,20 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         obs_.coordinate.push_back(row_coord[r]);
         obs_.group.push_back(row_group[r]);
     }
+    // How well each pool's noise is known: N - 1 degrees of freedom per member set, per mean
+    // pooled (one per profile) or per deviation row less the one its centring takes.
+    std::map<std::string, std::pair<int, bool>> pool_rows; // rows, of means
+    for (size_t r = 0; r < rows_.size(); ++r) {
+        auto& p = pool_rows[row_pool_[r]];
+        p.first += 1;
+        p.second = row_is_mean_[r];
+    }
+    for (size_t r = 0; r < rows_.size(); ++r) {
+        const auto [n, means] = pool_rows[row_pool_[r]];
+        obs_.noise_pool.push_back(
+            int(std::distance(pool_rows.begin(), pool_rows.find(row_pool_[r]))));
+        obs_.noise_dof.push_back((N - 1) * std::max(1, means ? n : n - 1));
+    }
     obs_.unit = "1";
     obs_.coordinate_name = "position (x across, Y ahead of the plate)";
     obs_.coordinate_unit = "m";
