@@ -108,8 +108,18 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
     // half its uncertainty (at most 3 times: each new configuration may cost an ensemble of the
     // real model).
     if (!d.added.empty()) {
+        // Per observable the smaller of the base noise and the noise at the configuration:
+        // the fit is weighted by the noise its verdict is judged against. (Weighted by the
+        // noise at the configuration alone, a side wall on truth seed 22, whose ensemble
+        // scatters more in some profiles, was refitted away from those profiles, from an error
+        // of 1.16 to 1.65, and then judged at the base noise there.)
+        const auto smaller_noise = [&](std::vector<double> n) {
+            for (size_t i = 0; i < n.size() && i < m.size(); ++i)
+                n[i] = std::min(n[i], m.noise[i]);
+            return n;
+        };
         Observables at = m;
-        at.noise = model.noise_at(current.config);
+        at.noise = smaller_noise(model.noise_at(current.config));
         for (int pass = 0; pass < 3 && at.noise.size() == m.size() && at.noise != m.noise;
              ++pass) {
             const FitResult refit = fit_model(model, current.config, d.added, &at);
@@ -123,17 +133,14 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             current = refit;
             if (!moved)
                 break;
-            at.noise = model.noise_at(current.config);
+            at.noise = smaller_noise(model.noise_at(current.config));
         }
         d.final_fit = current;
-        // Judged per observable against the smaller of the two noises: an effect whose ensemble
-        // scatters more cannot make a residual look like noise (with 3 members a side wall's
-        // ensemble on one assembly put the floor at 8.4 x the base's and read "explained" for
-        // an error that had not halved).
-        Observables judged = at;
-        for (size_t i = 0; i < judged.size() && i < m.size(); ++i)
-            judged.noise[i] = std::min(at.noise[i], m.noise[i]);
-        d.final = summarize_residual(judged, current.prediction, int(current.values.size()));
+        // Judged against the same smaller noise: an effect whose ensemble scatters more cannot
+        // make a residual look like noise (with 3 members a side wall's ensemble on one
+        // assembly put the floor at 8.4 x the base's and read "explained" for an error that had
+        // not halved).
+        d.final = summarize_residual(at, current.prediction, int(current.values.size()));
         d.final_at_base_noise = summarize_residual(m, current.prediction, int(current.values.size()));
         if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
             say(log, "final fit against the noise at its configuration: floor " +
