@@ -62,14 +62,17 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         // consistent with the noise has nothing to explain, and an effect fitted to it would be
         // fitted to noise (a null fixture at 2 d added a side wall and a window friction to a
         // chi2 of 56.7 for 41 degrees of freedom, p = 0.05).
-        // The test takes the noise floor's own uncertainty into account (chi2_calibrated).
-        const double p_noise = res.dof > 0 ? res.p_noise : 0.0;
+        // This guard reads "noise" strictly, with the noise floor taken as exact: a residual
+        // that only the calibrated test (chi2_calibrated, the verdict's) calls noise may still
+        // hold an effect that a candidate's own tests find. A plate tilt of 0.18 rad (error
+        // 1.36 x a 3-member floor, calibrated p 0.13) is one: plate_tilt explained 0.65 of
+        // chi2 at p 4e-12 (lack of fit 3e-10), and the calibrated guard added nothing.
+        const double p_noise = res.dof > 0 ? gsl_cdf_chisq_Q(res.chi2, res.dof) : 0.0;
         if (s.stop_at_noise && p_noise >= s.attribution.alpha) {
             d.stop_reason = "the residual is consistent with the noise floor (chi2 " +
-                            fmt("%.4g", res.chi2) + ", " + fmt("%.4g", res.chi2_calibrated) +
-                            " with the noise's own uncertainty, for " +
-                            std::to_string(res.dof) + " degrees of freedom, p = " +
-                            fmt("%.3g", p_noise) + "): nothing is added";
+                            fmt("%.4g", res.chi2) + " for " + std::to_string(res.dof) +
+                            " degrees of freedom, p = " + fmt("%.3g", p_noise) +
+                            " with the noise taken as exact): nothing is added";
             d.steps.push_back(std::move(step));
             break;
         }

@@ -42,7 +42,8 @@ struct LoopSettings {
     // wall that explained 0.40 of chi2 and left 70.3 for 41 dof (p = 0.003) at 1.28 x the floor.
     double explained_p = 0.01;
     // A residual whose chi2 a chi-square variable of its degrees of freedom exceeds with
-    // probability >= alpha is noise: nothing is added to it, however a candidate scores.
+    // probability >= alpha is noise: nothing is added to it, however a candidate scores. (The
+    // chi2 with the noise as exact, the strict reading; the verdict's is chi2_calibrated.)
     bool stop_at_noise = true;
 };
 
