@@ -173,7 +173,7 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["error_ratio"] = d.base.error > 0 ? d.final.error / d.base.error : 0.0;
     j["chi2_before"] = d.base.chi2;
     j["chi2_after"] = d.final.chi2;
-    // The chi2 the noise tests use: with the estimated noise floor's own uncertainty.
+    // The chi2 the verdict's noise test uses: with the estimated noise floor's own uncertainty.
     j["chi2_calibrated_before"] = d.base.chi2_calibrated;
     j["chi2_calibrated_after"] = d.final.chi2_calibrated;
     j["p_noise_before"] = d.base.dof > 0 ? d.base.p_noise : 0.0;
@@ -266,8 +266,10 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
     o << "Noise floor: " << m.noise_source << "\n\n";
     if (!m.noise_dof.empty())
         o << "The noise floor is itself estimated (per pool of observables from a few degrees "
-             "of freedom), so the tests against it use chi2 calibrated: per pool its F "
-             "statistic mapped to the chi-square value of the same tail probability.\n\n";
+             "of freedom), so the verdict's test against it uses chi2 calibrated: per pool its "
+             "F statistic mapped to the chi-square value of the same tail probability (the "
+             "guard that adds nothing to a residual that is noise takes the noise as exact, "
+             "the strict reading).\n\n";
     if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
         o << "The final fit is refitted against the noise at its own configuration ("
           << model.noise_at_source() << ") and judged against the smaller of that and the "
