@@ -23,6 +23,22 @@ std::string num(double v, const char* f = "%.4g") {
 }
 } // namespace
 
+namespace {
+// Signature ensembles: friction (key -1) at its step; effect parameter u at 2^octave steps
+// (key u * 16 + octave, octaves 0..max_octave), or at -2^octave steps (key u * 16 + 8 + octave,
+// the negative side of a two-sided effect).
+constexpr int max_octave = 4;
+int unit_key(int u, int octave, bool negative = false) {
+    return u < 0 ? -1 : u * 16 + (negative ? 8 : 0) + octave;
+}
+int key_unit(int key) { return key / 16; }
+double key_steps(int key) { return (key % 16 >= 8 ? -1.0 : 1.0) * std::pow(2.0, key % 8); }
+// The octave whose run bounds w (in steps) from above: 0 for w <= 1, ceil(log2 w) beyond.
+int octave_for(double w) {
+    return w <= 1 ? 0 : std::min(max_octave, int(std::ceil(std::log2(w) - 1e-12)));
+}
+} // namespace
+
 void declare_grain_liquid_options(Options& o) {
     analysis::declare_experiment_options(o, false);
     declare_setup_options(o);
@@ -61,7 +77,19 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     for (long s : setup_.seeds)
         jobs.push_back({k0, s, uint64_t(1000 + s)});
     check_sample_size(generated_sample(setup_, setup_.seeds.front()));
-    const auto members = run_members(setup_, frames_, jobs, &own_log_);
+    // Run in the same batch: the signatures every diagnosis asks for next (the base fit's
+    // friction step, then each candidate parameter's first step). Batches of 3 members on
+    // `grain_liquid.jobs` = 2 slots leave one slot idle for a whole member run each; one
+    // batch of 3 x (2 + parameters) leaves at most one. The loop reads them from the cache.
+    std::vector<Job> batch = jobs;
+    std::vector<int> first_keys = {-1};
+    for (size_t u = 0; u < unit_params_.size(); ++u)
+        first_keys.push_back(unit_key(int(u), 0));
+    for (int key : first_keys)
+        for (long s : setup_.seeds)
+            batch.push_back({signature_knobs(key), s, uint64_t(1000 + s)});
+    auto members = run_members(setup_, frames_, batch, &own_log_);
+    members.resize(jobs.size());
     const size_t n_all = ea.profiles.size();
     for (const auto& m : members)
         if (m.profiles.size() != n_all)
@@ -349,21 +377,18 @@ GrainLiquidModel::Ensemble GrainLiquidModel::run_ensemble(const Knobs& k) const 
     return en;
 }
 
-namespace {
-// Signature ensembles: friction (key -1) at its step; effect parameter u at 2^octave steps
-// (key u * 16 + octave, octaves 0..max_octave), or at -2^octave steps (key u * 16 + 8 + octave,
-// the negative side of a two-sided effect).
-constexpr int max_octave = 4;
-int unit_key(int u, int octave, bool negative = false) {
-    return u < 0 ? -1 : u * 16 + (negative ? 8 : 0) + octave;
+
+Knobs GrainLiquidModel::signature_knobs(int key) const {
+    Configuration c = base_configuration();
+    if (key < 0)
+        c.base[0] += setup_.friction_step;
+    else {
+        const auto [e, p] = unit_params_[size_t(key_unit(key))];
+        c.effects[size_t(e)][size_t(p)] +=
+            effects_[size_t(e)].spec.parameters[size_t(p)].step * key_steps(key);
+    }
+    return knobs(c);
 }
-int key_unit(int key) { return key / 16; }
-double key_steps(int key) { return (key % 16 >= 8 ? -1.0 : 1.0) * std::pow(2.0, key % 8); }
-// The octave whose run bounds w (in steps) from above: 0 for w <= 1, ceil(log2 w) beyond.
-int octave_for(double w) {
-    return w <= 1 ? 0 : std::min(max_octave, int(std::ceil(std::log2(w) - 1e-12)));
-}
-} // namespace
 
 void GrainLiquidModel::ensure_units(const std::vector<int>& keys) const {
     std::vector<int> missing;
@@ -379,15 +404,7 @@ void GrainLiquidModel::ensure_units(const std::vector<int>& keys) const {
     std::vector<Job> jobs;
     std::vector<Knobs> ks;
     for (int key : missing) {
-        Configuration c = base_configuration();
-        if (key < 0)
-            c.base[0] += setup_.friction_step;
-        else {
-            const auto [e, p] = unit_params_[size_t(key_unit(key))];
-            c.effects[size_t(e)][size_t(p)] +=
-                effects_[size_t(e)].spec.parameters[size_t(p)].step * key_steps(key);
-        }
-        ks.push_back(knobs(c));
+        ks.push_back(signature_knobs(key));
         for (long s : setup_.seeds)
             jobs.push_back({ks.back(), s, uint64_t(1000 + s)});
     }

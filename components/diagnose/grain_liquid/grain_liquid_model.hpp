@@ -64,6 +64,8 @@ class GrainLiquidModel final : public Model {
     // Unit runs of the linearisation: -1 friction, else (effect, parameter) flattened.
     const Ensemble& unit(int u) const;
     void ensure_units(const std::vector<int>& units) const;
+    // The configuration of unit run `key`: the base with one parameter moved by its steps.
+    Knobs signature_knobs(int key) const;
     // (observables, Eq. 11 scan) of the linearised model; combine_raw in profile points.
     std::pair<std::vector<double>, std::vector<double>> combine(const Configuration& c) const;
     std::pair<std::vector<double>, std::vector<double>>
