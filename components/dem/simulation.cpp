@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include "common/error.hpp"
+#include "common/index_loops.hpp"
 #include "contact/normal_elastic_plastic.hpp"
 #include "contact/normal_linear.hpp"
 #include "contact/window_friction.hpp"
@@ -20,7 +21,7 @@ namespace mush::dem {
 namespace {
 // Below this many items a loop runs on one thread: a parallel region costs microseconds (much
 // more on an oversubscribed machine), more than a few thousand contacts take to evaluate.
-constexpr int64_t kParallelMin = 4096;
+constexpr int64_t kParallelMin = 4096; // common/index_loops.hpp forks no team below it
 
 // Closest point to p on segment [a, b].
 Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -186,8 +187,7 @@ void Simulation::update_circle_positions() {
     // zero offset adds zero. The same numbers as rotate() per circle; bench_dem_pack: 4-5% less
     // time per step on the clump pack and on the disk pack.
     const auto nb = int64_t(bodies_.size());
-#pragma omp parallel for schedule(static) if (nb >= kParallelMin)
-    for (int64_t bi = 0; bi < nb; ++bi) {
+    for_each_index(nb, nb >= kParallelMin, [&](int64_t bi) {
         const auto b = size_t(bi);
         const Vec2 centre = bodies_.position[b];
         const auto c0 = size_t(bodies_.circle_begin[b]), c1 = size_t(bodies_.circle_begin[b + 1]);
@@ -206,7 +206,7 @@ void Simulation::update_circle_positions() {
             }
             circles_.position[c] = centre + Vec2{cs * o.x() - sn * o.y(), sn * o.x() + cs * o.y()};
         }
-    }
+    });
 }
 
 bool Simulation::needs_rebuild() const {
@@ -319,8 +319,7 @@ void Simulation::compute_forces() {
     double elastic = 0;
 
     // --- circle-circle contacts: each pair writes only its own slot ---
-#pragma omp parallel for schedule(static) reduction(+ : elastic) if (np >= kParallelMin)
-    for (int64_t k = 0; k < np; ++k) {
+    elastic += sum_over(np, np >= kParallelMin, [&](int64_t k) {
         PairState& s = pairs_[size_t(k)];
         const auto ci = size_t(s.pair.i), cj = size_t(s.pair.j);
         const auto bi = size_t(circles_.body[ci]), bj = size_t(circles_.body[cj]);
@@ -335,7 +334,7 @@ void Simulation::compute_forces() {
             s.shear_force = s.rolling_moment = 0;
             pair_force_[size_t(k)] = {0, 0};
             pair_torque_i_[size_t(k)] = pair_torque_j_[size_t(k)] = 0;
-            continue;
+            return 0.0;
         }
         const Vec2 n = d / dist, t = perp(n);
         const Vec2 xc = circles_.position[ci] + n * (ri - 0.5 * overlap);
@@ -344,7 +343,7 @@ void Simulation::compute_forces() {
                           (bodies_.velocity[bi] + cross(bodies_.angular_velocity[bi], li));
         const ContactModel& m = model(kind_of(s.pair.i, s.pair.j));
         const double fn = m.normal->force(overlap, s.normal);
-        elastic += m.normal->elastic_energy(overlap, s.normal);
+        const double energy = m.normal->elastic_energy(overlap, s.normal);
         m.shear.update(s.shear_force, vrel.dot(t), dt, fn);
         m.rolling.update(s.rolling_moment,
                          bodies_.angular_velocity[bj] - bodies_.angular_velocity[bi], dt,
@@ -353,7 +352,8 @@ void Simulation::compute_forces() {
         pair_force_[size_t(k)] = f;
         pair_torque_j_[size_t(k)] = cross(lj, f) + s.rolling_moment;
         pair_torque_i_[size_t(k)] = -cross(li, f) - s.rolling_moment;
-    }
+        return energy;
+    });
 
     // --- circle-wall contacts ---
     const auto nw = int64_t(wall_pairs_.size());
@@ -361,8 +361,7 @@ void Simulation::compute_forces() {
     wall_torque_.resize(size_t(nw));
     wall_overlap_.resize(size_t(nw));
     const ContactModel& wm = model(PairKind::GrainWall);
-#pragma omp parallel for schedule(static) reduction(+ : elastic) if (nw >= kParallelMin)
-    for (int64_t k = 0; k < nw; ++k) {
+    elastic += sum_over(nw, nw >= kParallelMin, [&](int64_t k) {
         WallPairState& s = wall_pairs_[size_t(k)];
         const auto c = size_t(s.circle);
         const auto b = size_t(circles_.body[c]);
@@ -377,7 +376,7 @@ void Simulation::compute_forces() {
             s.shear_force = s.rolling_moment = 0;
             wall_force_[size_t(k)] = {0, 0};
             wall_torque_[size_t(k)] = 0;
-            continue;
+            return 0.0;
         }
         const Vec2 n = d / dist, t = perp(n);
         const Vec2 xc = circles_.position[c] - n * (r - 0.5 * overlap);
@@ -385,14 +384,15 @@ void Simulation::compute_forces() {
         const Vec2 vrel = bodies_.velocity[b] + cross(bodies_.angular_velocity[b], l) - w.velocity;
         NormalHistory none;
         const double fn = wm.normal->force(overlap, none);
-        elastic += wm.normal->elastic_energy(overlap, none);
+        const double energy = wm.normal->elastic_energy(overlap, none);
         wm.shear.update(s.shear_force, vrel.dot(t), dt, fn);
         wm.rolling.update(s.rolling_moment, bodies_.angular_velocity[b], dt, wm.shear.stiffness(),
                           r, fn);
         const Vec2 f = fn * n + s.shear_force * t;
         wall_force_[size_t(k)] = f;
         wall_torque_[size_t(k)] = cross(l, f) + s.rolling_moment;
-    }
+        return energy;
+    });
     for (auto& w : walls_) {
         w.contact_force = {0, 0};
         w.contact_count = 0;
@@ -498,8 +498,7 @@ void Simulation::compute_forces() {
     }
     force_.resize(size_t(nb));
     torque_.resize(size_t(nb));
-#pragma omp parallel for schedule(static) if (nb >= kParallelMin)
-    for (int64_t b = 0; b < nb; ++b) {
+    for_each_index(nb, nb >= kParallelMin, [&](int64_t b) {
         Vec2 f = ext_force_[size_t(b)] + gravity_mass_[size_t(b)] * params_.gravity;
         double tq = ext_torque_[size_t(b)];
         if (!window_area_.empty()) {
@@ -537,7 +536,7 @@ void Simulation::compute_forces() {
             }
         force_[size_t(b)] = f;
         torque_[size_t(b)] = tq;
-    }
+    });
 
     // --- membrane constraint (Fig. 1h-i) ---
     apply_membrane_constraint(membrane_, bodies_, params_.membrane_force, force_);

@@ -1,6 +1,7 @@
 #include "mapping.hpp"
 
 #include "circle_cell_area.hpp"
+#include "common/index_loops.hpp"
 #include "exchange/node_kind.hpp"
 
 #include <algorithm>
@@ -99,25 +100,37 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     // Threads only pay off for large states: on a small one (the demo, a few hundred grains)
     // the team's fork and barrier cost more than the work, and far more when the two cores are
     // also running the solvers.
-#pragma omp parallel if (nc > kParallelCircles)
-    {
+    const bool team = fork_team(nc > kParallelCircles);
+    struct AreaScratch {
         std::vector<double> xs, ys, areas;
-        GridAreaScratch scratch;
+        GridAreaScratch grid;
+    };
+    const auto circle_areas = [&](size_t c, AreaScratch& sc) {
+        const Box& bx = boxes_[c];
+        if (bx.i1 < bx.i0 || bx.j1 < bx.j0)
+            return;
+        sc.xs.clear();
+        sc.ys.clear();
+        for (long i = bx.i0; i <= bx.i1 + 1; ++i)
+            sc.xs.push_back(g_.node_x(static_cast<size_t>(i)) - half);
+        for (long j = bx.j0; j <= bx.j1 + 1; ++j)
+            sc.ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
+        circle_grid_areas(bx.cx, bx.cy, bx.r, sc.xs, sc.ys, sc.areas, sc.grid);
+        std::copy(sc.areas.begin(), sc.areas.end(),
+                  area_.begin() + static_cast<std::ptrdiff_t>(first_[c]));
+    };
+    if (team) {
+#pragma omp parallel
+        {
+            AreaScratch sc;
 #pragma omp for schedule(static)
-        for (size_t c = 0; c < nc; ++c) {
-            const Box& bx = boxes_[c];
-            if (bx.i1 < bx.i0 || bx.j1 < bx.j0)
-                continue;
-            xs.clear();
-            ys.clear();
-            for (long i = bx.i0; i <= bx.i1 + 1; ++i)
-                xs.push_back(g_.node_x(static_cast<size_t>(i)) - half);
-            for (long j = bx.j0; j <= bx.j1 + 1; ++j)
-                ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
-            circle_grid_areas(bx.cx, bx.cy, bx.r, xs, ys, areas, scratch);
-            std::copy(areas.begin(), areas.end(),
-                      area_.begin() + static_cast<std::ptrdiff_t>(first_[c]));
+            for (size_t c = 0; c < nc; ++c)
+                circle_areas(c, sc);
         }
+    } else {
+        AreaScratch sc;
+        for (size_t c = 0; c < nc; ++c)
+            circle_areas(c, sc);
     }
 
     // The message's arrays of the previous step are taken back: no allocation per step.
@@ -134,14 +147,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     // Sums per node over the circles covering it, in circle order. Threads take bands of rows
     // and each visits every circle's rows inside its band: a node's sum has the same terms in
     // the same order whatever the thread count.
-#pragma omp parallel if (nc > kParallelCircles)
-    {
-        long band_lo = 0, band_hi = static_cast<long>(g_.ny);
-#ifdef _OPENMP
-        const long threads = omp_get_num_threads(), me = omp_get_thread_num();
-        band_lo = static_cast<long>(g_.ny) * me / threads;
-        band_hi = static_cast<long>(g_.ny) * (me + 1) / threads;
-#endif
+    const auto add_band = [&](long band_lo, long band_hi) {
         for (size_t c = 0; c < nc; ++c) {
             const Box& bx = boxes_[c];
             const long j_lo = std::max(bx.j0, band_lo), j_hi = std::min(bx.j1, band_hi - 1);
@@ -166,16 +172,34 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 }
             }
         }
+    };
+    const auto finish_node = [&](size_t n) {
+        if (node_area_[n] > 0) {
+            usol[2 * n] /= node_area_[n];
+            usol[2 * n + 1] /= node_area_[n];
+            frac[n] = std::min(1.0, node_area_[n] / cell);
+            kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
+        }
+    };
+    if (team) {
+#pragma omp parallel
+        {
+            long band_lo = 0, band_hi = static_cast<long>(g_.ny);
+#ifdef _OPENMP
+            const long threads = omp_get_num_threads(), me = omp_get_thread_num();
+            band_lo = static_cast<long>(g_.ny) * me / threads;
+            band_hi = static_cast<long>(g_.ny) * (me + 1) / threads;
+#endif
+            add_band(band_lo, band_hi);
 #pragma omp barrier
 #pragma omp for schedule(static)
-        for (size_t n = 0; n < nn; ++n) {
-            if (node_area_[n] > 0) {
-                usol[2 * n] /= node_area_[n];
-                usol[2 * n + 1] /= node_area_[n];
-                frac[n] = std::min(1.0, node_area_[n] / cell);
-                kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
-            }
+            for (size_t n = 0; n < nn; ++n)
+                finish_node(n);
         }
+    } else {
+        add_band(0, static_cast<long>(g_.ny));
+        for (size_t n = 0; n < nn; ++n)
+            finish_node(n);
     }
 
     // Solid zone: nodes outside the polygon through the membrane bodies' centroids.
@@ -189,8 +213,8 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         // Scanline: per row the polygon's crossings, sorted; a node is inside when an odd
         // number of crossings lie to its right (the even-odd rule of point_in_polygon).
         const size_t nv = px.size();
-#pragma omp parallel for schedule(static) if (nn > kParallelNodes)
-        for (size_t j = 0; j < g_.ny; ++j) {
+        for_each_index(static_cast<int64_t>(g_.ny), nn > kParallelNodes, [&](int64_t row) {
+            const auto j = static_cast<size_t>(row);
             const double y = g_.node_y(j);
             std::vector<double> cross;
             for (size_t v = 0, w = nv - 1; v < nv; w = v++)
@@ -205,7 +229,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 if ((cross.size() - right) % 2 == 0)
                     kind[j * g_.nx + i] = static_cast<uint8_t>(NodeKind::SolidZone);
             }
-        }
+        });
     }
     // Walls: nodes within half a spacing of a wall segment become (moving) bounce-back nodes.
     const auto& wend = s.f64("walls/endpoints");
@@ -232,8 +256,8 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             if (nx_ * vx + ny_ * vy < 0.5 * speed)
                 continue; // mostly sliding along itself: nothing behind it is left empty
             const double margin = 0.5 * dx / len; // the wall band's reach past its ends
-#pragma omp parallel for schedule(static) if (nn > kParallelNodes)
-            for (size_t j = 0; j < g_.ny; ++j)
+            for_each_index(static_cast<int64_t>(g_.ny), nn > kParallelNodes, [&](int64_t row) {
+                const auto j = static_cast<size_t>(row);
                 for (size_t i = 0; i < g_.nx; ++i) {
                     const double rx = g_.node_x(i) - x0, ry = g_.node_y(j) - y0;
                     const double t = (rx * ex + ry * ey) / (len * len);
@@ -247,6 +271,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                         usol[2 * n] = usol[2 * n + 1] = 0.0;
                     }
                 }
+            });
         }
     if (o_.walls_as_nodes)
         for (size_t w = 0; w < nw; ++w) {
@@ -308,8 +333,8 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
     // Per circle in parallel (each its own slot), then summed per body in circle order.
     const size_t nc = boxes_.size();
     circle_load_.resize(3 * nc);
-#pragma omp parallel for schedule(static) if (nc > kParallelCircles)
-    for (size_t c = 0; c < nc; ++c) {
+    for_each_index(static_cast<int64_t>(nc), nc > kParallelCircles, [&](int64_t ci) {
+        const auto c = static_cast<size_t>(ci);
         const Box& bx = boxes_[c];
         const size_t b = bx.body;
         const double* a = area_.data() + first_[c];
@@ -332,7 +357,7 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
         circle_load_[3 * c] = fx_b;
         circle_load_[3 * c + 1] = fy_b;
         circle_load_[3 * c + 2] = t_b;
-    }
+    });
     for (size_t c = 0; c < nc; ++c) {
         const size_t b = boxes_[c].body;
         force[2 * b] += circle_load_[3 * c];

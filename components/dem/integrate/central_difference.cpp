@@ -1,5 +1,7 @@
 #include "integrate/central_difference.hpp"
 
+#include "common/index_loops.hpp"
+
 #include <cmath>
 
 namespace mush::dem {
@@ -11,9 +13,7 @@ constexpr int64_t kParallelMin = 4096; // see simulation.cpp
 double central_difference_step(Bodies& B, const std::vector<Vec2>& force,
                                const std::vector<double>& torque, double dt, double alpha) {
     const auto nb = int64_t(B.size());
-    double kinetic = 0;
-#pragma omp parallel for schedule(static) reduction(+ : kinetic) if (nb >= kParallelMin)
-    for (int64_t bi = 0; bi < nb; ++bi) {
+    return sum_over(nb, nb >= kParallelMin, [&](int64_t bi) {
         const auto b = size_t(bi);
         Vec2 f = force[b];
         double tq = torque[b];
@@ -34,9 +34,8 @@ double central_difference_step(Bodies& B, const std::vector<Vec2>& force,
         B.angle[b] += w * dt;
         const Vec2 v_mid = 0.5 * (v_old + v);
         const double w_mid = 0.5 * (w_old + w);
-        kinetic += 0.5 * B.mass[b] * v_mid.squaredNorm() + 0.5 * B.inertia[b] * w_mid * w_mid;
-    }
-    return kinetic;
+        return 0.5 * B.mass[b] * v_mid.squaredNorm() + 0.5 * B.inertia[b] * w_mid * w_mid;
+    });
 }
 
 } // namespace mush::dem
