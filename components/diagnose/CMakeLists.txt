@@ -14,6 +14,7 @@ add_library(mush_diagnose
   diagnose/residual.cpp
   grain_liquid/effects.cpp
   grain_liquid/grain_liquid_model.cpp
+  grain_liquid/job_pool.cpp
   grain_liquid/member.cpp
   grain_liquid/setup.cpp
   grain_liquid/synth_experiment.cpp

@@ -1,4 +1,5 @@
 #include "grain_liquid/member.hpp"
+#include "grain_liquid/job_pool.hpp"
 
 #include "common/error.hpp"
 #include "common/h5io.hpp"
@@ -75,32 +76,6 @@ int run_child(const std::vector<std::string>& argv_s, const fs::path& log) {
         if (errno != EINTR)
             throw RuntimeFailure("lost the child process " + argv_s[0]);
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-// Calls fn(i) for i in [0, n) on `workers` threads.
-void parallel_for(size_t n, int workers, const std::function<void(size_t)>& fn) {
-    std::atomic<size_t> next{0};
-    std::mutex m;
-    std::exception_ptr error;
-    auto work = [&] {
-        omp_set_num_threads(1);
-        for (size_t i; (i = next++) < n;) {
-            try {
-                fn(i);
-            } catch (...) {
-                std::lock_guard<std::mutex> g(m);
-                if (!error)
-                    error = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> t;
-    for (int w = 0; w < std::min<int>(workers, int(n)); ++w)
-        t.emplace_back(work);
-    for (auto& x : t)
-        x.join();
-    if (error)
-        std::rethrow_exception(error);
 }
 
 // The push plate of a run: the wall moving up in the first shear snapshot, moved back to frame 0.
@@ -354,7 +329,7 @@ std::vector<MemberResult> run_members(const Setup& s, const Frames& f, const std
     }
     std::vector<double> run_wall(jobs.size(), 0.0);
     std::vector<char> run_reused(jobs.size(), 1);
-    parallel_for(distinct.size(), s.jobs, [&](size_t t) {
+    run_pooled(distinct.size(), s.jobs, [&](size_t t) {
         const size_t i = distinct[t];
         const double t1 = wall_seconds();
         bool reused = false;
@@ -362,7 +337,7 @@ std::vector<MemberResult> run_members(const Setup& s, const Frames& f, const std
         run_wall[i] = wall_seconds() - t1;
         run_reused[i] = reused;
     });
-    parallel_for(todo.size(), s.jobs, [&](size_t t) {
+    run_pooled(todo.size(), s.jobs, [&](size_t t) {
         const size_t i = todo[t];
         MemberResult& m = out[i];
         const fs::path run = coupled_run(s, f, jobs[i].knobs, jobs[i].seed);
