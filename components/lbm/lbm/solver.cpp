@@ -1,6 +1,7 @@
 #include "lbm/solver.hpp"
 
 #include "common/error.hpp"
+#include "common/index_loops.hpp"
 #include "lbm/boundaries/outflow.hpp"
 #include "lbm/boundaries/periodic.hpp"
 #include "lbm/boundaries/zou_he.hpp"
@@ -172,15 +173,21 @@ void Solver::set_solid(std::span<const double> eps, std::span<const double> us) 
     double v2max = 0;
     bool bad = false;
     const long count = static_cast<long>(n);
-#pragma omp parallel for schedule(static) reduction(max : v2max) reduction(|| : bad) \
-    if (n > kParallelThreshold)
-    for (long i = 0; i < count; ++i) {
+    const auto copy = [&](long i, double& v2, bool& b) {
         const double e = eps[i], ux = us[2 * i], uy = us[2 * i + 1];
-        bad = bad || !(e >= 0.0 && e <= 1.0) || !std::isfinite(ux) || !std::isfinite(uy);
+        b = b || !(e >= 0.0 && e <= 1.0) || !std::isfinite(ux) || !std::isfinite(uy);
         eps_[i] = e;
         us_x_[i] = ux / vs;
         us_y_[i] = uy / vs;
-        v2max = std::max(v2max, ux * ux + uy * uy);
+        v2 = std::max(v2, ux * ux + uy * uy);
+    };
+    if (fork_team(n > kParallelThreshold)) {
+#pragma omp parallel for schedule(static) reduction(max : v2max) reduction(|| : bad)
+        for (long i = 0; i < count; ++i)
+            copy(i, v2max, bad);
+    } else {
+        for (long i = 0; i < count; ++i)
+            copy(i, v2max, bad);
     }
     for (size_t i = 0; bad && i < n; ++i) {
         if (!(eps[i] >= 0.0 && eps[i] <= 1.0)) {
@@ -399,13 +406,11 @@ void Solver::rebuild() {
     const long count = nx * ny;
     node_class_.resize(static_cast<size_t>(count));
     size_t active = 0;
-#pragma omp parallel for schedule(static) reduction(+ : active) \
-    if (static_cast<size_t>(count) > kParallelThreshold)
-    for (long m = 0; m < count; ++m) {
+    const auto classify = [&](long m, size_t& act) {
         uint8_t cls = 0;
         double b = 0.0;
         if (is_liquid_kind(kind_[m])) {
-            ++active;
+            ++act;
             const bool psm =
                 kind_[m] == static_cast<uint8_t>(NodeKind::PartiallySaturated) || eps_[m] > 0.0;
             cls = psm ? 2 : 1;
@@ -420,6 +425,14 @@ void Solver::rebuild() {
             force_y_[m] = 0.0;
         }
         node_class_[m] = cls;
+    };
+    if (fork_team(static_cast<size_t>(count) > kParallelThreshold)) {
+#pragma omp parallel for schedule(static) reduction(+ : active)
+        for (long m = 0; m < count; ++m)
+            classify(m, active);
+    } else {
+        for (long m = 0; m < count; ++m)
+            classify(m, active);
     }
     active_count_ = active;
     runs_.clear();
@@ -634,11 +647,10 @@ void Solver::hydro_force(std::span<double> out) const {
         throw InputError("LBM hydro_force: output must hold ny*nx*2 values");
     const double s = units_.force_scale();
     const long n = static_cast<long>(nodes());
-#pragma omp parallel for schedule(static) if (nodes() > kParallelThreshold)
-    for (long m = 0; m < n; ++m) {
+    for_each_index(n, nodes() > kParallelThreshold, [&](int64_t m) {
         out[2 * m] = force_x_[m] * s;
         out[2 * m + 1] = force_y_[m] * s;
-    }
+    });
 }
 std::vector<double> Solver::hydro_force() const {
     std::vector<double> v(2 * nodes());
@@ -674,18 +686,18 @@ void Solver::pressure_change(std::span<double> out) const {
     // computed on its own because a coupled run asks for it every step.
     const double ps = units_.pressure_scale();
     const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
-#pragma omp parallel for schedule(static) if (nodes() > kParallelThreshold)
-    for (long y = 0; y < ny; ++y)
+    for_each_index(ny, nodes() > kParallelThreshold, [&](int64_t y) {
         for (long x = 0; x < nx; ++x) {
             const size_t m = static_cast<size_t>(y * nx + x);
             double dr = 0;
             if (is_liquid_kind(kind_[m])) {
-                const size_t p = lat_.at(x, y);
+                const size_t p = lat_.at(x, static_cast<long>(y));
                 for (int i = 0; i < d2q9::q; ++i)
                     dr += lat_.f[i][p - lat_.offset(i)];
             }
             out[m] = dr * ps;
         }
+    });
 }
 std::vector<double> Solver::pressure_change() const {
     std::vector<double> v(nodes());
@@ -756,20 +768,27 @@ void Solver::check_health() {
     // The first bad node (lowest index) whatever the thread count: a min reduction.
     double u2max = 0;
     long first_bad = nx * ny;
-#pragma omp parallel for schedule(static) reduction(max : u2max) reduction(min : first_bad) \
-    if (nodes() > kParallelThreshold)
-    for (long y = 0; y < ny; ++y)
+    const auto check_row = [&](long y, double& u2, long& bad) {
         for (long x = 0; x < nx; ++x) {
             if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
                 continue;
             double r, jx, jy;
             moments(x, y, r, jx, jy);
             if (!healthy(r, jx, jy)) {
-                first_bad = std::min(first_bad, y * nx + x);
+                bad = std::min(bad, y * nx + x);
                 continue;
             }
-            u2max = std::max(u2max, (jx * jx + jy * jy) / (r * r));
+            u2 = std::max(u2, (jx * jx + jy * jy) / (r * r));
         }
+    };
+    if (fork_team(nodes() > kParallelThreshold)) {
+#pragma omp parallel for schedule(static) reduction(max : u2max) reduction(min : first_bad)
+        for (long y = 0; y < ny; ++y)
+            check_row(y, u2max, first_bad);
+    } else {
+        for (long y = 0; y < ny; ++y)
+            check_row(y, u2max, first_bad);
+    }
     if (first_bad < nx * ny) {
         const long x = first_bad % nx, y = first_bad / nx;
         double r, jx, jy;

@@ -5,6 +5,8 @@
 #include "lbm/collision/trt.hpp"
 #include "lbm/kernel.hpp"
 
+#include "common/index_loops.hpp"
+
 namespace mush::lbm {
 
 namespace {
@@ -14,8 +16,7 @@ void sweep_with(const C& col, const SweepSetup& s) {
     const long stride = a.stride;
     const SolidOperator op = s.solid_operator;
     const bool force = s.force;
-#pragma omp parallel for schedule(static) if (s.parallel)
-    for (long y = 0; y < s.ny; ++y) {
+    for_each_index(s.ny, s.parallel, [&](int64_t y) {
         // interior index m = p - ((y + 1) stride + 1) + y nx
         const long shift = -((y + 1) * stride + 1) + y * s.nx;
         for (uint32_t r = s.row_first_run[y]; r < s.row_first_run[y + 1]; ++r) {
@@ -46,7 +47,7 @@ void sweep_with(const C& col, const SweepSetup& s) {
                     stream_collide_run<C, true, false, O::Modified, kInc>(col, a, p0, p1, shift);
             }
         }
-    }
+    });
 }
 
 template <class C>
