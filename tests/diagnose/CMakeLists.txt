@@ -7,6 +7,8 @@ mush_add_catch_test(test_diagnose_step_detection test_step_detection.cpp LIBS mu
                     LABELS diagnose TIMEOUT 60)
 mush_add_catch_test(test_diagnose_job_pool test_job_pool.cpp LIBS mush_diagnose LABELS diagnose
                     TIMEOUT 60)
+mush_add_catch_test(test_diagnose_experiment_options test_experiment_options.cpp LIBS mush_diagnose
+                    LABELS diagnose TIMEOUT 60)
 
 # The grain-liquid fixtures (synthetic experiments with a known undeclared effect, coupled
 # ensemble runs through `mush`): one ctest entry per fixture, one at a time (they share the run

@@ -60,7 +60,8 @@ int diagnose_command(const std::vector<std::string>& args) {
         std::fputs((std::string(usage) + kinds + ").\n").c_str(), help ? stdout : stderr);
         if (help && !experiment.empty()) {
             // Every key of this experiment's kind, with units and defaults.
-            auto e = open_experiment(experiment, model, overrides, data_root(data_dir));
+            auto e = open_experiment(experiment, model, overrides, data_root(data_dir),
+                                     /*build_model=*/false);
             std::cout << e.effective_ini;
         }
         return help ? 0 : 2;

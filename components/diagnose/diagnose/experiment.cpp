@@ -78,7 +78,7 @@ std::string peek_kind(const std::filesystem::path& ini) {
 OpenedExperiment open_experiment(const std::filesystem::path& dir,
                                  const std::filesystem::path& model_ini,
                                  const std::vector<std::string>& overrides,
-                                 const std::filesystem::path& data_root) {
+                                 const std::filesystem::path& data_root, bool build_model) {
     const auto ini = dir / "experiment.ini";
     if (!std::filesystem::exists(ini))
         throw InputError("experiment: '" + dir.string() + "' has no experiment.ini");
@@ -108,7 +108,8 @@ OpenedExperiment open_experiment(const std::filesystem::path& dir,
     out.settings = loop_settings(o);
     out.config = o.to_json();
     out.effective_ini = o.to_ini();
-    out.model = kind->make(o, data_root);
+    if (build_model)
+        out.model = kind->make(o, data_root);
     return out;
 }
 

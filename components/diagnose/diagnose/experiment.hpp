@@ -41,11 +41,13 @@ struct OpenedExperiment {
 };
 
 // Reads DIR/experiment.ini (InputError naming the file and what is missing), `model_ini` when
-// not empty, then `overrides` (--section.key=value), and builds the model.
+// not empty, then `overrides` (--section.key=value), and builds the model unless `build_model`
+// is false (`--help`: the options and the effective INI only; building a grain-liquid model
+// analyses the experiment and runs its base ensemble).
 OpenedExperiment open_experiment(const std::filesystem::path& dir,
                                  const std::filesystem::path& model_ini,
                                  const std::vector<std::string>& overrides,
-                                 const std::filesystem::path& data_root);
+                                 const std::filesystem::path& data_root, bool build_model = true);
 
 // `mush diagnose --experiment DIR [--model FILE.ini] --out DIR [--data_dir DIR]
 // [--section.key=value ...]`: runs the loop and writes the run directory. Returns the exit code.

@@ -27,7 +27,10 @@ void declare_setup_options(Options& o) {
            "[lbm] rho0, viscosity, thickness and [dem] thickness are the liquid and cell");
     o.text("grain_liquid.seeds", "11,12,13",
            "generation seeds of the ensemble (one assembly each; at least 3)");
-    o.integer("grain_liquid.jobs", 2, "1", "ensemble members run at once", 1, 64);
+    o.integer("grain_liquid.jobs", 2, "1",
+              "ensemble members run at once (a batch's last member, alone in its round, joins the "
+              "round before)",
+              1, 64);
     o.text("grain_liquid.cache", "mush-grain-liquid-cache",
            "folder of the member runs, reused by fingerprint");
     o.text("grain_liquid.bin_dir", "", "folder holding `mush` (empty: $MUSH_BIN_DIR or the build)");
