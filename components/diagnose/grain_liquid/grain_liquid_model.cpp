@@ -21,9 +21,7 @@ std::string num(double v, const char* f = "%.4g") {
     std::snprintf(b, sizeof b, f, v);
     return b;
 }
-} // namespace
 
-namespace {
 // Signature ensembles: friction (key -1) at its step; effect parameter u at 2^octave steps
 // (key u * 16 + octave, octaves 0..max_octave), or at -2^octave steps (key u * 16 + 8 + octave,
 // the negative side of a two-sided effect).
@@ -376,7 +374,6 @@ GrainLiquidModel::Ensemble GrainLiquidModel::run_ensemble(const Knobs& k) const 
     }
     return en;
 }
-
 
 Knobs GrainLiquidModel::signature_knobs(int key) const {
     Configuration c = base_configuration();
