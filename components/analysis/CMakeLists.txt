@@ -38,6 +38,7 @@ add_library(mush_analysis_paper
   paper/assembly_area.cpp
   paper/critical_state_fit.cpp
   paper/dem_state.cpp
+  paper/force_balance.cpp
   paper/liquid_field.cpp
   paper/paper_analysis.cpp
   paper/paper_compare.cpp

@@ -539,7 +539,7 @@ void Simulation::compute_forces() {
     });
 
     // --- membrane constraint (Fig. 1h-i) ---
-    apply_membrane_constraint(membrane_, bodies_, params_.membrane_force, force_);
+    membrane_reaction_ = apply_membrane_constraint(membrane_, bodies_, params_.membrane_force, force_);
     energy_.elastic = elastic;
 }
 
@@ -607,6 +607,7 @@ void Simulation::step() {
     if (needs_rebuild())
         rebuild();
     compute_forces();
+    membrane_impulse_ += membrane_reaction_ * dt();
     integrate();
     time_ += dt();
     ++step_;

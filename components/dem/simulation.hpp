@@ -139,6 +139,11 @@ class Simulation {
     Energy energy() const { return energy_; }
     double max_speed() const;
     int64_t broken_bond_count() const { return broken_bonds_; }
+    // The membrane constraint's net force on the sample (N, last evaluation; it flickers with
+    // the grains' velocities) and its time integral since this Simulation was made (N s): the
+    // difference of two readings over their time apart is its mean over that interval.
+    Vec2 membrane_reaction() const { return membrane_reaction_; }
+    Vec2 membrane_impulse() const { return membrane_impulse_; }
     int64_t neighbour_rebuilds() const { return rebuilds_; }
     size_t neighbour_pairs() const { return pairs_.size(); }
     // Called with a message when a bond breaks (the executable logs it).
@@ -233,6 +238,8 @@ class Simulation {
     double time_ = 0;
     int64_t step_ = 0;
     int64_t broken_bonds_ = 0;
+    Vec2 membrane_reaction_{0, 0}; // N
+    Vec2 membrane_impulse_{0, 0};  // N s
     int64_t rebuilds_ = 0;
     std::function<void(const std::string&)> bond_log_;
 };

@@ -1,9 +1,10 @@
 // Paper analysis, geometry and statistics: membrane-polygon areas and eps_vol (Eq. 12), the
 // polygon mask and mean liquid pressure change of a lattice (Eq. 13), and the least-squares fits
-// of M and of the critical state line.
+// of M and of the critical state line; the shares of the plate's push in the force balance.
 #include "exchange/node_kind.hpp"
 #include "paper/assembly_area.hpp"
 #include "paper/critical_state_fit.hpp"
+#include "paper/force_balance.hpp"
 #include "paper/liquid_field.hpp"
 
 #include <catch2/catch.hpp>
@@ -160,4 +161,35 @@ TEST_CASE("a steady state: q/p' constant to 2%, p' nearly constant: r2 is low, r
     CHECK(f.slope == Approx(0.4).epsilon(2e-3));
     CHECK(f.r2 < 0.5);                               // the line "explains" little of q's spread
     CHECK(f.ratio_cv == Approx(0.02).epsilon(1e-9)); // and yet q/p' is constant to 2%
+}
+
+TEST_CASE("force balance: bin means and the late half's shares of the plate's push") {
+    // 2 d of travel at d = 100 um, one row per 0.01 d: the plate pushes 4 N, the membrane holds
+    // 3, the liquid 1 - 0.25 u/d (its late half's mean: 1 - 0.25 * 1.5 = 0.625), the walls
+    // nothing; the rest accelerates the grains.
+    TimeSeries ts;
+    const double d = 100e-6;
+    for (int k = 0; k <= 200; ++k) {
+        const double ud = 0.01 * k;
+        ts.columns["plate_displacement_m"].push_back(ud * d);
+        ts.columns["plate_fy_N"].push_back(4.0);
+        ts.columns["membrane_fy_N"].push_back(-3.0);
+        ts.columns["other_walls_fy_N"].push_back(0.0);
+        ts.columns["liquid_fy_N"].push_back(-(1 - 0.25 * ud));
+    }
+    const auto fb = force_balance(ts, d, 0.5);
+    REQUIRE(fb);
+    REQUIRE(fb->u_over_d.size() == 4);
+    CHECK(fb->u_over_d[0] == Approx(0.25));
+    CHECK(fb->membrane_N[2] == Approx(-3.0));
+    CHECK(fb->liquid_N[0] == Approx(-(1 - 0.25 * 0.245)).epsilon(1e-9)); // rows 0-49: mean u/d 0.245
+    CHECK(fb->late_plate_N == Approx(4.0));
+    CHECK(fb->share_membrane == Approx(0.75));
+    CHECK(fb->share_liquid == Approx(0.625 / 4).epsilon(1e-9));
+    CHECK(fb->share_walls == Approx(0.0).margin(1e-12));
+    CHECK(fb->imbalance == Approx(1 - 0.75 - 0.625 / 4).epsilon(1e-9));
+    // A time series without the columns (another DEM executable, an older run): no balance.
+    TimeSeries old;
+    old.columns["plate_displacement_m"] = {0, 1e-4};
+    CHECK_FALSE(force_balance(old, d));
 }

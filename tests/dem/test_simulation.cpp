@@ -144,6 +144,12 @@ TEST_CASE("membrane constraint pushes an outward-moving membrane grain inward wi
     CHECK(dv.y() == Approx(expected / std::sqrt(2.0)).epsilon(1e-9));
     // A grain moving inward feels nothing.
     CHECK(sim.bodies().velocity[2] == Vec2(0, 0));
+    // The membrane's net reaction on the sample is that one grain's F_N, and its impulse
+    // accumulates F_N dt per step (the shear stage's time series reports it, run_command.cpp).
+    const double f = p.membrane_force / std::sqrt(2.0);
+    CHECK(sim.membrane_reaction().x() == Approx(f).epsilon(1e-12));
+    CHECK(sim.membrane_reaction().y() == Approx(f).epsilon(1e-12));
+    CHECK(sim.membrane_impulse().y() == Approx(f * sim.dt()).epsilon(1e-12));
 }
 
 TEST_CASE("a bonded pair resists separation and the bond breaks past its strength") {

@@ -4,6 +4,7 @@
 #include "common/plot.hpp"
 #include "common/xdmf.hpp"
 #include "paper/dem_state.hpp"
+#include "paper/force_balance.hpp"
 #include "paper/liquid_field.hpp"
 #include "profiles/grain_strain.hpp"
 
@@ -86,6 +87,19 @@ void write_series(const PaperResult& r, RunDirectory& rd) {
             p << fmt(x.u_over_d) << ' ' << fmt(x.plate_stress_N_m) << '\n';
     }
     rd.write_text("plate_stress.dat", p.str());
+    if (const auto fb = force_balance(ts, r.d_mean_m)) {
+        std::ostringstream f;
+        f << "# y-forces on the grains at the DEM's thickness, 0.5 d means (N): what holds the "
+             "sample against the plate\n# u_over_d plate_N membrane_N other_walls_N liquid_N "
+             "sum_N\n";
+        for (size_t k = 0; k < fb->u_over_d.size(); ++k)
+            f << fmt(fb->u_over_d[k]) << ' ' << fmt(fb->plate_N[k]) << ' '
+              << fmt(fb->membrane_N[k]) << ' ' << fmt(fb->walls_N[k]) << ' '
+              << fmt(fb->liquid_N[k]) << ' '
+              << fmt(fb->plate_N[k] + fb->membrane_N[k] + fb->walls_N[k] + fb->liquid_N[k])
+              << '\n';
+        rd.write_text("force_balance.dat", f.str());
+    }
     if (!r.liquid.empty()) {
         std::ostringstream l;
         l << "# step time_s u_y_m u_over_d mean_dp_Pa nodes min_dp_Pa max_dp_Pa\n";
@@ -102,6 +116,13 @@ void series_plots(const PaperResult& r, RunDirectory& rd) {
          "set xlabel 'push-plate displacement u_y / d'\nset ylabel 'push-plate normal stress "
          "[N/m]'\nplot 'plate_stress.dat' u 1:2 w l lw 2 t 'timeseries', 'dem_series.dat' u "
          "4:5 w p pt 7 t 'snapshots (grain-plate contacts)'\n");
+    if (force_balance(r.inputs.timeseries, r.d_mean_m))
+        plot(rd, "fig13a_force_balance",
+             "set xlabel 'push-plate displacement u_y / d'\nset ylabel 'y-force on the grains "
+             "[N]'\nset key outside bottom center horizontal\nplot 'force_balance.dat' u 1:2 w lp "
+             "pt 7 lw 2 t 'plate', '' u 1:(-$3) w lp pt 5 lw 2 t '-membrane (F_N)', '' u "
+             "1:(-$5) w lp pt 9 lw 2 t '-liquid', '' u 1:(-$4) w lp pt 11 lw 2 t '-side walls', "
+             "'' u 1:6 w l lw 1 dt 2 t 'sum'\n");
     plot(rd, "fig13b_volumetric_strain",
          "set xlabel 'u_y / d'\nset ylabel '{/Symbol e}_{vol} = ln(A_{def}/A)'\nplot "
          "'dem_series.dat' u 4:9 w lp pt 7 lw 2 t 'membrane polygon - plate penetration'\n");
@@ -498,6 +519,15 @@ nlohmann::json headline_figures(const PaperResult& r) {
     j["peak_plate_stress_unit"] = "N/m";
     j["peak_plate_stress_at_d"] = at;
     j["peak_plate_stress_source"] = src;
+    // What holds the sample against the plate, over the late half of the travel (fractions of
+    // the plate's push; force_balance.hpp).
+    if (const auto fb = force_balance(ts, r.d_mean_m)) {
+        j["plate_force_late_N"] = fb->late_plate_N;
+        j["plate_force_share_membrane"] = fb->share_membrane;
+        j["plate_force_share_liquid"] = fb->share_liquid;
+        j["plate_force_share_walls"] = fb->share_walls;
+        j["force_imbalance_late"] = fb->imbalance;
+    }
     j["final_plate_stress_N_per_m"] = last.plate_stress_N_m;
     auto peak_q = [&](bool black, const char* prefix) {
         double q = -1e300, u = 0;

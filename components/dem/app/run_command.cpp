@@ -246,18 +246,40 @@ int run_command(int argc, char** argv) {
                    std::to_string(d_mean) + " m");
     const double y_plate0 = sim.walls()[size_t(plate)].a.y();
     std::ostringstream series_csv;
+    // The last four columns are the y-forces on the grains (N, at the DEM's thickness) that
+    // balance the plate's push: the plate's own, the membrane constraint's (its mean since the
+    // row before: it flickers step to step with the grains' velocities), the other walls'
+    // (D's side wall) and the liquid's. Their sum is the rate of change of the grains' momentum,
+    // nearly zero in this quasi-static push (docs/paper-cases.md, "What holds the sample").
     series_csv << "step,time_s,plate_displacement_m,plate_displacement_d,plate_stress_N_per_m,"
-                  "kinetic_energy_J,contacts,max_speed_m_per_s,broken_bonds\n";
+                  "kinetic_energy_J,contacts,max_speed_m_per_s,broken_bonds,plate_fy_N,"
+                  "membrane_fy_N,other_walls_fy_N,liquid_fy_N\n";
     io::XdmfSeries xdmf(dir.path());
     Progress prog("shear", double(total), "steps", &dir.log());
     const double t0 = wall_seconds();
     const int64_t first = sim.step_count();
+    Vec2 membrane_impulse_at_row = sim.membrane_impulse();
+    double time_at_row = sim.time();
     auto write_row = [&] {
         const double disp = sim.walls()[size_t(plate)].a.y() - y_plate0;
+        double other_walls_fy = 0, liquid_fy = 0;
+        for (size_t w = 0; w < sim.walls().size(); ++w)
+            if (int32_t(w) != plate)
+                other_walls_fy -= sim.walls()[w].contact_force.y();
+        for (const Vec2& f : sim.external_force())
+            liquid_fy += f.y();
+        const double span = sim.time() - time_at_row;
+        const double membrane_fy =
+            span > 0 ? (sim.membrane_impulse().y() - membrane_impulse_at_row.y()) / span
+                     : sim.membrane_reaction().y();
+        membrane_impulse_at_row = sim.membrane_impulse();
+        time_at_row = sim.time();
         series_csv << sim.step_count() << "," << sim.time() << "," << disp << ","
                    << disp / d_mean << "," << plate_stress(sim, plate) << ","
                    << sim.energy().kinetic << "," << sim.contacts().size() << ","
-                   << sim.max_speed() << "," << sim.broken_bond_count() << "\n";
+                   << sim.max_speed() << "," << sim.broken_bond_count() << ","
+                   << -sim.walls()[size_t(plate)].contact_force.y() << "," << membrane_fy << ","
+                   << other_walls_fy << "," << liquid_fy << "\n";
     };
     auto write_snapshot = [&] {
         char name[64];
@@ -296,11 +318,7 @@ int run_command(int argc, char** argv) {
         sim.step();
         set_plate_velocity();
         if (k % row_every == 0 || k == total) {
-            const double disp = sim.walls()[size_t(plate)].a.y() - y_plate0;
-            series_csv << sim.step_count() << "," << sim.time() << "," << disp << ","
-                       << disp / d_mean << "," << plate_stress(sim, plate) << ","
-                       << sim.energy().kinetic << "," << sim.contacts().size() << ","
-                       << sim.max_speed() << "," << sim.broken_bond_count() << "\n";
+            write_row();
             prog.update(double(k));
         }
         if (k % snap_every == 0 || k == total) {

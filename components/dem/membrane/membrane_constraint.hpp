@@ -8,7 +8,9 @@
 
 namespace mush::dem {
 
-void apply_membrane_constraint(const std::vector<int32_t>& chain_ccw, const Bodies& bodies,
+// Returns the sum of the constraint forces it applied (N): the membrane's net reaction on the
+// sample, which holds the sample against the plate when the whole of it is pushed along.
+Vec2 apply_membrane_constraint(const std::vector<int32_t>& chain_ccw, const Bodies& bodies,
                                double force_N, std::vector<Vec2>& body_force);
 
 } // namespace mush::dem
