@@ -78,6 +78,9 @@ struct Outcome {
     double peak = 0, peak_at_d = 0, final_stress = 0, travel_d = 0; // N/m, d, N/m, d
     double last_d_mean = 0; // N/m, the plate stress averaged over the last diameter of travel
     double max_grain_speed = 0; // m/s
+    // Over the late half: the plate's push carried by the membrane and the liquid (fractions),
+    // and the four forces' sum over the push (Newton's law: the grains' inertia only).
+    double share_membrane = 0, share_liquid = 0, force_imbalance = 0;
 };
 
 // `mush run INI OPTIONS` for `travel` mean diameters of plate travel at 30 um/s, one coupling
@@ -125,6 +128,9 @@ Outcome run_workflow(const std::string& name, const std::string& ini_and_options
     const auto summary = nlohmann::json::parse(mush::test::slurp(out / "analyse" / "summary.json"));
     o.eps_vol_final = summary.at("figures").at("eps_vol_final").get<double>();
     o.mean_dp_final = summary.at("figures").at("mean_dp_final_Pa").get<double>();
+    o.share_membrane = summary.at("figures").at("plate_force_share_membrane").get<double>();
+    o.share_liquid = summary.at("figures").at("plate_force_share_liquid").get<double>();
+    o.force_imbalance = summary.at("figures").at("force_imbalance_late").get<double>();
     const Curve c = plate_curve(out / "shear" / "dem" / "timeseries.csv");
     REQUIRE(c.d.size() > 50);
     const auto s = smoothed(c, 0.5);
@@ -151,9 +157,14 @@ Outcome run_workflow(const std::string& name, const std::string& ini_and_options
     o.max_grain_speed = c.max_speed;
     std::printf("paper %s: %.1f d: eps_vol_final %+.4f, mean dp final %+.4f Pa, "
                 "plate stress peak %.3e N/m at %.2f d, final %.3e N/m, last diameter's mean "
-                "%.2f x the peak, fastest grain %.2e m/s\n",
+                "%.2f x the peak, fastest grain %.2e m/s; late half: membrane carries %.2f of "
+                "the push, liquid %.2f, imbalance %+.3f\n",
                 name.c_str(), o.travel_d, o.eps_vol_final, o.mean_dp_final, o.peak, o.peak_at_d,
-                o.final_stress, o.last_d_mean / o.peak, o.max_grain_speed);
+                o.final_stress, o.last_d_mean / o.peak, o.max_grain_speed, o.share_membrane,
+                o.share_liquid, o.force_imbalance);
+    // The forces on the grains balance: the DEM's time series and the analysis's force balance
+    // add up (docs/paper-cases.md, "What holds the sample").
+    CHECK(std::abs(o.force_imbalance) < 0.1);
     fs::remove_all(out);
     fs::remove(out.string() + ".log");
     return o;
