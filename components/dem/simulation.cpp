@@ -539,7 +539,14 @@ void Simulation::compute_forces() {
     });
 
     // --- membrane constraint (Fig. 1h-i) ---
-    membrane_reaction_ = apply_membrane_constraint(membrane_, bodies_, params_.membrane_force, force_);
+    Vec2 membrane_velocity{0, 0};
+    if (params_.membrane_relative && !membrane_.empty()) {
+        for (const int32_t b : membrane_)
+            membrane_velocity += bodies_.velocity[size_t(b)];
+        membrane_velocity /= double(membrane_.size());
+    }
+    membrane_reaction_ = apply_membrane_constraint(membrane_, bodies_, params_.membrane_force,
+                                                   force_, membrane_velocity);
     energy_.elastic = elastic;
 }
 

@@ -66,6 +66,10 @@ struct Parameters {
     ContactParameters contact;
     ParallelBondParameters bond;
     double membrane_force = 0;  // N, F_N of the membrane constraint (0.25 F_y in the paper)
+    // Which motion counts as "outward" for it: the grain's own velocity (false, the paper's
+    // Fig. 1h), or its velocity relative to the membrane grains' mean (true: the membrane then
+    // resists the sample's change of shape, not its translation; docs/paper-cases.md).
+    bool membrane_relative = false;
 };
 
 // A contact as seen from outside (output, measurement): forces from the last evaluation.

@@ -152,6 +152,37 @@ TEST_CASE("membrane constraint pushes an outward-moving membrane grain inward wi
     CHECK(sim.membrane_impulse().y() == Approx(f * sim.dt()).epsilon(1e-12));
 }
 
+TEST_CASE("a membrane relative to the sample leaves a translation free and resists a bulge") {
+    Parameters p;
+    p.membrane_force = 1e-8;
+    p.membrane_relative = true;
+    Simulation sim(p);
+    const double r = 50e-6, s = 1e-3;
+    const Vec2 c[4] = {{0, 0}, {0, s}, {s, s}, {s, 0}};
+    for (const auto& x : c)
+        sim.add_body({{x, r}}, 2620);
+    sim.set_membrane({0, 1, 2, 3});
+    // All four move up together: the paper's constraint would push the top two down; this one
+    // sees no grain move outward relative to the membrane.
+    for (auto& v : sim.mutable_bodies().velocity)
+        v = {0, 1e-6};
+    sim.step();
+    CHECK(sim.membrane_reaction().norm() == 0.0);
+    for (const auto& v : sim.bodies().velocity)
+        CHECK(v == Vec2(0, 1e-6));
+    // On top of that motion two opposite corners bulge outward (the mean stays): they are
+    // pushed back with F_N each, the other two feel nothing, and the net reaction is zero.
+    sim.mutable_bodies().velocity[0] += Vec2(-1e-6, -1e-6);
+    sim.mutable_bodies().velocity[2] += Vec2(1e-6, 1e-6);
+    const Vec2 v0 = sim.bodies().velocity[0];
+    sim.step();
+    const double dv = p.membrane_force * sim.dt() / sim.bodies().mass[0] / std::sqrt(2.0);
+    CHECK(sim.bodies().velocity[0].x() - v0.x() == Approx(dv).epsilon(1e-9));
+    CHECK(sim.bodies().velocity[0].y() - v0.y() == Approx(dv).epsilon(1e-9));
+    CHECK(sim.bodies().velocity[1] == Vec2(0, 1e-6));
+    CHECK(sim.membrane_reaction().norm() < 1e-12 * p.membrane_force);
+}
+
 TEST_CASE("a bonded pair resists separation and the bond breaks past its strength") {
     Parameters p;
     p.bond.normal_stiffness_per_area = 1e3;

@@ -102,6 +102,11 @@ void declare_options(mush::Options& o) {
            "grain-window friction c: the liquid film between each grain and the cell's two "
            "windows resists its motion, F = -c A v, T = -c J omega (A grain area, J its polar "
            "moment; c = 2 mu_L / film thickness; 0: off)", 0, 1e12);
+    o.text("dem.membrane_reference", "absolute",
+           "what counts as a membrane grain moving outward, for F_N: absolute (its velocity, "
+           "the paper's Fig. 1h) or sample (its velocity relative to the membrane's mean: resists "
+           "the sample's change of shape, not its translation)",
+           {"absolute", "sample"});
 }
 
 SampleSpec sample_spec(const mush::Options& o) {
@@ -181,6 +186,7 @@ Parameters shear_parameters(const mush::Options& o) {
     p.gravity = {0, -o.get_real("dem.gravity")};
     p.liquid_density = o.get_real("dem.liquid_density");
     p.window_friction = o.get_real("dem.window_friction");
+    p.membrane_relative = o.get_text("dem.membrane_reference") == "sample";
     auto& c = p.contact;
     c.plastic = true;
     c.kn_elastic = o.get_real("dem.kn_elastic");

@@ -209,6 +209,7 @@ int run_command(int argc, char** argv) {
         // A run from a generated sample takes the option (the generation has no window
         // friction); a restart continues with the value its snapshot stored.
         p.window_friction = opts.get_real("dem.window_friction");
+        p.membrane_relative = opts.get_text("dem.membrane_reference") == "sample";
         sim.set_parameters(p);
     }
     sim.on_bond_break([&](const std::string& m) { dir.log().line(m); });

@@ -161,6 +161,9 @@ void each_parameter(Parameters& p, F&& f) {
     f("skin", p.skin);
     f("membrane_force", p.membrane_force);
     f("window_friction", p.window_friction);
+    double membrane_relative = p.membrane_relative ? 1 : 0;
+    f("membrane_relative", membrane_relative);
+    p.membrane_relative = membrane_relative != 0;
     auto& c = p.contact;
     double plastic = c.plastic ? 1 : 0;
     f("contact.plastic", plastic);
@@ -342,8 +345,10 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         h5::Handle g = h5::open_group(f, "parameters");
         double gx = 0, gy = 0;
         each_parameter(p, [&](const char* name, double& v) {
-            // Snapshots from before the buoyancy and window-friction options have neither: off.
-            if ((std::string(name) == "liquid_density" || std::string(name) == "window_friction") &&
+            // Snapshots from before the buoyancy, window-friction and membrane-reference options
+            // have none of them: off.
+            if ((std::string(name) == "liquid_density" || std::string(name) == "window_friction" ||
+                 std::string(name) == "membrane_relative") &&
                 !h5::has_attr(g, name)) {
                 v = 0;
                 return;

@@ -3,7 +3,8 @@
 namespace mush::dem {
 
 Vec2 apply_membrane_constraint(const std::vector<int32_t>& chain, const Bodies& bodies,
-                               double force, std::vector<Vec2>& body_force) {
+                               double force, std::vector<Vec2>& body_force,
+                               Vec2 reference_velocity) {
     const size_t n = chain.size();
     Vec2 total{0, 0};
     if (n < 3 || force <= 0)
@@ -17,7 +18,7 @@ Vec2 apply_membrane_constraint(const std::vector<int32_t>& chain, const Bodies& 
         if (len <= 0)
             continue;
         const Vec2 outward{tangent.y() / len, -tangent.x() / len};
-        if (bodies.velocity[b].dot(outward) > 0) {
+        if ((bodies.velocity[b] - reference_velocity).dot(outward) > 0) {
             body_force[b] -= force * outward;
             total -= force * outward;
         }

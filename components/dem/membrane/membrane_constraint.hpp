@@ -10,7 +10,11 @@ namespace mush::dem {
 
 // Returns the sum of the constraint forces it applied (N): the membrane's net reaction on the
 // sample, which holds the sample against the plate when the whole of it is pushed along.
+// reference_velocity (m/s) is subtracted from each grain's velocity before the outward test:
+// zero for the paper's constraint, the membrane's mean velocity for one that leaves a
+// translation of the whole sample free.
 Vec2 apply_membrane_constraint(const std::vector<int32_t>& chain_ccw, const Bodies& bodies,
-                               double force_N, std::vector<Vec2>& body_force);
+                               double force_N, std::vector<Vec2>& body_force,
+                               Vec2 reference_velocity = Vec2{0, 0});
 
 } // namespace mush::dem
