@@ -33,6 +33,17 @@ Simulation random_pack(int n, unsigned seed, double friction = 0.05) {
     }
     return sim;
 }
+// Four separated disks on a 1 mm square, listed clockwise (stored counter-clockwise), as a
+// membrane.
+Simulation square_membrane(const Parameters& p) {
+    Simulation sim(p);
+    const double r = 50e-6, s = 1e-3;
+    const Vec2 c[4] = {{0, 0}, {0, s}, {s, s}, {s, 0}};
+    for (const auto& x : c)
+        sim.add_body({{x, r}}, 2620);
+    sim.set_membrane({0, 1, 2, 3});
+    return sim;
+}
 } // namespace
 
 TEST_CASE("cell-list pairs equal brute force") {
@@ -125,13 +136,7 @@ TEST_CASE("servo box compresses a loose pack to the target stress") {
 TEST_CASE("membrane constraint pushes an outward-moving membrane grain inward with F_N") {
     Parameters p;
     p.membrane_force = 1e-8;
-    Simulation sim(p);
-    const double r = 50e-6, s = 1e-3;
-    // Four separated disks on a square, listed clockwise (stored counter-clockwise).
-    const Vec2 c[4] = {{0, 0}, {0, s}, {s, s}, {s, 0}};
-    for (const auto& x : c)
-        sim.add_body({{x, r}}, 2620);
-    sim.set_membrane({0, 1, 2, 3});
+    Simulation sim = square_membrane(p);
     REQUIRE(sim.membrane_chain().front() == 3);
     // Body 0 at the bottom-left corner moves outward (down-left); its neighbours are 1 and 3, so
     // the outward normal is along (-1, -1)/sqrt(2).
@@ -156,12 +161,7 @@ TEST_CASE("a membrane relative to the sample leaves a translation free and resis
     Parameters p;
     p.membrane_force = 1e-8;
     p.membrane_relative = true;
-    Simulation sim(p);
-    const double r = 50e-6, s = 1e-3;
-    const Vec2 c[4] = {{0, 0}, {0, s}, {s, s}, {s, 0}};
-    for (const auto& x : c)
-        sim.add_body({{x, r}}, 2620);
-    sim.set_membrane({0, 1, 2, 3});
+    Simulation sim = square_membrane(p);
     // All four move up together: the paper's constraint would push the top two down; this one
     // sees no grain move outward relative to the membrane.
     for (auto& v : sim.mutable_bodies().velocity)
