@@ -1,5 +1,6 @@
 // A run continued from a snapshot equals the uninterrupted run bit for bit (plastic history,
-// shear springs, rolling moments, bonds, membrane, servo and prescribed walls, external loads).
+// shear springs, rolling moments, bonds, membrane, servo and prescribed walls, external loads);
+// the options a snapshot keeps; the generation's walls kept for the shear stage.
 #include "generate/sample.hpp"
 #include "io/snapshot.hpp"
 #include "walls/push_plate.hpp"
@@ -68,6 +69,7 @@ TEST_CASE("a snapshot keeps gravity, buoyancy and window friction for the restar
     p.gravity = {0, -9.81};
     p.liquid_density = 2500; // kg/m^3: buoyancy
     p.window_friction = 340; // Pa s/m: 2 mu / h_f for mu 1.7e-3 Pa s, h_f 10 um
+    p.membrane_relative = true;
     sim.set_parameters(p);
     const auto dir = std::filesystem::temp_directory_path() / "mush_dem_restart_window_test";
     std::filesystem::create_directories(dir);
@@ -76,5 +78,34 @@ TEST_CASE("a snapshot keeps gravity, buoyancy and window friction for the restar
     CHECK(q.window_friction == 340);
     CHECK(q.liquid_density == 2500);
     CHECK(q.gravity.y() == -9.81);
+    CHECK(q.membrane_relative);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the compression box's left and top walls can stay as fixed walls of the shear stage") {
+    SampleSpec spec;
+    spec.scale = 0.12;
+    spec.measurement_circles = 0;
+    spec.keep_left_wall = spec.keep_top_wall = true;
+    GenerationReport rep;
+    const Simulation sim = generate_sample(spec, rep);
+    REQUIRE(sim.walls().size() == 2);
+    double x_min = 1e300, y_max = -1e300;
+    for (size_t c = 0; c < sim.circles().size(); ++c) {
+        x_min = std::min(x_min, sim.circles().position[c].x() - sim.circles().radius[c]);
+        y_max = std::max(y_max, sim.circles().position[c].y() + sim.circles().radius[c]);
+    }
+    for (const Wall& w : sim.walls()) {
+        CHECK(w.mode == WallMode::Prescribed);
+        CHECK(w.velocity == Vec2(0, 0));
+    }
+    const Wall& left = sim.walls()[0];
+    const Wall& top = sim.walls()[1];
+    CHECK(left.name == "left side wall");
+    CHECK(left.inward_normal == Vec2(1, 0));
+    // Touching the pack: at the end of compression the grains overlap the walls by up to 0.1 d.
+    CHECK(left.a.x() == Approx(x_min).margin(0.15 * spec.mean_diameter));
+    CHECK(top.name == "top wall");
+    CHECK(top.inward_normal == Vec2(0, -1)); // not taken for the push plate (+y)
+    CHECK(top.a.y() == Approx(y_max).margin(0.15 * spec.mean_diameter));
 }

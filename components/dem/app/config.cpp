@@ -57,6 +57,10 @@ void declare_options(mush::Options& o) {
     o.flag("generate.keep_left_wall", false,
            "keep the left wall of the compression box as a fixed wall in the shear stage (paper: "
            "sample D touched the cell wall at its left edge)");
+    o.flag("generate.keep_top_wall", false,
+           "keep the top wall of the compression box as a fixed wall in the shear stage: the "
+           "sample is held at its top and cannot be pushed along as a whole (the paper: free "
+           "surface)");
     o.text("generate.membrane_install", "stress-free",
            "membrane contacts (k_n,mem) at the end of generation: stress-free (zero force at the "
            "generated overlap) or overlap-force (k_n,mem times the overlap made at 1e4 N/m)",
@@ -167,6 +171,7 @@ SampleSpec sample_spec(const mush::Options& o) {
     s.max_steps = o.get_integer("generate.max_steps");
     s.relax_steps = o.get_integer("generate.relax_steps");
     s.keep_left_wall = o.get_flag("generate.keep_left_wall");
+    s.keep_top_wall = o.get_flag("generate.keep_top_wall");
     s.membrane_stress_free = o.get_text("generate.membrane_install") == "stress-free";
     s.measurement_circles = int(o.get_integer("generate.measurement_circles"));
     s.measurement_diameter = o.get_real("generate.measurement_diameter");

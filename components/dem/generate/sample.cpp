@@ -299,16 +299,20 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
     rep.membrane_grains = int(surface.size());
 
     // --- shear stage: delete walls (but a kept side wall), switch parameters, bond the membrane ---
-    Wall left_wall = sim.walls()[3];
+    const Wall left_wall = sim.walls()[3], top_wall = sim.walls()[2];
     sim.remove_walls();
-    if (s.keep_left_wall) {
-        left_wall.mode = WallMode::Prescribed;
-        left_wall.velocity = {0, 0};
-        left_wall.name = "left side wall";
-        // Its span walls (the box's top and bottom, for the servo's stress length) are gone.
-        left_wall.span_wall_a = left_wall.span_wall_b = -1;
-        sim.add_wall(left_wall);
-    }
+    auto keep_fixed = [&](Wall w, const char* name) {
+        w.mode = WallMode::Prescribed;
+        w.velocity = {0, 0};
+        w.name = name;
+        // Its span walls (for the servo's stress length) are gone.
+        w.span_wall_a = w.span_wall_b = -1;
+        sim.add_wall(w);
+    };
+    if (s.keep_left_wall)
+        keep_fixed(left_wall, "left side wall");
+    if (s.keep_top_wall)
+        keep_fixed(top_wall, "top wall");
     for (auto& v : sim.mutable_bodies().velocity)
         v = {0, 0};
     for (auto& w : sim.mutable_bodies().angular_velocity)

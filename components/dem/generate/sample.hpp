@@ -56,6 +56,9 @@ struct SampleSpec {
     // Keep the compression box's left wall as a fixed wall of the shear stage (the paper's 71%
     // sample touched the cell's side wall at its left edge; the others had free surfaces).
     bool keep_left_wall = false;
+    // Keep the box's top wall as a fixed wall: a sample held at its top, which the plate cannot
+    // push along as a whole (an experiment on what holds the sample, docs/paper-cases.md).
+    bool keep_top_wall = false;
     // Install the membrane on the generated pack at rest: its contacts (membrane-membrane and
     // membrane-grain, linear at k_n,mem) start from zero force at their generated overlap
     // instead of k_n,mem times it (docs/paper-cases.md). false: the overlap's force.
