@@ -58,7 +58,11 @@ TEST_CASE("10,000 coupling steps: memory of every process stays flat") {
     }
     // Samples of every process, every 50 ms until the run ends. The early figure is the sample a
     // quarter of the way through (start-up allocations done), so the test does not depend on
-    // how fast the machine runs the 10,000 steps (a fast CI machine ran them in 1.7 s).
+    // how fast the machine runs the 10,000 steps (a fast CI machine ran them in 1.7 s). The late
+    // figure is the sample nine tenths of the way through: the very last one can fall in the
+    // peers' shutdown after "stop" (final output, library teardown), where both peers' RSS steps
+    // up once by 0.2-0.7 MiB (sampled every 5 ms: always within the last 10 ms of the run), which
+    // is not growth over the steps. A CI run failed on exactly that (lbm 14828 -> 15344 KiB).
     std::vector<std::map<std::string, long>> taken;
     int st = 0;
     while (waitpid(pid, &st, WNOHANG) == 0) {
@@ -72,10 +76,12 @@ TEST_CASE("10,000 coupling steps: memory of every process stays flat") {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     const int samples = static_cast<int>(taken.size());
-    std::map<std::string, std::pair<long, long>> first_last; // role -> (early, last) KiB
+    std::map<std::string, std::pair<long, long>> first_last; // role -> (early, late) KiB
     if (samples > 0)
-        for (auto& [role, kib] : taken.back())
-            first_last[role] = {taken[samples / 4].at(role), kib};
+        for (auto& sample : taken.back()) {
+            const std::string& role = sample.first;
+            first_last[role] = {taken[samples / 4].at(role), taken[samples * 9 / 10].at(role)};
+        }
     INFO(mush::test::slurp(dir / "out.txt"));
     REQUIRE(WIFEXITED(st));
     REQUIRE(WEXITSTATUS(st) == 0);

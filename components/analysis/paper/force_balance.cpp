@@ -52,9 +52,10 @@ std::optional<ForceBalance> force_balance(const TimeSeries& ts, double d_mean_m,
     if (late_n == 0 || !(late[0] > 0))
         return std::nullopt;
     b.late_plate_N = late[0] / double(late_n);
-    b.share_membrane = -late[1] / late[0];
-    b.share_walls = -late[2] / late[0];
-    b.share_liquid = -late[3] / late[0];
+    // + 0.0: a reaction that is exactly zero (no other walls) reads 0, not -0.
+    b.share_membrane = -late[1] / late[0] + 0.0;
+    b.share_walls = -late[2] / late[0] + 0.0;
+    b.share_liquid = -late[3] / late[0] + 0.0;
     b.imbalance = (late[0] + late[1] + late[2] + late[3]) / late[0];
     return b;
 }

@@ -183,6 +183,7 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
     }
     if (!(r.d_mean_m > 0))
         throw InputError("cannot tell the mean grain diameter d; give --mean_diameter");
+    r.force_balance = force_balance(in.timeseries, r.d_mean_m);
     if (r.grains == 0)
         r.grains = states[0]->sim->bodies().size(); // the DEM counts membrane grains too
     // A sample written at the end of a generation may carry the generation's clock.

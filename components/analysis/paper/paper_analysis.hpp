@@ -12,6 +12,7 @@
 #include "common/run_directory.hpp"
 #include "paper/assembly_area.hpp"
 #include "paper/critical_state_fit.hpp"
+#include "paper/force_balance.hpp"
 #include "paper/run_inputs.hpp"
 
 #include <Eigen/Core>
@@ -89,6 +90,9 @@ struct PaperResult {
         return settings.q_deviator ? M_full : M_half;
     }
     std::optional<LogLinearFit> csl;
+    // What holds the sample against the plate (empty when the time series lacks the force
+    // columns).
+    std::optional<ForceBalance> force_balance;
     std::vector<std::string> notes; // what was skipped and why
     double wall_s_dem = 0, wall_s_liquid = 0;
 };

@@ -87,7 +87,7 @@ void write_series(const PaperResult& r, RunDirectory& rd) {
             p << fmt(x.u_over_d) << ' ' << fmt(x.plate_stress_N_m) << '\n';
     }
     rd.write_text("plate_stress.dat", p.str());
-    if (const auto fb = force_balance(ts, r.d_mean_m)) {
+    if (const auto& fb = r.force_balance) {
         std::ostringstream f;
         f << "# y-forces on the grains at the DEM's thickness, 0.5 d means (N): what holds the "
              "sample against the plate\n# u_over_d plate_N membrane_N other_walls_N liquid_N "
@@ -116,12 +116,12 @@ void series_plots(const PaperResult& r, RunDirectory& rd) {
          "set xlabel 'push-plate displacement u_y / d'\nset ylabel 'push-plate normal stress "
          "[N/m]'\nplot 'plate_stress.dat' u 1:2 w l lw 2 t 'timeseries', 'dem_series.dat' u "
          "4:5 w p pt 7 t 'snapshots (grain-plate contacts)'\n");
-    if (force_balance(r.inputs.timeseries, r.d_mean_m))
+    if (r.force_balance)
         plot(rd, "fig13a_force_balance",
              "set xlabel 'push-plate displacement u_y / d'\nset ylabel 'y-force on the grains "
              "[N]'\nset key outside bottom center horizontal\nplot 'force_balance.dat' u 1:2 w lp "
              "pt 7 lw 2 t 'plate', '' u 1:(-$3) w lp pt 5 lw 2 t '-membrane (F_N)', '' u "
-             "1:(-$5) w lp pt 9 lw 2 t '-liquid', '' u 1:(-$4) w lp pt 11 lw 2 t '-side walls', "
+             "1:(-$5) w lp pt 9 lw 2 t '-liquid', '' u 1:(-$4) w lp pt 11 lw 2 t '-other walls (side, top)', "
              "'' u 1:6 w l lw 1 dt 2 t 'sum'\n");
     plot(rd, "fig13b_volumetric_strain",
          "set xlabel 'u_y / d'\nset ylabel '{/Symbol e}_{vol} = ln(A_{def}/A)'\nplot "
@@ -521,7 +521,7 @@ nlohmann::json headline_figures(const PaperResult& r) {
     j["peak_plate_stress_source"] = src;
     // What holds the sample against the plate, over the late half of the travel (fractions of
     // the plate's push; force_balance.hpp).
-    if (const auto fb = force_balance(ts, r.d_mean_m)) {
+    if (const auto& fb = r.force_balance) {
         j["plate_force_late_N"] = fb->late_plate_N;
         j["plate_force_share_membrane"] = fb->share_membrane;
         j["plate_force_share_liquid"] = fb->share_liquid;
