@@ -32,6 +32,9 @@ void declare(Options& o) {
            "factor on grain radii seen by the liquid (the paper: 0.8)", 0, 1, true);
     o.flag("coupling.solid_zone_outside_membrane", true,
            "nodes outside the membrane polygon are a no-flow solid zone");
+    o.flag("coupling.solid_zone_moves", false,
+           "the solid zone's rim moves with the nearest membrane grain (moving bounce-back), so "
+           "the liquid can move with the sample (off: at rest, the paper's)");
     o.flag("coupling.walls_as_nodes", true,
            "DEM walls become bounce-back nodes (off: walls the liquid passes, e.g. a permeable "
            "loading plate)");
@@ -194,6 +197,7 @@ int body(int argc, char** argv) {
     cfg.lattice.origin_y = opts.get_real("lattice.origin_y");
     cfg.mapping.hydrodynamic_radius = opts.get_real("coupling.hydrodynamic_radius");
     cfg.mapping.solid_zone_outside_membrane = opts.get_flag("coupling.solid_zone_outside_membrane");
+    cfg.mapping.solid_zone_moves = opts.get_flag("coupling.solid_zone_moves");
     cfg.mapping.walls_as_nodes = opts.get_flag("coupling.walls_as_nodes");
     cfg.steps = opts.get_integer("coupling.steps");
     cfg.timeout_s = opts.get_real("coupling.timeout_s");

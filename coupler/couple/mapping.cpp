@@ -315,12 +315,90 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                     }
                 }
         }
+    if (o_.solid_zone_moves && o_.solid_zone_outside_membrane && mem.size() >= 3)
+        move_solid_zone_rim(mem, pos, vel, kind, usol);
     kind_ = kind;
     out.step = s.step;
     out.time_s = s.time_s;
     out.put("solid_fraction", std::move(frac), {g_.ny, g_.nx});
     out.put("solid_velocity", std::move(usol), {g_.ny, g_.nx, 2});
     out.put("node_kind", std::move(kind), {g_.ny, g_.nx});
+}
+
+void Mapping::move_solid_zone_rim(const std::vector<int64_t>& membrane,
+                                  const std::vector<double>& pos, const std::vector<double>& vel,
+                                  std::vector<uint8_t>& kind, std::vector<double>& usol) const {
+    // Membrane centroids in buckets of side h: a rim node lies within about a lattice spacing of
+    // the polygon, so within half its longest edge plus that of a vertex; the 3 x 3 buckets
+    // around the node's hold every vertex that near.
+    const size_t nm = membrane.size();
+    double xmin = 1e300, ymin = 1e300, xmax = -1e300, ymax = -1e300, edge = 0;
+    for (size_t v = 0; v < nm; ++v) {
+        const auto b = static_cast<size_t>(membrane[v]),
+                   c = static_cast<size_t>(membrane[(v + 1) % nm]);
+        xmin = std::min(xmin, pos[2 * b]);
+        xmax = std::max(xmax, pos[2 * b]);
+        ymin = std::min(ymin, pos[2 * b + 1]);
+        ymax = std::max(ymax, pos[2 * b + 1]);
+        edge = std::max(edge, std::hypot(pos[2 * c] - pos[2 * b], pos[2 * c + 1] - pos[2 * b + 1]));
+    }
+    const double h = 0.5 * edge + 3.0 * g_.dx;
+    const long bx = static_cast<long>((xmax - xmin) / h) + 1,
+               by = static_cast<long>((ymax - ymin) / h) + 1;
+    std::vector<std::vector<uint32_t>> bucket(static_cast<size_t>(bx * by));
+    const auto cell_of = [&](double x, double y, long& cx, long& cy) {
+        cx = static_cast<long>(std::floor((x - xmin) / h));
+        cy = static_cast<long>(std::floor((y - ymin) / h));
+    };
+    for (size_t v = 0; v < nm; ++v) {
+        long cx, cy;
+        const auto b = static_cast<size_t>(membrane[v]);
+        cell_of(pos[2 * b], pos[2 * b + 1], cx, cy);
+        bucket[static_cast<size_t>(cy * bx + cx)].push_back(static_cast<uint32_t>(b));
+    }
+    const auto liquid = [](uint8_t k) {
+        return k == static_cast<uint8_t>(NodeKind::Liquid) ||
+               k == static_cast<uint8_t>(NodeKind::PartiallySaturated);
+    };
+    const long nx = static_cast<long>(g_.nx), ny = static_cast<long>(g_.ny);
+    // Decided on the kinds before any rim node is marked: a rim node is one the liquid touches.
+    std::vector<uint32_t> rim;
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            if (kind[static_cast<size_t>(j * nx + i)] != static_cast<uint8_t>(NodeKind::SolidZone))
+                continue;
+            bool touches = false;
+            for (long dj = -1; dj <= 1 && !touches; ++dj)
+                for (long di = -1; di <= 1 && !touches; ++di) {
+                    const long ii = i + di, jj = j + dj;
+                    touches = ii >= 0 && jj >= 0 && ii < nx && jj < ny &&
+                              liquid(kind[static_cast<size_t>(jj * nx + ii)]);
+                }
+            if (touches)
+                rim.push_back(static_cast<uint32_t>(j * nx + i));
+        }
+    for (const uint32_t n : rim) {
+        const double x = g_.node_x(n % g_.nx), y = g_.node_y(n / g_.nx);
+        long cx, cy;
+        cell_of(x, y, cx, cy);
+        double best = 1e300;
+        long nearest = -1;
+        for (long qy = std::max(0L, cy - 1); qy <= std::min(by - 1, cy + 1); ++qy)
+            for (long qx = std::max(0L, cx - 1); qx <= std::min(bx - 1, cx + 1); ++qx)
+                for (const uint32_t b : bucket[static_cast<size_t>(qy * bx + qx)]) {
+                    const double d2 = (pos[2 * b] - x) * (pos[2 * b] - x) +
+                                      (pos[2 * b + 1] - y) * (pos[2 * b + 1] - y);
+                    if (d2 < best) {
+                        best = d2;
+                        nearest = b;
+                    }
+                }
+        if (nearest < 0)
+            continue; // a rim node far from every membrane grain (a wall's corner): at rest
+        kind[n] = static_cast<uint8_t>(NodeKind::MovingWall);
+        usol[2 * n] = vel[2 * static_cast<size_t>(nearest)];
+        usol[2 * n + 1] = vel[2 * static_cast<size_t>(nearest) + 1];
+    }
 }
 
 void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& dem_input) {

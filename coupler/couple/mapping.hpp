@@ -25,6 +25,11 @@ struct MappingOptions {
     double hydrodynamic_radius = 0.8; // factor on circle radii seen by the liquid
     bool solid_zone_outside_membrane = true;
     bool walls_as_nodes = true; // mark nodes on wall segments as (moving) walls
+    // The solid zone's rim (its nodes next to the liquid) moves with the nearest membrane grain:
+    // moving bounce-back nodes at that grain's velocity, so that the liquid inside can move with
+    // the sample. Off, the paper's: a zone at rest, which the membrane moves only by converting
+    // nodes, so the liquid is left behind when the whole sample is pushed along.
+    bool solid_zone_moves = false;
 };
 
 class Mapping {
@@ -52,6 +57,10 @@ class Mapping {
     std::vector<uint8_t> kind_;     // node kinds of the last to_lattice
     std::vector<double> body_x_, body_y_;
     std::vector<double> circle_load_; // per circle: force x, y (N), torque (N m) of to_bodies
+    // MappingOptions::solid_zone_moves: rim nodes get the velocity of the nearest membrane body.
+    void move_solid_zone_rim(const std::vector<int64_t>& membrane, const std::vector<double>& pos,
+                             const std::vector<double>& vel, std::vector<uint8_t>& kind,
+                             std::vector<double>& usol) const;
     size_t n_bodies_ = 0;
 };
 

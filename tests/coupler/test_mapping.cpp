@@ -151,6 +151,96 @@ TEST_CASE("solid zone: nodes outside the membrane polygon, as point_in_polygon s
     CHECK(outside < g.nodes());
 }
 
+TEST_CASE("solid_zone_moves: the zone's rim moves with the nearest membrane body") {
+    LatticeGeometry g{60, 50, 1e-4, -1e-3, -1e-3};
+    const size_t nb = 24;
+    std::map<std::string, size_t> dims{
+        {"n_bodies", nb}, {"n_circles", nb}, {"n_walls", 0}, {"n_membrane", nb}};
+    Message s = filled_message(dem_state(), dims, 5);
+    std::vector<double> pos(2 * nb), vel(2 * nb), px, py;
+    std::vector<int64_t> chain(nb), cb(nb);
+    for (size_t b = 0; b < nb; ++b) { // the star of the test above, each body its own velocity
+        double t = 2 * M_PI * b / nb, r = (b % 2 ? 1.5e-3 : 2.3e-3);
+        pos[2 * b] = 2e-3 + r * std::cos(t);
+        pos[2 * b + 1] = 1.5e-3 + r * std::sin(t);
+        vel[2 * b] = 1e-6 * double(b + 1);
+        vel[2 * b + 1] = -2e-6 * double(b + 1);
+        px.push_back(pos[2 * b]);
+        py.push_back(pos[2 * b + 1]);
+        chain[b] = cb[b] = static_cast<int64_t>(b);
+    }
+    s.put("bodies/position", pos, {nb, 2});
+    s.put("bodies/velocity", vel, {nb, 2});
+    s.put("bodies/angular_velocity", std::vector<double>(nb, 0.0), {nb});
+    s.put("circles/body", cb, {nb});
+    s.put("circles/offset", std::vector<double>(2 * nb, 0.0), {nb, 2});
+    s.put("circles/radius", std::vector<double>(nb, 5e-5), {nb});
+    s.put("membrane/body", chain, {nb});
+    const auto kinds = [&](bool moves, std::vector<double>* us) {
+        MappingOptions o{0.8, true, false};
+        o.solid_zone_moves = moves;
+        Mapping map(g, o);
+        Message in(lbm_input());
+        map.to_lattice(s, in);
+        if (us)
+            *us = in.f64("solid_velocity");
+        return in.u8("node_kind");
+    };
+    const auto at = [&](const std::vector<uint8_t>& k, long i, long j) {
+        return k[static_cast<size_t>(j) * g.nx + static_cast<size_t>(i)];
+    };
+    const auto liquid = [](uint8_t k) {
+        return k == static_cast<uint8_t>(NodeKind::Liquid) ||
+               k == static_cast<uint8_t>(NodeKind::PartiallySaturated);
+    };
+    const auto touches_liquid = [&](const std::vector<uint8_t>& k, long i, long j) {
+        for (long dj = -1; dj <= 1; ++dj)
+            for (long di = -1; di <= 1; ++di)
+                if (i + di >= 0 && j + dj >= 0 && i + di < long(g.nx) && j + dj < long(g.ny) &&
+                    liquid(at(k, i + di, j + dj)))
+                    return true;
+        return false;
+    };
+    const auto rest = kinds(false, nullptr);
+    std::vector<double> us;
+    const auto moving = kinds(true, &us);
+    size_t rim = 0, deep = 0, wrong = 0;
+    double worst = 0;
+    for (long j = 0; j < long(g.ny); ++j)
+        for (long i = 0; i < long(g.nx); ++i) {
+            const uint8_t a = at(rest, i, j), b = at(moving, i, j);
+            CHECK(a != static_cast<uint8_t>(NodeKind::MovingWall)); // off: the zone is at rest
+            if (a != static_cast<uint8_t>(NodeKind::SolidZone)) {
+                wrong += a != b; // inside the membrane nothing changes
+                continue;
+            }
+            if (b == static_cast<uint8_t>(NodeKind::SolidZone)) {
+                ++deep;
+                wrong += touches_liquid(moving, i, j); // no zone node at rest beside the liquid
+                continue;
+            }
+            ++rim;
+            wrong += b != static_cast<uint8_t>(NodeKind::MovingWall) || !touches_liquid(rest, i, j);
+            size_t nearest = 0;
+            double best = 1e300;
+            for (size_t m = 0; m < nb; ++m) {
+                const double d2 = std::pow(pos[2 * m] - g.node_x(size_t(i)), 2) +
+                                  std::pow(pos[2 * m + 1] - g.node_y(size_t(j)), 2);
+                if (d2 < best) {
+                    best = d2;
+                    nearest = m;
+                }
+            }
+            const size_t n = size_t(j) * g.nx + size_t(i);
+            worst = std::max({worst, std::abs(us[2 * n] - vel[2 * nearest]),
+                              std::abs(us[2 * n + 1] - vel[2 * nearest + 1])});
+        }
+    CHECK(wrong == 0);
+    CHECK(rim > 100); // the star's perimeter, about 25 mm, at 0.1 mm spacing
+    CHECK(deep > rim);
+    CHECK(worst == 0.0);
+}
+
 TEST_CASE("a tilted wall is a closed staircase: no D2Q9 link crosses it") {
     // The push plate of shear.plate_tilt: a segment off the lattice axes. Liquid on either side
     // must stay apart: every link between two liquid nodes lies on one side of the segment.

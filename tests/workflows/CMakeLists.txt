@@ -7,7 +7,7 @@ add_executable(test_paper_cases test_paper_cases.cpp)
 target_link_libraries(test_paper_cases PRIVATE mush_catch_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_paper_cases PRIVATE MUSH_WORKFLOWS="${CMAKE_SOURCE_DIR}/workflows")
 add_dependencies(test_paper_cases mush mush-dem mush-lbm mush-darcy mush-couple mush-analyze)
-foreach(c A B C D C_darcy)
+foreach(c A B C D D_moving_rim C_darcy)
   add_test(NAME paper.${c} COMMAND test_paper_cases "[${c}]")
   set_tests_properties(paper.${c} PROPERTIES LABELS "paper" TIMEOUT 600
                        ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

@@ -222,6 +222,31 @@ TEST_CASE("paper case D (71% solid) is net dilative with suction, its plate stre
     CHECK(peaks_then_softens(o));
 }
 
+TEST_CASE("paper case D with the solid zone moving with its membrane: the liquid goes with the "
+          "sample and no longer holds it against the plate",
+          "[D_moving_rim]") {
+    // coupling.solid_zone_moves (off by default, the paper's zone at rest): the rim of the solid
+    // zone outside the membrane moves with the nearest membrane grain. At rest, the zone keeps the
+    // liquid in place while the plate pushes the whole sample along (the membrane moves the zone
+    // only by converting nodes), so the grains move up through a liquid that drifts back, and
+    // a pressure gradient across the whole sample holds them: D at this scale, seed 1, the
+    // liquid carries 0.35 of the push over the late half (0.57 at scale 1, the reason D holds
+    // a plateau there; docs/paper-cases.md). Moving, the liquid moves with the grains
+    // (1.0-1.7e-5 m/s up where at rest it drifted down at 1-3e-6 m/s), the pressure is near
+    // uniform and the liquid carries 0.026 of the push; the plate stress peaks at 2.60e-4 N/m
+    // at 1.08 d (at rest: 2.95e-4 at 1.12 d) and its last diameter is 0.72 of that (at rest
+    // 0.80); eps_vol +0.029, mean dp -0.099 Pa (at rest +0.023, -0.050 Pa; session 16).
+    const Outcome o = run_workflow("D-moving-rim",
+                                   std::string(MUSH_WORKFLOWS) +
+                                       "/paper/D.ini --dem:sample.scale=0.4 "
+                                       "--coupling.solid_zone_moves=true",
+                                   5.0, 120e-6);
+    CHECK(o.share_liquid < 0.1);
+    CHECK(o.eps_vol_final > 0);
+    CHECK(o.mean_dp_final < 0);
+    CHECK(peaks_then_softens(o));
+}
+
 TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's, also at 10 x its "
           "coupling step (issue 10)",
           "[C_darcy]") {
