@@ -235,7 +235,8 @@ TEST_CASE("paper case D with the solid zone moving with its membrane: the liquid
     // (1.0-1.7e-5 m/s up where at rest it drifted down at 1-3e-6 m/s), the pressure is near
     // uniform and the liquid carries 0.026 of the push; the plate stress peaks at 2.60e-4 N/m
     // at 1.08 d (at rest: 2.95e-4 at 1.12 d) and its last diameter is 0.72 of that (at rest
-    // 0.80); eps_vol +0.029, mean dp -0.099 Pa (at rest +0.023, -0.050 Pa; session 16).
+    // 0.80); eps_vol +0.029, mean dp -0.099 Pa (at rest +0.023, -0.050 Pa; session 16). Not
+    // the default: with it A and B peak and soften too (docs/paper-cases.md).
     const Outcome o = run_workflow("D-moving-rim",
                                    std::string(MUSH_WORKFLOWS) +
                                        "/paper/D.ini --dem:sample.scale=0.4 "
