@@ -231,6 +231,10 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             }
         });
     }
+    // The zone the membrane makes, before the walls add theirs: only its rim moves.
+    std::vector<uint8_t> outside_membrane;
+    if (o_.solid_zone_moves)
+        outside_membrane = kind;
     // Walls: nodes within half a spacing of a wall segment become (moving) bounce-back nodes.
     const auto& wend = s.f64("walls/endpoints");
     const auto& wvel = s.f64("walls/velocity");
@@ -316,7 +320,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 }
         }
     if (o_.solid_zone_moves && o_.solid_zone_outside_membrane && mem.size() >= 3)
-        move_solid_zone_rim(mem, pos, vel, kind, usol);
+        move_solid_zone_rim(mem, pos, vel, outside_membrane, kind, usol);
     kind_ = kind;
     out.step = s.step;
     out.time_s = s.time_s;
@@ -327,6 +331,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
 
 void Mapping::move_solid_zone_rim(const std::vector<int64_t>& membrane,
                                   const std::vector<double>& pos, const std::vector<double>& vel,
+                                  const std::vector<uint8_t>& outside_membrane,
                                   std::vector<uint8_t>& kind, std::vector<double>& usol) const {
     // Membrane centroids in buckets of side h: a rim node lies within about a lattice spacing of
     // the polygon, so within half its longest edge plus that of a vertex; the 3 x 3 buckets
@@ -365,7 +370,11 @@ void Mapping::move_solid_zone_rim(const std::vector<int64_t>& membrane,
     std::vector<uint32_t> rim;
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
-            if (kind[static_cast<size_t>(j * nx + i)] != static_cast<uint8_t>(NodeKind::SolidZone))
+            const auto n = static_cast<size_t>(j * nx + i);
+            // The zone behind a receding wall (the push plate's) stays at rest: moving, its
+            // bounce-back would draw the liquid out again (to_lattice, the walls).
+            if (kind[n] != static_cast<uint8_t>(NodeKind::SolidZone) ||
+                outside_membrane[n] != static_cast<uint8_t>(NodeKind::SolidZone))
                 continue;
             bool touches = false;
             for (long dj = -1; dj <= 1 && !touches; ++dj)
@@ -393,8 +402,11 @@ void Mapping::move_solid_zone_rim(const std::vector<int64_t>& membrane,
                         nearest = b;
                     }
                 }
-        if (nearest < 0)
-            continue; // a rim node far from every membrane grain (a wall's corner): at rest
+        // Only a vertex nearer than h is surely the nearest (every vertex within h of the node
+        // lies in the 3 x 3 buckets); a rim node farther from the membrane than that (a wall's
+        // corner) stays at rest.
+        if (nearest < 0 || best > h * h)
+            continue;
         kind[n] = static_cast<uint8_t>(NodeKind::MovingWall);
         usol[2 * n] = vel[2 * static_cast<size_t>(nearest)];
         usol[2 * n + 1] = vel[2 * static_cast<size_t>(nearest) + 1];

@@ -58,9 +58,11 @@ class Mapping {
     std::vector<double> body_x_, body_y_;
     std::vector<double> circle_load_; // per circle: force x, y (N), torque (N m) of to_bodies
     // MappingOptions::solid_zone_moves: rim nodes get the velocity of the nearest membrane body.
+    // outside_membrane: the kinds right after the membrane's solid zone was marked.
     void move_solid_zone_rim(const std::vector<int64_t>& membrane, const std::vector<double>& pos,
-                             const std::vector<double>& vel, std::vector<uint8_t>& kind,
-                             std::vector<double>& usol) const;
+                             const std::vector<double>& vel,
+                             const std::vector<uint8_t>& outside_membrane,
+                             std::vector<uint8_t>& kind, std::vector<double>& usol) const;
     size_t n_bodies_ = 0;
 };
 

@@ -239,6 +239,46 @@ TEST_CASE("solid_zone_moves: the zone's rim moves with the nearest membrane body
     CHECK(rim > 100); // the star's perimeter, about 25 mm, at 0.1 mm spacing
     CHECK(deep > rim);
     CHECK(worst == 0.0);
+
+    // A push plate inside the star, moving up: the zone behind it (inside the polygon) stays at
+    // rest, and every moving node inside the polygon is the plate's own.
+    std::map<std::string, size_t> dims_plate = dims;
+    dims_plate["n_walls"] = 1;
+    Message sp = filled_message(dem_state(), dims_plate, 5);
+    for (const char* name : {"bodies/position", "bodies/velocity", "bodies/angular_velocity",
+                             "circles/body", "circles/offset", "circles/radius", "membrane/body"})
+        if (s.has(name)) {
+            if (std::string(name) == "circles/body" || std::string(name) == "membrane/body")
+                sp.put(name, s.i64(name), {nb});
+            else
+                sp.put(name, s.f64(name),
+                       std::string(name) == "bodies/angular_velocity" ||
+                               std::string(name) == "circles/radius"
+                           ? std::vector<size_t>{nb}
+                           : std::vector<size_t>{nb, 2});
+        }
+    const double plate_v = 3e-5;
+    sp.put("walls/endpoints", std::vector<double>{1.5e-3, 0.6e-3, 2.5e-3, 0.6e-3}, {1, 4});
+    sp.put("walls/velocity", std::vector<double>{0.0, plate_v}, {1, 2});
+    MappingOptions op{0.8, true, true};
+    op.solid_zone_moves = true;
+    Mapping mp(g, op);
+    Message inp(lbm_input());
+    mp.to_lattice(sp, inp);
+    const auto& kp = inp.u8("node_kind");
+    const auto& up = inp.f64("solid_velocity");
+    size_t behind = 0, inside_moving_not_plate = 0;
+    for (size_t j = 0; j < g.ny; ++j)
+        for (size_t i = 0; i < g.nx; ++i) {
+            const size_t n = j * g.nx + i;
+            if (!point_in_polygon(g.node_x(i), g.node_y(j), px, py))
+                continue;
+            behind += kp[n] == static_cast<uint8_t>(NodeKind::SolidZone);
+            if (kp[n] == static_cast<uint8_t>(NodeKind::MovingWall))
+                inside_moving_not_plate += up[2 * n] != 0.0 || up[2 * n + 1] != plate_v;
+        }
+    CHECK(behind > 0);                   // the plate's wake is there ...
+    CHECK(inside_moving_not_plate == 0); // ... and at rest
 }
 
 TEST_CASE("a tilted wall is a closed staircase: no D2Q9 link crosses it") {
