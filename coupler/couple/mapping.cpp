@@ -361,10 +361,6 @@ void Mapping::move_solid_zone_rim(const std::vector<int64_t>& membrane,
         cell_of(pos[2 * b], pos[2 * b + 1], cx, cy);
         bucket[static_cast<size_t>(cy * bx + cx)].push_back(static_cast<uint32_t>(b));
     }
-    const auto liquid = [](uint8_t k) {
-        return k == static_cast<uint8_t>(NodeKind::Liquid) ||
-               k == static_cast<uint8_t>(NodeKind::PartiallySaturated);
-    };
     const long nx = static_cast<long>(g_.nx), ny = static_cast<long>(g_.ny);
     // Decided on the kinds before any rim node is marked: a rim node is one the liquid touches.
     std::vector<uint32_t> rim;
@@ -381,7 +377,7 @@ void Mapping::move_solid_zone_rim(const std::vector<int64_t>& membrane,
                 for (long di = -1; di <= 1 && !touches; ++di) {
                     const long ii = i + di, jj = j + dj;
                     touches = ii >= 0 && jj >= 0 && ii < nx && jj < ny &&
-                              liquid(kind[static_cast<size_t>(jj * nx + ii)]);
+                              exchange::carries_liquid(kind[static_cast<size_t>(jj * nx + ii)]);
                 }
             if (touches)
                 rim.push_back(static_cast<uint32_t>(j * nx + i));

@@ -10,9 +10,16 @@ enum class NodeKind : uint8_t {
     PartiallySaturated = 1, // fluid node with solid_fraction in (0, 1] and solid_velocity (PSM)
     SolidZone = 2,          // outside the membrane: no flow, excluded from liquid statistics
     FixedWall = 3,          // bounce-back wall at rest
-    MovingWall = 4,         // bounce-back wall moving with solid_velocity at that node (push plate)
+    MovingWall = 4, // bounce-back wall moving with solid_velocity at that node (push plate,
+                    // the solid zone's rim under coupling.solid_zone_moves)
 };
 
 inline constexpr uint8_t node_kind_count = 5;
+
+// A node that carries liquid: plain or partially saturated.
+inline constexpr bool carries_liquid(uint8_t kind) {
+    return kind == static_cast<uint8_t>(NodeKind::Liquid) ||
+           kind == static_cast<uint8_t>(NodeKind::PartiallySaturated);
+}
 
 } // namespace mush::exchange
