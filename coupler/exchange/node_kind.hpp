@@ -21,5 +21,8 @@ inline constexpr bool carries_liquid(uint8_t kind) {
     return kind == static_cast<uint8_t>(NodeKind::Liquid) ||
            kind == static_cast<uint8_t>(NodeKind::PartiallySaturated);
 }
+inline constexpr bool carries_liquid(NodeKind kind) {
+    return carries_liquid(static_cast<uint8_t>(kind));
+}
 
 } // namespace mush::exchange

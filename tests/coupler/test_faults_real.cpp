@@ -26,6 +26,7 @@ struct Outcome {
     double seconds_after_fault = 1e9;
     std::string output;
     bool others_left = true;
+    pid_t coupler = 0; // its shared-memory segments are named "mush.<coupler>.<message>"
 };
 
 Outcome inject(const std::string& victim, int sig, double timeout_s, unsigned seed) {
@@ -49,6 +50,7 @@ Outcome inject(const std::string& victim, int sig, double timeout_s, unsigned se
         _exit(127);
     }
     Outcome o;
+    o.coupler = coupler;
     // Wait until the coupled loop runs (the sample exists), then a random moment more.
     auto t0 = clk::now();
     int early = 0;
@@ -86,16 +88,18 @@ Outcome inject(const std::string& victim, int sig, double timeout_s, unsigned se
     return o;
 }
 
-int segments_of(pid_t) {
+// The segments a coupler left behind. Only its own: other coupled runs (tests beside this one
+// under ctest -j) create and remove theirs at any moment.
+int segments_of(pid_t coupler) {
+    const std::string prefix = "mush." + std::to_string(coupler) + ".";
     int n = 0;
     for (auto& e : fs::directory_iterator("/dev/shm"))
-        n += e.path().filename().string().rfind("mush.", 0) == 0;
+        n += e.path().filename().string().rfind(prefix, 0) == 0;
     return n;
 }
 } // namespace
 
 TEST_CASE("SIGKILL of the real DEM, then of the real LBM, at a random step") {
-    int before = segments_of(0);
     unsigned seed = 11;
     for (std::string victim : {"mush-dem", "mush-lbm"}) {
         Outcome o = inject(victim, SIGKILL, 10.0, seed++);
@@ -107,8 +111,8 @@ TEST_CASE("SIGKILL of the real DEM, then of the real LBM, at a random step") {
         CHECK(o.output.find("signal 9") != std::string::npos);
         CHECK(o.output.find("at coupling step") != std::string::npos);
         CHECK_FALSE(o.others_left);
+        CHECK(segments_of(o.coupler) == 0);
     }
-    CHECK(segments_of(0) <= before);
 }
 
 TEST_CASE("a hung real LBM (SIGSTOP) is reported after the configured timeout") {

@@ -62,17 +62,12 @@ std::vector<uint8_t> polygon_mask(const LiquidField& f, const std::vector<Point2
     return mask;
 }
 
-bool is_liquid_node(uint8_t k) {
-    return k == uint8_t(exchange::NodeKind::Liquid) ||
-           k == uint8_t(exchange::NodeKind::PartiallySaturated);
-}
-
 MeanPressure mean_pressure_change(const LiquidField& f, const std::vector<Point2>& poly) {
     const auto mask = polygon_mask(f, poly);
     MeanPressure m;
     double sum = 0;
     for (size_t k = 0; k < mask.size(); ++k)
-        if (mask[k] && is_liquid_node(f.node_kind[k])) {
+        if (mask[k] && exchange::carries_liquid(f.node_kind[k])) {
             sum += f.pressure_change[k];
             ++m.nodes;
         }
@@ -86,7 +81,7 @@ std::vector<double> speed_over_plate_speed(const LiquidField& f, double v) {
         throw InputError("liquid speed map: plate speed must be > 0 m/s (got " + std::to_string(v) +
                          ")");
     for (size_t k = 0; k < out.size(); ++k)
-        if (is_liquid_node(f.node_kind[k]))
+        if (exchange::carries_liquid(f.node_kind[k]))
             out[k] = std::hypot(f.velocity[2 * k], f.velocity[2 * k + 1]) / v;
     return out;
 }

@@ -30,10 +30,6 @@ LiquidField read_liquid_field(const std::filesystem::path& path, double origin_x
 // 1 for nodes whose centre lies inside the polygon (even-odd rule, scanline per row), else 0.
 std::vector<uint8_t> polygon_mask(const LiquidField& f, const std::vector<Point2>& polygon);
 
-// True for a node that carries liquid (Liquid or PartiallySaturated; not the solid zone outside
-// the membrane, not a wall or the push plate).
-bool is_liquid_node(uint8_t node_kind);
-
 struct MeanPressure {
     double mean_Pa = 0;
     long nodes = 0; // N_node of Eq. 13

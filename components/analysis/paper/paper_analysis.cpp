@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/progress.hpp"
+#include "exchange/node_kind.hpp"
 #include "measure/measurement_circle.hpp"
 #include "paper/dem_state.hpp"
 #include "paper/liquid_field.hpp"
@@ -330,7 +331,7 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
         L.min_dp_Pa = std::numeric_limits<double>::infinity();
         L.max_dp_Pa = -std::numeric_limits<double>::infinity();
         for (size_t q = 0; q < mask.size(); ++q)
-            if (mask[q] && is_liquid_node(f.node_kind[q])) {
+            if (mask[q] && exchange::carries_liquid(f.node_kind[q])) {
                 L.min_dp_Pa = std::min(L.min_dp_Pa, f.pressure_change[q]);
                 L.max_dp_Pa = std::max(L.max_dp_Pa, f.pressure_change[q]);
             }

@@ -3,6 +3,7 @@
 #include "common/h5io.hpp"
 #include "common/plot.hpp"
 #include "common/xdmf.hpp"
+#include "exchange/node_kind.hpp"
 #include "paper/dem_state.hpp"
 #include "paper/force_balance.hpp"
 #include "paper/liquid_field.hpp"
@@ -378,7 +379,7 @@ void liquid_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t
     const auto mask = polygon_mask(f, poly);
     std::vector<double> dp(f.nx * f.ny, nan_v), inside(f.nx * f.ny, 0);
     for (size_t q = 0; q < dp.size(); ++q) {
-        if (is_liquid_node(f.node_kind[q]))
+        if (exchange::carries_liquid(f.node_kind[q]))
             dp[q] = f.pressure_change[q];
         inside[q] = mask[q];
     }

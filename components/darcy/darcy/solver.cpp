@@ -15,10 +15,6 @@ using exchange::NodeKind;
 
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
-bool is_liquid_kind(mush::exchange::NodeKind k) {
-    return k == mush::exchange::NodeKind::Liquid ||
-           k == mush::exchange::NodeKind::PartiallySaturated;
-}
 constexpr int dx_of[4] = {-1, 1, 0, 0}; // W E S N
 constexpr int dy_of[4] = {0, 0, -1, 1};
 constexpr int edge_of[4] = {0, 1, 2, 3}; // the edge a direction leaves through
@@ -129,7 +125,7 @@ Solver::Solver(Parameters p) : p_par_(std::move(p)), system_(std::make_unique<Pr
 Solver::~Solver() = default;
 
 bool Solver::is_liquid(size_t m) const {
-    return is_liquid_kind(kind_[m]);
+    return exchange::carries_liquid(kind_[m]);
 }
 
 size_t Solver::active_nodes() const {
@@ -158,7 +154,7 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
                 left_volume_ += phi * p_par_.dx * p_par_.dx * (1.0 + p_[m] / p_par_.bulk_modulus);
                 conversions_pending_ = true;
             }
-            if (!is_liquid(m) && at_rest_wall(kind_[m]) && is_liquid_kind(kinds[m])) {
+            if (!is_liquid(m) && at_rest_wall(kind_[m]) && exchange::carries_liquid(kinds[m])) {
                 joined_from_rest_[m] = 1;
                 conversions_pending_ = true;
             }

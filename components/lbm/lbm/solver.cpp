@@ -16,6 +16,7 @@
 
 namespace mush::lbm {
 
+using exchange::carries_liquid;
 using exchange::NodeKind;
 
 namespace {
@@ -26,10 +27,6 @@ bool is_wall_kind(uint8_t k) {
     return k == static_cast<uint8_t>(NodeKind::SolidZone) ||
            k == static_cast<uint8_t>(NodeKind::FixedWall) ||
            k == static_cast<uint8_t>(NodeKind::MovingWall);
-}
-bool is_liquid_kind(uint8_t k) {
-    return k == static_cast<uint8_t>(NodeKind::Liquid) ||
-           k == static_cast<uint8_t>(NodeKind::PartiallySaturated);
 }
 const char* edge_name(int e) {
     static const char* names[] = {"west", "east", "south", "north"};
@@ -151,7 +148,7 @@ void Solver::set_body_acceleration(double ax, double ay) {
     gy_ = ay / units_.acceleration_scale();
 }
 
-bool Solver::is_liquid(size_t node) const { return is_liquid_kind(kind_[node]); }
+bool Solver::is_liquid(size_t node) const { return carries_liquid(kind_[node]); }
 
 std::vector<NodeKind> Solver::node_kind() const {
     std::vector<NodeKind> k(kind_.size());
@@ -244,7 +241,7 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
     bool walls_changed = false;
     for (size_t i = 0; i < n; ++i) {
         const auto k = static_cast<uint8_t>(kinds[i]);
-        walls_changed |= k != old[i] && !(is_liquid_kind(k) && is_liquid_kind(old[i]));
+        walls_changed |= k != old[i] && !(carries_liquid(k) && carries_liquid(old[i]));
         kind_[i] = k;
     }
     topology_dirty_ = topology_dirty_ || walls_changed;
@@ -272,12 +269,12 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
     double mass_change = 0; // lattice density units, summed over converted nodes
     if (conserve)
         for (size_t i = 0; i < n; ++i)
-            if (is_liquid_kind(old[i]) && at_rest_wall(kind_[i]))
+            if (carries_liquid(old[i]) && at_rest_wall(kind_[i]))
                 mass_change -= node_density(static_cast<long>(i % p_.nx),
                                             static_cast<long>(i / p_.nx));
     // Nodes that become liquid need populations: equilibrium at the neighbours' mean density.
     for (size_t i = 0; i < n; ++i) {
-        if (is_liquid_kind(old[i]) || !is_liquid_kind(kind_[i]))
+        if (carries_liquid(old[i]) || !carries_liquid(kind_[i]))
             continue;
         const long x = static_cast<long>(i % p_.nx), y = static_cast<long>(i / p_.nx);
         double sum = 0;
@@ -288,7 +285,7 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
                 yn >= static_cast<long>(p_.ny))
                 continue;
             const size_t j = static_cast<size_t>(yn) * p_.nx + static_cast<size_t>(xn);
-            if (!is_liquid_kind(old[j]))
+            if (!carries_liquid(old[j]))
                 continue;
             sum += node_density(xn, yn);
             ++count;
@@ -308,11 +305,11 @@ void Solver::set_node_kind(std::span<const NodeKind> kinds) {
     if (conserve && mass_change != 0) {
         size_t liquid = 0;
         for (size_t i = 0; i < n; ++i)
-            liquid += is_liquid_kind(kind_[i]) ? 1 : 0;
+            liquid += carries_liquid(kind_[i]) ? 1 : 0;
         if (liquid > 0) {
             const double delta = -mass_change / static_cast<double>(liquid);
             for (size_t i = 0; i < n; ++i) {
-                if (!is_liquid_kind(kind_[i]))
+                if (!carries_liquid(kind_[i]))
                     continue;
                 const size_t at = lat_.at(static_cast<long>(i % p_.nx), static_cast<long>(i / p_.nx));
                 for (int k = 0; k < d2q9::q; ++k)
@@ -394,7 +391,7 @@ void Solver::rebuild() {
                     k = wall;
                 else if (state == 1)
                     k = kOpenGhost;
-                else if (!(x >= 0 && x < nx && y >= 0 && y < ny) && is_liquid_kind(k))
+                else if (!(x >= 0 && x < nx && y >= 0 && y < ny) && carries_liquid(k))
                     k = kOpenGhost; // periodic image of a liquid node: filled by the ghost copy
                 kind_pad_[lat_.at(x, y)] = k;
             }
@@ -409,7 +406,7 @@ void Solver::rebuild() {
     const auto classify = [&](long m, size_t& act) {
         uint8_t cls = 0;
         double b = 0.0;
-        if (is_liquid_kind(kind_[m])) {
+        if (carries_liquid(kind_[m])) {
             ++act;
             const bool psm =
                 kind_[m] == static_cast<uint8_t>(NodeKind::PartiallySaturated) || eps_[m] > 0.0;
@@ -470,7 +467,7 @@ void Solver::rebuild() {
     links_.clear();
     for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x) {
-            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+            if (!carries_liquid(kind_[static_cast<size_t>(y * nx + x)]))
                 continue;
             const size_t p = lat_.at(x, y);
             for (int i = 1; i < d2q9::q; ++i) {
@@ -493,7 +490,7 @@ void Solver::rebuild() {
                                                     d2q9::opposite[i]);
                     const long sx = x + d2q9::cx[i], sy = y + d2q9::cy[i];
                     const bool second_ok = sx >= 0 && sy >= 0 && sx < nx && sy < ny &&
-                                           is_liquid_kind(kind_[static_cast<size_t>(sy * nx + sx)]);
+                                           carries_liquid(kind_[static_cast<size_t>(sy * nx + sx)]);
                     // CLI reads the second node at every q, Bouzidi only below 1/2; without
                     // it the link stays half-way
                     const bool cli = p_.wall_interpolation == WallInterpolation::CentralLinear;
@@ -532,7 +529,7 @@ void Solver::prepare() {
                                       : p_.edge_value[e] / units_.velocity_scale();
         const size_t x = e == 0 ? 0 : p_.nx - 1;
         apply_zou_he(lat_, e == 1, pressure, value,
-                     [&](long y) { return is_liquid_kind(kind_[static_cast<size_t>(y) * p_.nx + x]); });
+                     [&](long y) { return carries_liquid(kind_[static_cast<size_t>(y) * p_.nx + x]); });
     }
     for (int e = 2; e < 4; ++e) {
         if (p_.edges[e] != Edge::ZouHePressure)
@@ -540,7 +537,7 @@ void Solver::prepare() {
         const size_t y = e == 2 ? 0 : p_.ny - 1;
         apply_zou_he_pressure_y(lat_, e == 3, 1.0 + p_.edge_value[e] / units_.pressure_scale(),
                                 [&](long x) {
-                                    return is_liquid_kind(kind_[y * p_.nx + static_cast<size_t>(x)]);
+                                    return carries_liquid(kind_[y * p_.nx + static_cast<size_t>(x)]);
                                 });
     }
 }
@@ -612,7 +609,7 @@ void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
     for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x) {
             const size_t m = static_cast<size_t>(y * nx + x);
-            if (!is_liquid_kind(kind_[m])) {
+            if (!carries_liquid(kind_[m])) {
                 if (kind_[m] == static_cast<uint8_t>(NodeKind::MovingWall)) {
                     ux[m] = us_x_[m];
                     uy[m] = us_y_[m];
@@ -690,7 +687,7 @@ void Solver::pressure_change(std::span<double> out) const {
         for (long x = 0; x < nx; ++x) {
             const size_t m = static_cast<size_t>(y * nx + x);
             double dr = 0;
-            if (is_liquid_kind(kind_[m])) {
+            if (carries_liquid(kind_[m])) {
                 const size_t p = lat_.at(x, static_cast<long>(y));
                 for (int i = 0; i < d2q9::q; ++i)
                     dr += lat_.f[i][p - lat_.offset(i)];
@@ -728,7 +725,7 @@ double Solver::total_mass() const {
     const long nx = static_cast<long>(p_.nx), ny = static_cast<long>(p_.ny);
     for (long y = 0; y < ny; ++y)
         for (long x = 0; x < nx; ++x) {
-            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+            if (!carries_liquid(kind_[static_cast<size_t>(y * nx + x)]))
                 continue;
             ++count;
             const size_t p = lat_.at(x, y);
@@ -743,7 +740,7 @@ double Solver::max_speed() const {
     macroscopic(r, ux, uy);
     double vmax = 0;
     for (size_t m = 0; m < nodes(); ++m)
-        if (is_liquid_kind(kind_[m]))
+        if (carries_liquid(kind_[m]))
             vmax = std::max(vmax, std::hypot(ux[m], uy[m]));
     return vmax * units_.velocity_scale();
 }
@@ -770,7 +767,7 @@ void Solver::check_health() {
     long first_bad = nx * ny;
     const auto check_row = [&](long y, double& u2, long& bad) {
         for (long x = 0; x < nx; ++x) {
-            if (!is_liquid_kind(kind_[static_cast<size_t>(y * nx + x)]))
+            if (!carries_liquid(kind_[static_cast<size_t>(y * nx + x)]))
                 continue;
             double r, jx, jy;
             moments(x, y, r, jx, jy);
