@@ -43,6 +43,7 @@ add_library(mush_analysis_paper
   paper/paper_analysis.cpp
   paper/paper_compare.cpp
   paper/paper_report.cpp
+  paper/plate_softening.cpp
   paper/run_inputs.cpp
 )
 target_link_libraries(mush_analysis_paper PUBLIC mush_analysis mush_dem GSL::gsl OpenMP::OpenMP_CXX)

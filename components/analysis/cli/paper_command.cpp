@@ -82,17 +82,21 @@ int run_paper(int argc, char** argv) {
     const auto fig = paper::write_paper_report(result, rd, o.to_json(), t0);
     rd.write_text("config.ini", o.to_ini());
     auto show = [&](const char* k) {
-        const auto& v = fig[k];
-        return v.is_null() ? std::string("n/a") : v.dump();
+        return !fig.contains(k) || fig[k].is_null() ? std::string("n/a") : fig[k].dump();
     };
     std::printf("paper analysis of %s: %zu DEM states to u_y = %.3g d, %zu LBM fields\n"
                 "  peak plate stress %s N/m at %s d; eps_vol final %s; mean dp final %s Pa\n"
+                "  plate stress, 0.5 d running mean beyond 1 d: peak %s N/m at %s d, last "
+                "diameter %s of it, softens: %s\n"
                 "  peak q black %s, blue %s N/m; M (q = %s) %s\n"
                 "wrote %s/ (summary.json, dem_series.dat, fig13*.png, maps, paper_fields.h5 + "
                 ".xmf)\n",
                 pos[0].c_str(), result.dem.size(), result.dem.back().u_over_d, result.liquid.size(),
                 show("peak_plate_stress").c_str(), show("peak_plate_stress_at_d").c_str(),
                 show("eps_vol_final").c_str(), show("mean_dp_final_Pa").c_str(),
+                show("plate_stress_running_peak").c_str(),
+                show("plate_stress_running_peak_at_d").c_str(),
+                show("plate_stress_last_d_over_peak").c_str(), show("plate_stress_softens").c_str(),
                 show("peak_q_black").c_str(), show("peak_q_blue").c_str(),
                 s.q_deviator ? "s1-s2" : "(s1-s2)/2", show("M_fit").c_str(), out.c_str());
     for (const auto& n : result.notes)

@@ -7,6 +7,7 @@
 #include "paper/dem_state.hpp"
 #include "paper/force_balance.hpp"
 #include "paper/liquid_field.hpp"
+#include "paper/plate_softening.hpp"
 #include "profiles/grain_strain.hpp"
 
 #include <algorithm>
@@ -516,6 +517,22 @@ nlohmann::json headline_figures(const PaperResult& r) {
             }
     j["peak_plate_stress_beyond_1d"] = peak1 > -1e300 ? nlohmann::json(peak1) : nlohmann::json();
     j["peak_plate_stress_beyond_1d_at_d"] = peak1 > -1e300 ? nlohmann::json(at1) : nlohmann::json();
+    // Does the curve peak and soften (C, D) or rise without a peak (A, B)? The raw maxima above
+    // are single samples; this judges 0.5 d running means (plate_softening.hpp).
+    j["plate_stress_softens"] = nlohmann::json();
+    if (src == "dem/timeseries.csv") {
+        const auto& u = ts.at("plate_displacement_m");
+        std::vector<double> u_over_d(u.size());
+        for (size_t k = 0; k < u.size(); ++k)
+            u_over_d[k] = u[k] / r.d_mean_m;
+        if (const auto ps = plate_softening(u_over_d, ts.at("plate_stress_N_per_m"))) {
+            j["plate_stress_running_peak"] = ps->peak_N_m;
+            j["plate_stress_running_peak_at_d"] = ps->peak_at_d;
+            j["plate_stress_last_d_mean"] = ps->last_d_mean_N_m;
+            j["plate_stress_last_d_over_peak"] = ps->last_d_mean_N_m / ps->peak_N_m;
+            j["plate_stress_softens"] = ps->softens;
+        }
+    }
     j["peak_plate_stress"] = peak;
     j["peak_plate_stress_unit"] = "N/m";
     j["peak_plate_stress_at_d"] = at;

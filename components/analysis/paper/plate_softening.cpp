@@ -1,0 +1,50 @@
+#include "paper/plate_softening.hpp"
+
+#include "common/error.hpp"
+
+#include <vector>
+
+namespace mush::analysis::paper {
+
+std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::span<const double> s,
+                                              double window_d, double skip_d) {
+    if (u.size() != s.size())
+        throw InputError("plate_softening: " + std::to_string(u.size()) + " displacements for " +
+                         std::to_string(s.size()) + " stresses");
+    const size_t n = u.size();
+    if (n < 2 || u.back() < skip_d + 1.0)
+        return std::nullopt;
+    // Centred running mean over [u - w/2, u + w/2], two pointers over the ascending travel.
+    std::vector<double> mean(n);
+    size_t lo = 0, hi = 0;
+    double sum = 0;
+    for (size_t i = 0; i < n; ++i) {
+        while (hi < n && u[hi] <= u[i] + 0.5 * window_d)
+            sum += s[hi++];
+        while (u[lo] < u[i] - 0.5 * window_d)
+            sum -= s[lo++];
+        mean[i] = sum / double(hi - lo);
+    }
+    size_t imax = 0;
+    while (imax + 1 < n && u[imax] < skip_d)
+        ++imax;
+    for (size_t i = imax; i < n; ++i)
+        if (mean[i] > mean[imax])
+            imax = i;
+    PlateSoftening r;
+    r.peak_N_m = mean[imax];
+    r.peak_at_d = u[imax];
+    r.travel_d = u.back();
+    double last = 0;
+    size_t count = 0;
+    for (size_t i = 0; i < n; ++i)
+        if (u[i] >= u.back() - 1.0) {
+            last += s[i];
+            ++count;
+        }
+    r.last_d_mean_N_m = last / double(count);
+    r.softens = r.peak_at_d < 0.75 * r.travel_d && r.last_d_mean_N_m < 0.9 * r.peak_N_m;
+    return r;
+}
+
+} // namespace mush::analysis::paper

@@ -1,0 +1,74 @@
+// The peak-and-softening criterion of Fig. 13a (components/analysis/paper/plate_softening.hpp)
+// on curves whose answer is known: a peak that softens, a rise without a peak, a start-up spike
+// in the first diameter, a late dip of a single window, and a travel too short to judge.
+#include "paper/plate_softening.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+using mush::analysis::paper::plate_softening;
+
+namespace {
+struct Curve {
+    std::vector<double> d, s;
+};
+// Sampled every 0.01 d from 0 to `travel` d.
+template <class F>
+Curve sample(double travel, F stress) {
+    Curve c;
+    for (int i = 0; i * 0.01 <= travel + 1e-9; ++i) {
+        c.d.push_back(i * 0.01);
+        c.s.push_back(stress(i * 0.01));
+    }
+    return c;
+}
+} // namespace
+
+TEST_CASE("a curve that peaks at 2 d and falls by 30% softens") {
+    // 1e-4 N/m rising linearly to 2e-4 at 2 d, then falling linearly to 1.4e-4 at 10 d.
+    const auto c =
+        sample(10, [](double d) { return d < 2 ? 1e-4 * (1 + d / 2) : 2e-4 - 7.5e-6 * (d - 2); });
+    const auto r = plate_softening(c.d, c.s);
+    REQUIRE(r);
+    CHECK(r->softens);
+    // The running mean of an uneven tent peaks where the window's two ends read the same:
+    // 5e-5 (2.25 - x) = 7.5e-6 (x - 1.75), x = 2.185 d, toward the gentler side; 1.984e-4 N/m.
+    CHECK(r->peak_at_d == Approx(2.185).margin(0.011));
+    CHECK(r->peak_N_m == Approx(1.9837e-4).epsilon(1e-3));
+    CHECK(r->last_d_mean_N_m == Approx(2e-4 - 7.5e-6 * 7.5).epsilon(1e-3)); // mean over 9-10 d
+    CHECK(r->travel_d == Approx(10));
+}
+
+TEST_CASE("a rising curve has no peak, and a start-up spike in the first diameter is skipped") {
+    // A spike of 5e-4 N/m at 0.1 d, then a steady rise from 1e-4 to 2e-4 N/m at 8 d.
+    const auto c =
+        sample(8, [](double d) { return std::abs(d - 0.1) < 0.02 ? 5e-4 : 1e-4 * (1 + d / 8); });
+    const auto r = plate_softening(c.d, c.s);
+    REQUIRE(r);
+    CHECK_FALSE(r->softens);
+    CHECK(r->peak_at_d > 7.5); // the end of the rise, not the spike
+}
+
+TEST_CASE("a plateau with one low window at the end does not soften") {
+    // Flat at 2e-4 N/m; the last 0.2 d read 25% low: the last diameter's mean is 5% low, not 10.
+    const auto c = sample(6, [](double d) { return d > 5.8 ? 1.5e-4 : 2e-4; });
+    const auto r = plate_softening(c.d, c.s);
+    REQUIRE(r);
+    CHECK(r->last_d_mean_N_m == Approx(0.95 * 2e-4).epsilon(0.01));
+    CHECK_FALSE(r->softens);
+}
+
+TEST_CASE(
+    "a peak in the last quarter of the travel is not a softening, and short runs are not judged") {
+    const auto late =
+        sample(8, [](double d) { return d < 6.5 ? 1e-4 * d : 6.5e-4 - 2e-4 * (d - 6.5); });
+    const auto r = plate_softening(late.d, late.s);
+    REQUIRE(r);
+    CHECK(r->peak_at_d > 6);
+    CHECK_FALSE(r->softens);
+    const auto short_run = sample(1.5, [](double) { return 1e-4; });
+    CHECK_FALSE(plate_softening(short_run.d, short_run.s));
+    const std::vector<double> d{0, 1, 2, 3}, s{1, 2, 3};
+    CHECK_THROWS(plate_softening(d, s));
+}
