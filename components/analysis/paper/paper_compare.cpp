@@ -74,16 +74,21 @@ void copy_data(const AnalysedRun& r, const std::string& file, RunDirectory& rd,
 std::string compare_table(const std::vector<AnalysedRun>& runs) {
     std::ostringstream t;
     t << "| run | grains | e0 | f_pk0 | F0 [N] | peak plate stress [N/m] | at u_y/d | peak beyond "
-         "1 d [N/m] | at u_y/d | eps_vol final | mean dp final [Pa] | peak q black [N/m] | peak q "
-         "blue [N/m] | M fit | q/p' cv | M black | M blue | final u_y/d |\n|---|---|---|---|---|"
-         "---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "1 d [N/m] | at u_y/d | 0.5 d mean peak [N/m] | at u_y/d | last d / peak | softens | "
+         "eps_vol final | mean dp final [Pa] | peak q black [N/m] | peak q blue [N/m] | M fit | "
+         "q/p' cv | M black | M blue | final u_y/d |\n|---|---|---|---|---|---|---|---|---|---|---|"
+         "---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : runs) {
         const auto& f = r.figures;
         t << "| " << r.name << " | " << cell(f, "grains") << " | " << cell(f, "e0") << " | "
           << cell(f, "f_pk0") << " | " << cell(f, "F0") << " | " << cell(f, "peak_plate_stress")
           << " | " << cell(f, "peak_plate_stress_at_d", 3) << " | "
           << cell(f, "peak_plate_stress_beyond_1d") << " | "
-          << cell(f, "peak_plate_stress_beyond_1d_at_d", 3) << " | " << cell(f, "eps_vol_final")
+          << cell(f, "peak_plate_stress_beyond_1d_at_d", 3) << " | "
+          << cell(f, "plate_stress_running_peak") << " | "
+          << cell(f, "plate_stress_running_peak_at_d", 3) << " | "
+          << cell(f, "plate_stress_last_d_over_peak", 2) << " | " << cell(f, "plate_stress_softens")
+          << " | " << cell(f, "eps_vol_final")
           << " | " << cell(f, "mean_dp_final_Pa") << " | " << cell(f, "peak_q_black") << " | "
           << cell(f, "peak_q_blue") << " | " << cell(f, "M_fit") << " | "
           << cell(f, "M_fit_ratio_cv", 2) << " | " << cell(f, "M_fit_black", 3) << " | "
