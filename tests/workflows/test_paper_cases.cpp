@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -58,25 +59,27 @@ Curve plate_curve(const fs::path& csv) {
     return c;
 }
 
-// The stress curve smoothed over a window of `w` diameters of travel (contacts make it noisy).
-std::vector<double> smoothed(const Curve& c, double w) {
-    std::vector<double> out(c.d.size());
-    size_t lo = 0, hi = 0;
+// The mean plate stress over the last `w` diameters of travel (N/m).
+double last_mean(const Curve& c, double w) {
     double sum = 0;
-    for (size_t i = 0; i < c.d.size(); ++i) {
-        while (hi < c.d.size() && c.d[hi] <= c.d[i] + 0.5 * w)
-            sum += c.stress[hi++];
-        while (c.d[lo] < c.d[i] - 0.5 * w)
-            sum -= c.stress[lo++];
-        out[i] = sum / double(hi - lo);
-    }
-    return out;
+    size_t n = 0;
+    for (size_t i = 0; i < c.d.size(); ++i)
+        if (c.d[i] >= c.d.back() - w) {
+            sum += c.stress[i];
+            ++n;
+        }
+    return sum / double(n);
 }
 
 struct Outcome {
     double eps_vol_final = 0, mean_dp_final = 0; // 1, Pa (Eq. 12, Eq. 13)
-    double peak = 0, peak_at_d = 0, final_stress = 0, travel_d = 0; // N/m, d, N/m, d
-    double last_d_mean = 0; // N/m, the plate stress averaged over the last diameter of travel
+    // Fig. 13a as `mush-analyze paper` judges it (summary.json plate_stress_*, from
+    // components/analysis/paper/plate_softening.hpp): the maximum of the 0.5 d running mean
+    // beyond the first diameter, where it lies, the last diameter's mean over it, and whether
+    // the curve peaks and softens; empty when the run is too short to judge (under 2 d).
+    std::optional<bool> softens;
+    double peak = 0, peak_at_d = 0, last_d_over_peak = 0; // N/m, d, 1
+    double final_stress = 0, travel_d = 0;                // N/m (mean over the last 0.25 d), d
     double max_grain_speed = 0; // m/s
     // Over the late half: the plate's push carried by the membrane and the liquid (fractions),
     // and the four forces' sum over the push (Newton's law: the grains' inertia only).
@@ -126,33 +129,21 @@ Outcome run_workflow(const std::string& name, const std::string& ini_and_options
     REQUIRE(rc == 0);
     Outcome o;
     const auto summary = nlohmann::json::parse(mush::test::slurp(out / "analyse" / "summary.json"));
-    o.eps_vol_final = summary.at("figures").at("eps_vol_final").get<double>();
-    o.mean_dp_final = summary.at("figures").at("mean_dp_final_Pa").get<double>();
-    o.share_membrane = summary.at("figures").at("plate_force_share_membrane").get<double>();
-    o.share_liquid = summary.at("figures").at("plate_force_share_liquid").get<double>();
-    o.force_imbalance = summary.at("figures").at("force_imbalance_late").get<double>();
+    const auto& f = summary.at("figures");
+    o.eps_vol_final = f.at("eps_vol_final").get<double>();
+    o.mean_dp_final = f.at("mean_dp_final_Pa").get<double>();
+    o.share_membrane = f.at("plate_force_share_membrane").get<double>();
+    o.share_liquid = f.at("plate_force_share_liquid").get<double>();
+    o.force_imbalance = f.at("force_imbalance_late").get<double>();
+    if (f.at("plate_stress_softens").is_boolean()) {
+        o.softens = f.at("plate_stress_softens").get<bool>();
+        o.peak = f.at("plate_stress_running_peak").get<double>();
+        o.peak_at_d = f.at("plate_stress_running_peak_at_d").get<double>();
+        o.last_d_over_peak = f.at("plate_stress_last_d_over_peak").get<double>();
+    }
     const Curve c = plate_curve(out / "shear" / "dem" / "timeseries.csv");
     REQUIRE(c.d.size() > 50);
-    const auto s = smoothed(c, 0.5);
-    // The first diameter is the generated pack relaxing onto the plate (a start-up spike, see
-    // docs/paper-cases.md), not the response to the plate's push.
-    size_t imax = 0;
-    while (imax + 1 < s.size() && c.d[imax] < 1.0)
-        ++imax;
-    for (size_t i = imax; i < s.size(); ++i)
-        if (s[i] > s[imax])
-            imax = i;
-    o.peak = s[imax];
-    o.peak_at_d = c.d[imax];
-    o.final_stress = s.back();
-    double last_sum = 0;
-    size_t last_n = 0;
-    for (size_t i = 0; i < c.d.size(); ++i)
-        if (c.d[i] >= c.d.back() - 1.0) {
-            last_sum += c.stress[i];
-            ++last_n;
-        }
-    o.last_d_mean = last_sum / double(last_n);
+    o.final_stress = last_mean(c, 0.25);
     o.travel_d = c.d.back();
     o.max_grain_speed = c.max_speed;
     std::printf("paper %s: %.1f d: eps_vol_final %+.4f, mean dp final %+.4f Pa, "
@@ -160,7 +151,7 @@ Outcome run_workflow(const std::string& name, const std::string& ini_and_options
                 "%.2f x the peak, fastest grain %.2e m/s; late half: membrane carries %.2f of "
                 "the push, liquid %.2f, imbalance %+.3f\n",
                 name.c_str(), o.travel_d, o.eps_vol_final, o.mean_dp_final, o.peak, o.peak_at_d,
-                o.final_stress, o.last_d_mean / o.peak, o.max_grain_speed, o.share_membrane,
+                o.final_stress, o.last_d_over_peak, o.max_grain_speed, o.share_membrane,
                 o.share_liquid, o.force_imbalance);
     // The forces on the grains balance: the DEM's time series and the analysis's force balance
     // add up (docs/paper-cases.md, "What holds the sample").
@@ -170,12 +161,14 @@ Outcome run_workflow(const std::string& name, const std::string& ini_and_options
     return o;
 }
 
-// A peak that softens: the maximum (of 0.5 d means, beyond the first diameter) lies well before
-// the end and the last diameter's mean stress is more than 10% below it. The last diameter's
-// mean rather than the last 0.5 d window: a single late contact event moved that window by up
-// to 6% (C seed 3 at scale 0.4: 0.87 of the peak over the last 0.25 d, 0.81 over the last 1 d).
+// A peak that softens (plate_softening.hpp): the maximum of the 0.5 d running mean, beyond the
+// first diameter, lies before 3/4 of the travel and the last diameter's mean stress is more than
+// 10% below it. The last diameter's mean rather than the last 0.5 d window: a single late
+// contact event moved that window by up to 6% (C seed 3 at scale 0.4: 0.87 of the peak over the
+// last 0.25 d, 0.81 over the last 1 d).
 bool peaks_then_softens(const Outcome& o) {
-    return o.peak_at_d < 0.75 * o.travel_d && o.last_d_mean < 0.9 * o.peak;
+    REQUIRE(o.softens.has_value()); // summary.json judged the curve (travel beyond 2 d)
+    return *o.softens;
 }
 
 } // namespace

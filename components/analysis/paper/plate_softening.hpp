@@ -4,7 +4,8 @@
 // (single contacts), so the peak is that of a running mean; the first diameter of travel is
 // skipped (the plate settling against a pre-stressed pack); the end is the mean over the last
 // diameter, not a single window, because one late contact event moves a short window by several
-// percent. tests/workflows/test_paper_cases.cpp asserts the same criterion on the CI's runs.
+// percent. tests/workflows/test_paper_cases.cpp asserts it on the CI's runs, read from
+// summary.json.
 #include <optional>
 #include <span>
 
