@@ -118,4 +118,29 @@ nlohmann::json to_json(const std::vector<CaseOutcome>& outcomes) {
     return {{"cases", cases}};
 }
 
+int command(const Registry& r, const std::vector<std::string>& args, const std::string& program) {
+    std::vector<std::string> names;
+    bool exact = false;
+    for (const auto& a : args) {
+        if (a == "--exact")
+            exact = true;
+        else
+            names.push_back(a);
+    }
+    const auto outcomes = run(r, names, exact, true);
+    std::fputs(table(outcomes).c_str(), stdout);
+    if (outcomes.empty()) {
+        std::string asked;
+        for (const auto& n : names)
+            asked += " " + n;
+        std::fprintf(stderr, "%s validate: no case matches%s\n", program.c_str(),
+                     asked.empty() ? " (none registered)" : (":" + asked).c_str());
+        return 2;
+    }
+    for (const auto& o : outcomes)
+        if (!o.pass)
+            return 1;
+    return 0;
+}
+
 } // namespace mush::validation

@@ -62,4 +62,10 @@ std::vector<CaseOutcome> run(const Registry& r, const std::vector<std::string>& 
 std::string table(const std::vector<CaseOutcome>& outcomes);
 nlohmann::json to_json(const std::vector<CaseOutcome>& outcomes);
 
+// A component's own `validate` command (`mush-dem validate [NAME...] [--exact]`, the test
+// runners): runs the cases `args` selects (names as `run` takes them; "--exact" among them
+// matches exactly), prints the table and returns the exit status: 0 when every selected case
+// passes, 1 when one fails, 2 when no case matches (said on stderr, naming `program`).
+int command(const Registry& r, const std::vector<std::string>& args, const std::string& program);
+
 } // namespace mush::validation

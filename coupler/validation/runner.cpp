@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
     mush::validation::Registry registry;
-    std::vector<std::string> names;
+    std::vector<std::string> args{"--exact"};
     if (argc >= 2 && std::strcmp(argv[1], "--consolidation") == 0) {
         mush::coupled::ConsolidationSettings s;
         for (int i = 2; i < argc; ++i) {
@@ -30,12 +30,7 @@ int main(int argc, char** argv) {
                       }});
     } else {
         mush::coupled::register_validation(registry);
-        names.assign(argv + 1, argv + argc);
+        args.insert(args.end(), argv + 1, argv + argc);
     }
-    const auto outcomes = mush::validation::run(registry, names, !names.empty(), true);
-    std::printf("%s\n", mush::validation::table(outcomes).c_str());
-    bool ok = !outcomes.empty();
-    for (const auto& o : outcomes)
-        ok = ok && o.pass;
-    return ok ? 0 : 1;
+    return mush::validation::command(registry, args, "coupled_validate_runner");
 }

@@ -9,11 +9,7 @@
 int main(int argc, char** argv) {
     mush::validation::Registry registry;
     mush::lbm::register_validation(registry);
-    std::vector<std::string> names(argv + 1, argv + argc);
-    const auto outcomes = mush::validation::run(registry, names, !names.empty(), true);
-    std::printf("%s\n", mush::validation::table(outcomes).c_str());
-    bool ok = !outcomes.empty();
-    for (const auto& o : outcomes)
-        ok = ok && o.pass;
-    return ok ? 0 : 1;
+    std::vector<std::string> args{"--exact"};
+    args.insert(args.end(), argv + 1, argv + argc);
+    return mush::validation::command(registry, args, "lbm_validate_runner");
 }

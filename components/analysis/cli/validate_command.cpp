@@ -2,8 +2,6 @@
 #include "cli/subcommand.hpp"
 #include "validation/register.hpp"
 
-#include <cstdio>
-
 namespace mush::analysis::cli {
 namespace {
 
@@ -16,12 +14,9 @@ int run_validate(int argc, char** argv) {
         return 0;
     mush::validation::Registry reg;
     register_validation(reg);
-    auto out = mush::validation::run(reg, names, opts.get_flag("exact"), true);
-    std::printf("%s", mush::validation::table(out).c_str());
-    bool pass = !out.empty();
-    for (const auto& o : out)
-        pass = pass && o.pass;
-    return pass ? 0 : 1;
+    if (opts.get_flag("exact"))
+        names.push_back("--exact");
+    return mush::validation::command(reg, names, "mush-analyze");
 }
 
 } // namespace

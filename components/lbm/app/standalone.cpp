@@ -241,20 +241,7 @@ void write_series_plot(const RunDirectory& dir) {
 int validate_command(int argc, char** argv) {
     validation::Registry registry;
     register_validation(registry);
-    std::vector<std::string> names;
-    bool exact = false;
-    for (int i = 0; i < argc; ++i) {
-        if (std::string(argv[i]) == "--exact")
-            exact = true;
-        else
-            names.emplace_back(argv[i]);
-    }
-    const auto outcomes = validation::run(registry, names, exact, true);
-    std::printf("%s\n", validation::table(outcomes).c_str());
-    bool ok = !outcomes.empty();
-    for (const auto& o : outcomes)
-        ok = ok && o.pass;
-    return ok ? 0 : 1;
+    return validation::command(registry, {argv, argv + argc}, "mush-lbm");
 }
 
 int standalone_command(int argc, char** argv) {
