@@ -10,6 +10,7 @@ add_library(mush_dem
   generate/ellipse_template.cpp
   generate/sample.cpp
   generate/disk_column.cpp
+  generate/column_options.cpp
   measure/measurement_circle.cpp
   io/snapshot.cpp
   walls/push_plate.cpp

@@ -12,7 +12,6 @@
 
 namespace mush::dem::app {
 
-void declare_column_options(mush::Options& o);
 int column_command(const mush::Options& o);
 
 } // namespace mush::dem::app

@@ -6,10 +6,11 @@
 #include "common/error.hpp"
 #include "common/progress.hpp"
 #include "common/run_directory.hpp"
-#include "io/snapshot.hpp"
-#include "walls/push_plate.hpp"
 #include "coupling/coupled_mode.hpp"
 #include "exchange/endpoint.hpp"
+#include "generate/column_options.hpp"
+#include "io/snapshot.hpp"
+#include "walls/push_plate.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -9,7 +9,6 @@ class Options;
 
 namespace mush::dem_lammps::app {
 
-void declare_column_options(mush::Options& o);
 int column_command(const mush::Options& o);
 
 } // namespace mush::dem_lammps::app

@@ -9,6 +9,7 @@
 #include "coupling/coupled_mode.hpp"
 #include "engine/engine.hpp"
 #include "exchange/endpoint.hpp"
+#include "generate/column_options.hpp"
 #include "io/snapshot.hpp"
 #include "walls/push_plate.hpp"
 
@@ -64,7 +65,7 @@ int run_command(int argc, char** argv) {
                        "[config.ini...] --run.input=sample.h5 [--key=value...]. SI units; 2D "
                        "stresses in N/m. Lacks mush-dem's clumps, Fig. 2a law and membrane.");
     declare_options(opts);
-    declare_column_options(opts);
+    dem::declare_column_options(opts);
     exchange::declare_coupling_options(opts);
     if (!opts.parse(argc, argv))
         return 0;
