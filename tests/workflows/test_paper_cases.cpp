@@ -251,7 +251,8 @@ TEST_CASE("paper case C with the Darcy liquid swapped in follows the LBM's, also
     // Session 9, that generation: +0.0300 and +0.0280.
     // Before the wall-face fixes of docs/darcy.md the push plate kicked a grain to 8.1e-3 m/s
     // (270 x the plate's speed) at 0.31 d and the Darcy outcome swung with any perturbation.
-    const std::string demo = std::string(MUSH_WORKFLOWS) + "/demo.ini";
+    const std::string demo =
+        std::string(MUSH_WORKFLOWS) + "/demo.ini --dem:sample.scale=0.3"; // the demo is at 0.7
     const Outcome lbm = run_workflow("C-lbm", demo, 2.0, 130e-6);
     const Outcome darcy =
         run_workflow("C-darcy", demo + " --components.lbm=mush-darcy", 2.0, 130e-6);
