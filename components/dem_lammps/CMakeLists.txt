@@ -29,6 +29,7 @@ add_library(mush_dem_lammps
   engine/contact_commands.cpp
   engine/wall_regions.cpp
   engine/engine.cpp
+  engine/mirror.cpp
   coupling/coupled_mode.cpp
 )
 target_include_directories(mush_dem_lammps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

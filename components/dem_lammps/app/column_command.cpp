@@ -6,6 +6,7 @@
 #include "common/run_directory.hpp"
 #include "coupling/coupled_mode.hpp"
 #include "engine/engine.hpp"
+#include "engine/mirror.hpp"
 #include "exchange/endpoint.hpp"
 #include "generate/disk_column.hpp"
 #include "io/snapshot.hpp"
@@ -58,27 +59,6 @@ int64_t settle(Engine& e, double speed, int64_t max_steps, bool* settled) {
         }
     }
     return steps;
-}
-
-void mirror(const Engine& e, mush::dem::Simulation& sim) {
-    auto& B = sim.mutable_bodies();
-    auto& C = sim.mutable_circles();
-    const DiskState& s = e.state();
-    for (size_t i = 0; i < s.position.size(); ++i) {
-        B.position[i] = s.position[i];
-        B.velocity[i] = s.velocity[i];
-        B.angle[i] = s.angle[i];
-        B.angular_velocity[i] = s.angular_velocity[i];
-        C.position[size_t(B.circle_begin[i])] = s.position[i];
-    }
-    const auto walls = e.walls();
-    for (size_t w = 0; w < walls.size(); ++w) {
-        sim.walls()[w].a = walls[w].a;
-        sim.walls()[w].b = walls[w].b;
-        sim.walls()[w].velocity = walls[w].velocity;
-        sim.walls()[w].contact_force = walls[w].force;
-        sim.walls()[w].target_stress = walls[w].target_stress;
-    }
 }
 
 EngineSettings settings(const mush::Options& o, RunDirectory& dir, const std::string& stem) {

@@ -8,6 +8,7 @@
 #include "common/run_directory.hpp"
 #include "coupling/coupled_mode.hpp"
 #include "engine/engine.hpp"
+#include "engine/mirror.hpp"
 #include "exchange/endpoint.hpp"
 #include "generate/column_options.hpp"
 #include "io/snapshot.hpp"
@@ -29,29 +30,6 @@ void gnuplot(RunDirectory& dir, const std::string& name, const std::string& scri
         "cd '" + dir.path().string() + "' && gnuplot '" + name + "' > /dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0)
         dir.log().line("gnuplot failed or missing: " + name + " kept for redrawing");
-}
-
-// Copies the engine's state into the mush-dem Simulation the sample was read into, so that
-// snapshots have mush-dem's format (io/snapshot.hpp) and XDMF. Contacts are not copied:
-// LAMMPS keeps them, so the snapshot's /contacts is empty.
-void mirror(const Engine& e, mush::dem::Simulation& sim) {
-    auto& B = sim.mutable_bodies();
-    auto& C = sim.mutable_circles();
-    const DiskState& s = e.state();
-    for (size_t i = 0; i < s.position.size(); ++i) {
-        B.position[i] = s.position[i];
-        B.velocity[i] = s.velocity[i];
-        B.angle[i] = s.angle[i];
-        B.angular_velocity[i] = s.angular_velocity[i];
-        C.position[size_t(B.circle_begin[i])] = s.position[i];
-    }
-    const auto walls = e.walls();
-    for (size_t w = 0; w < walls.size(); ++w) {
-        sim.walls()[w].a = walls[w].a;
-        sim.walls()[w].b = walls[w].b;
-        sim.walls()[w].contact_force = walls[w].force;
-        sim.walls()[w].contact_count = walls[w].contacts;
-    }
 }
 
 } // namespace
