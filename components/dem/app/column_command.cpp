@@ -5,6 +5,7 @@
 #include "common/run_directory.hpp"
 #include "coupling/coupled_mode.hpp"
 #include "exchange/endpoint.hpp"
+#include "generate/column_options.hpp"
 #include "generate/disk_column.hpp"
 #include "io/snapshot.hpp"
 #include "walls/servo.hpp"
@@ -15,26 +16,6 @@
 #include <sstream>
 
 namespace mush::dem::app {
-
-namespace {
-
-Parameters column_parameters(const mush::Options& o) {
-    Parameters p;
-    p.thickness = o.get_real("dem.thickness");
-    p.dt = 0; // dt_safety * critical unless the coupler or the user sets dem.dt
-    p.dt_safety = o.get_real("dem.dt_safety");
-    auto& c = p.contact;
-    c.plastic = false;
-    c.kn_elastic = c.kn_membrane = o.get_real("column.kn");
-    c.kn_wall = o.get_real("column.kn_wall");
-    c.kappa = o.get_real("column.kappa");
-    c.friction = o.get_real("column.friction");
-    c.wall_friction = 0;
-    c.rolling = c.wall_rolling = 0;
-    return p;
-}
-
-} // namespace
 
 int column_command(const mush::Options& o) {
     const double t_start = wall_seconds();
@@ -53,20 +34,7 @@ int column_command(const mush::Options& o) {
             return io::read_snapshot(couple_restart);
         if (!input.empty())
             return io::read_snapshot(input);
-        DiskColumnSpec s;
-        s.disks = int(o.get_integer("column.disks"));
-        s.width = o.get_real("column.width");
-        s.min_diameter = o.get_real("column.min_diameter");
-        s.max_diameter = o.get_real("column.max_diameter");
-        s.density = o.get_real("column.density");
-        s.initial_packing = o.get_real("column.initial_packing");
-        s.parameters = column_parameters(o);
-        s.preload_stress = o.get_real("column.preload");
-        s.servo_max_speed = o.get_real("column.servo_max_speed");
-        s.damping = o.get_real("column.settle_damping");
-        s.settle_speed = o.get_real("column.settle_speed");
-        s.max_steps = o.get_integer("column.max_steps");
-        s.seed = uint64_t(o.get_integer("column.seed"));
+        const DiskColumnSpec s = column_spec(o);
         DiskColumnReport rep;
         const double t0 = wall_seconds();
         Simulation gen = generate_disk_column(s, rep);

@@ -32,4 +32,38 @@ void declare_column_options(mush::Options& o) {
     o.integer("column.seed", 1, "1", "random seed of the placement", 0);
 }
 
+Parameters column_parameters(const mush::Options& o) {
+    Parameters p;
+    p.thickness = o.get_real("dem.thickness");
+    p.dt = 0; // dt_safety * critical unless the coupler or the user sets dem.dt
+    p.dt_safety = o.get_real("dem.dt_safety");
+    auto& c = p.contact;
+    c.plastic = false;
+    c.kn_elastic = c.kn_membrane = o.get_real("column.kn");
+    c.kn_wall = o.get_real("column.kn_wall");
+    c.kappa = o.get_real("column.kappa");
+    c.friction = o.get_real("column.friction");
+    c.wall_friction = 0;
+    c.rolling = c.wall_rolling = 0;
+    return p;
+}
+
+DiskColumnSpec column_spec(const mush::Options& o) {
+    DiskColumnSpec s;
+    s.disks = int(o.get_integer("column.disks"));
+    s.width = o.get_real("column.width");
+    s.min_diameter = o.get_real("column.min_diameter");
+    s.max_diameter = o.get_real("column.max_diameter");
+    s.density = o.get_real("column.density");
+    s.initial_packing = o.get_real("column.initial_packing");
+    s.parameters = column_parameters(o);
+    s.preload_stress = o.get_real("column.preload");
+    s.servo_max_speed = o.get_real("column.servo_max_speed");
+    s.damping = o.get_real("column.settle_damping");
+    s.settle_speed = o.get_real("column.settle_speed");
+    s.max_steps = o.get_integer("column.max_steps");
+    s.seed = uint64_t(o.get_integer("column.seed"));
+    return s;
+}
+
 } // namespace mush::dem

@@ -8,6 +8,7 @@
 #include "engine/engine.hpp"
 #include "engine/mirror.hpp"
 #include "exchange/endpoint.hpp"
+#include "generate/column_options.hpp"
 #include "generate/disk_column.hpp"
 #include "io/snapshot.hpp"
 
@@ -21,22 +22,6 @@ namespace mush::dem_lammps::app {
 
 namespace {
 constexpr size_t bottom = 0, lid = 2; // mush-dem's column walls: 0 bottom, 1 right, 2 lid, 3 left
-
-mush::dem::Parameters column_parameters(const mush::Options& o) {
-    mush::dem::Parameters p;
-    p.thickness = o.get_real("dem.thickness");
-    p.dt = 0;
-    p.dt_safety = o.get_real("dem.dt_safety");
-    auto& c = p.contact;
-    c.plastic = false;
-    c.kn_elastic = c.kn_membrane = o.get_real("column.kn");
-    c.kn_wall = o.get_real("column.kn_wall");
-    c.kappa = o.get_real("column.kappa");
-    c.friction = o.get_real("column.friction");
-    c.wall_friction = 0;
-    c.rolling = c.wall_rolling = 0;
-    return p;
-}
 
 double height(const Engine& e) {
     const auto w = e.walls();
@@ -86,20 +71,7 @@ int column_command(const mush::Options& o) {
         // The placement and first compression are mush-dem's generator (mush_dem library,
         // the same disks either engine starts from); LAMMPS then settles the column again
         // under its own contact law before anything is measured.
-        mush::dem::DiskColumnSpec s;
-        s.disks = int(o.get_integer("column.disks"));
-        s.width = o.get_real("column.width");
-        s.min_diameter = o.get_real("column.min_diameter");
-        s.max_diameter = o.get_real("column.max_diameter");
-        s.density = o.get_real("column.density");
-        s.initial_packing = o.get_real("column.initial_packing");
-        s.parameters = column_parameters(o);
-        s.preload_stress = o.get_real("column.preload");
-        s.servo_max_speed = o.get_real("column.servo_max_speed");
-        s.damping = o.get_real("column.settle_damping");
-        s.settle_speed = settle_speed;
-        s.max_steps = max_steps;
-        s.seed = uint64_t(o.get_integer("column.seed"));
+        const mush::dem::DiskColumnSpec s = mush::dem::column_spec(o);
         mush::dem::DiskColumnReport rep;
         const double t0 = wall_seconds();
         mush::dem::Simulation gen = mush::dem::generate_disk_column(s, rep);
