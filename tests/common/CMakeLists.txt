@@ -1,3 +1,4 @@
 mush_add_catch_test(test_options test_options.cpp LIBS mush_exchange)
 mush_add_catch_test(test_run_directory test_run_directory.cpp LIBS mush_exchange)
 mush_add_catch_test(test_ini_text test_ini_text.cpp LIBS mush_exchange)
+mush_add_catch_test(test_validation test_validation.cpp LIBS mush_exchange)
