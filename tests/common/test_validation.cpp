@@ -11,7 +11,7 @@ using mush::validation::Metric;
 using mush::validation::Registry;
 
 namespace {
-Registry two_cases_and_a_throw() {
+Registry three_cases_and_a_throw() {
     Registry r;
     r.add({"demo.pass", "a case within its tolerance", [] {
                return CaseResult{{Metric::within("x", 1.0005, 1.0, 1e-3)}, {}};
@@ -19,7 +19,7 @@ Registry two_cases_and_a_throw() {
     r.add({"demo.fail", "a case beyond its tolerance", [] {
                return CaseResult{{Metric::at_most("error", 0.2, 0.1)}, {}};
            }});
-    r.add({"demo.passing_too", "a prefix of demo.pass is not its name", [] {
+    r.add({"demo.passing_too", "its name starts with demo.pass", [] {
                return CaseResult{{Metric::at_least("y", 3.0, 2.0)}, {}};
            }});
     r.add({"other.throws", "a case that throws",
@@ -29,7 +29,7 @@ Registry two_cases_and_a_throw() {
 } // namespace
 
 TEST_CASE("run selects cases by prefix, or by exact name, and records a throw as a failure") {
-    const Registry r = two_cases_and_a_throw();
+    const Registry r = three_cases_and_a_throw();
     CHECK(mush::validation::run(r, {}, false, false).size() == 4);
     CHECK(mush::validation::run(r, {"demo."}, false, false).size() == 3);
     CHECK(mush::validation::run(r, {"demo.pass"}, false, false).size() == 2); // and passing_too
@@ -43,7 +43,7 @@ TEST_CASE("run selects cases by prefix, or by exact name, and records a throw as
 }
 
 TEST_CASE("the validate command exits 0 when all selected pass, 1 when one fails, 2 on no match") {
-    const Registry r = two_cases_and_a_throw();
+    const Registry r = three_cases_and_a_throw();
     CHECK(mush::validation::command(r, {"demo.pass", "--exact"}, "test") == 0);
     CHECK(mush::validation::command(r, {"demo.pass"}, "test") == 0); // both by prefix pass
     CHECK(mush::validation::command(r, {"demo.fail", "--exact"}, "test") == 1);
