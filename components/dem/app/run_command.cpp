@@ -6,6 +6,7 @@
 #include "common/error.hpp"
 #include "common/progress.hpp"
 #include "common/run_directory.hpp"
+#include "common/threads.hpp"
 #include "coupling/coupled_mode.hpp"
 #include "exchange/endpoint.hpp"
 #include "generate/column_options.hpp"
@@ -17,7 +18,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
-#include <omp.h>
 #include <sstream>
 
 namespace mush::dem::app {
@@ -102,13 +102,12 @@ int run_command(int argc, char** argv) {
     opts.integer("output.snapshot_every", 0, "1", "steps between snapshots (0: 10 per run)", 0);
     opts.integer("output.series_every", 0, "1", "steps between time-series rows (0: 1000 per "
                                                 "run)", 0);
-    opts.integer("threads", 0, "1", "OpenMP threads (0: OMP_NUM_THREADS)", 0, 1024);
+    declare_threads(opts);
     opts.text("out", "dem-run", "output directory");
     opts.text("restart", "", "snapshot to continue a shear run from (time and step kept)");
     if (!opts.parse(argc, argv))
         return 0;
-    if (opts.get_integer("threads") > 0)
-        omp_set_num_threads(int(opts.get_integer("threads")));
+    apply_threads(opts);
 
     if (opts.get_text("run.mode") == "column")
         return column_command(opts);

@@ -6,11 +6,12 @@
 #include "common/options.hpp"
 #include "common/progress.hpp"
 #include "common/run_directory.hpp"
+#include "common/threads.hpp"
 #include "common/validation.hpp"
-#include "lbm/geometry/disk.hpp"
-#include "lbm/solver.hpp"
 #include "coupling/coupled_mode.hpp"
 #include "exchange/endpoint.hpp"
+#include "lbm/geometry/disk.hpp"
+#include "lbm/solver.hpp"
 #include "validation/register.hpp"
 
 #include <cmath>
@@ -87,6 +88,7 @@ Options declare() {
         .integer("run.checkpoint_every", 0, "1", "steps between checkpoints (0: only at the end)",
                  0, 1000000000)
         .text("run.restart", "", "checkpoint file to continue from (empty: start at rest)");
+    declare_threads(o);
     o.real("channel.inlet_velocity", 0, "m/s",
            "peak of a parabolic velocity inlet on the west edge column (0: none, use body force)")
         .real("channel.lid_velocity", 0, "m/s", "north wall row sliding at this speed (Couette)");
@@ -248,6 +250,7 @@ int standalone_command(int argc, char** argv) {
     Options o = declare();
     if (!o.parse(argc, argv))
         return 0;
+    apply_threads(o);
     const double t_start = wall_seconds();
     RunDirectory dir(o.get_text("out"));
     Log& log = dir.log();
