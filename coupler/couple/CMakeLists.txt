@@ -6,6 +6,7 @@ add_library(mush_coupler
   ini_split.cpp
   coupled_run.cpp
   replay.cpp
+  message_file.cpp
   omp_wait.cpp
 )
 target_include_directories(mush_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include "common/run_directory.hpp"
 #include "exchange/channel.hpp"
 #include "exchange/endpoint.hpp"
+#include "message_file.hpp"
 #include "process.hpp"
 
 #include <algorithm>
@@ -35,10 +36,27 @@ long latest_checkpoint(const std::filesystem::path& run_dir) {
 }
 
 namespace {
-void save_image(const std::filesystem::path& dir, const std::string& name, const Message& m) {
-    auto img = m.encode();
-    write_file_atomic(dir / name,
-                      std::string_view(reinterpret_cast<const char*>(img.data()), img.size()));
+// The parallel scheme's forces for the step after a checkpoint (computed, not yet applied).
+std::string pending_forces_file(long step) {
+    return "pending_dem_input_step_" + std::to_string(step) + ".h5";
+}
+
+Message pending_forces(const std::filesystem::path& run_dir, long step) {
+    const std::filesystem::path rec =
+        run_dir / "checkpoints" / ("step_" + std::to_string(step) + ".json");
+    nlohmann::json j;
+    try {
+        std::ifstream in(rec);
+        in >> j;
+    } catch (const std::exception& e) {
+        throw InputError("checkpoint record '" + rec.string() + "' is unreadable: " + e.what());
+    }
+    if (!j.contains("pending_dem_input"))
+        throw InputError("checkpoint record '" + rec.string() + "' was written by the " +
+                         j.value("scheme", std::string("serial")) +
+                         " scheme and holds no pending forces; resume it with "
+                         "coupling.scheme = serial");
+    return load_message(j["pending_dem_input"].get<std::string>(), dem_input());
 }
 } // namespace
 
@@ -148,10 +166,10 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         char name[64];
         if (!cfg.record_dir.empty()) {
             std::snprintf(name, sizeof name, "%06ld_%s.h5", step, m.spec().name.c_str());
-            save_image(cfg.record_dir, name, m);
+            save_message(cfg.record_dir, name, m);
         }
         if (!cfg.dump_dir.empty())
-            save_image(cfg.dump_dir, m.spec().name + ".h5", m);
+            save_message(cfg.dump_dir, m.spec().name + ".h5", m);
     };
 
     // The per-step tables are streams, like the log: appended and flushed row by row, so that
@@ -213,6 +231,15 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         std::swap(wait, patient);
     }
     keep(state);
+    // Parallel scheme: dem_in holds the forces the DEM takes next, those of the previous liquid
+    // step: none before the first, and on a resumed run the ones its checkpoint kept.
+    if (cfg.parallel) {
+        const size_t nb = state.dim("n_bodies");
+        dem_in.put("body_force", std::vector<double>(2 * nb, 0.0), {nb, 2});
+        dem_in.put("body_torque", std::vector<double>(nb, 0.0), {nb});
+        if (cfg.restart_step >= 0)
+            dem_in = pending_forces(rd.path(), cfg.restart_step);
+    }
     // Start-up (sample generation, first exchange) is reported apart from the coupled loop.
     const double startup_s = wall_seconds() - t_start;
     const double t_loop = wall_seconds();
@@ -225,6 +252,19 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         long prev = step - 1;
         bool checkpoint = cfg.checkpoint_every > 0 && prev > 0 &&
                           prev % cfg.checkpoint_every == 0 && prev != cfg.restart_step;
+        const auto send_dem = [&] {
+            dem_in.step = step;
+            dem_in.command = checkpoint ? "checkpoint" : "advance";
+            keep(dem_in);
+            timed_publish(w_dem, dem_in, dem, lbm);
+        };
+        // Parallel: the DEM starts on the previous step's forces before the liquid's step; the
+        // forces it will take next are part of the checkpoint of the state after `prev`.
+        if (cfg.parallel) {
+            if (checkpoint)
+                save_message(rd.path() / "checkpoints", pending_forces_file(prev), dem_in);
+            send_dem();
+        }
         double m0 = wall_seconds();
         mapping.to_lattice(state, lbm_in);
         lbm_in.step = step;
@@ -236,18 +276,20 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         keep(lbm_out);
         m0 = wall_seconds();
         mapping.to_bodies(lbm_out, dem_in);
-        dem_in.step = step;
-        dem_in.command = checkpoint ? "checkpoint" : "advance";
         t.mapping_s += wall_seconds() - m0;
-        keep(dem_in);
-        timed_publish(w_dem, dem_in, dem, lbm);
+        if (!cfg.parallel)
+            send_dem();
         timed_receive(r_state, state, "the grain state", dem, lbm);
         keep(state);
         if (checkpoint) {
             nlohmann::json rec{
                 {"step", prev},
+                {"scheme", cfg.parallel ? "parallel" : "serial"},
                 {"dem", checkpoint_path((rd.path() / "dem" / "checkpoints").string(), prev)},
                 {"lbm", checkpoint_path((rd.path() / "lbm" / "checkpoints").string(), prev)}};
+            if (cfg.parallel)
+                rec["pending_dem_input"] =
+                    (rd.path() / "checkpoints" / pending_forces_file(prev)).string();
             std::filesystem::create_directories(rd.path() / "checkpoints");
             rd.write_json("checkpoints/step_" + std::to_string(prev) + ".json", rec);
             rd.write_json("checkpoints/latest.json", rec);

@@ -1,6 +1,6 @@
 #pragma once
-// One coupled run: the coupler's loop over coupling steps (serial staggered scheme, see
-// docs/coupling.md). It owns the four channels, the two component processes and the mapping.
+// One coupled run: the coupler's loop over coupling steps (serial staggered or parallel scheme,
+// see docs/coupling.md). It owns the four channels, the two component processes and the mapping.
 #include "lattice_geometry.hpp"
 #include "mapping.hpp"
 
@@ -33,6 +33,10 @@ struct CoupledRunConfig {
     ComponentLaunch dem, lbm;
     long checkpoint_every = 0; // coupling steps between coordinated checkpoints (0: off)
     long restart_step = -1;    // >= 0: resume from the checkpoint set of this step
+    // Parallel scheme: the DEM advances step k with the liquid's forces of step k - 1 while the
+    // LBM takes step k on the grains of step k - 1 (both solvers at once; zero forces for the
+    // first step). Serial (false): the DEM waits for step k's forces, the paper's order.
+    bool parallel = false;
 };
 
 // The last consistent checkpoint set of a run directory (-1 if none).

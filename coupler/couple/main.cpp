@@ -11,7 +11,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <cstdlib>
 #include <filesystem>
+#include <omp.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -28,6 +30,12 @@ void declare(Options& o) {
               1000000);
     o.real("coupling.dt", 6.66e-4, "s", "coupling (LBM) timestep; the DEM step is dt / n_sub", 0, 1,
            true);
+    o.text("coupling.scheme", "serial",
+           "serial: the DEM takes step k with the liquid's forces of step k (the paper's order, "
+           "one solver at a time); parallel: with those of step k - 1, both solvers at once "
+           "(each on one OpenMP thread unless OMP_NUM_THREADS or --dem:threads / --lbm:threads "
+           "say otherwise)",
+           {"serial", "parallel"});
     o.real("coupling.hydrodynamic_radius", 0.8, "1",
            "factor on grain radii seen by the liquid (the paper: 0.8)", 0, 1, true);
     o.flag("coupling.solid_zone_outside_membrane", true,
@@ -207,6 +215,13 @@ int body(int argc, char** argv) {
     cfg.dump_dir = opts.get_text("dump-exchange");
     cfg.checkpoint_every = opts.get_integer("coupling.checkpoint_every");
     cfg.restart_step = restart_step;
+    cfg.parallel = opts.get_text("coupling.scheme") == "parallel";
+    if (cfg.parallel && !std::getenv("OMP_NUM_THREADS")) {
+        // Both solvers compute at once: one core each (and the coupler, which maps while the
+        // DEM works, one thread), or their idle threads would spin on each other's cores.
+        ::setenv("OMP_NUM_THREADS", "1", 1);
+        omp_set_num_threads(1);
+    }
     double dt = opts.get_real("coupling.dt");
     long n_sub = opts.get_integer("coupling.n_sub");
     char buf[64];

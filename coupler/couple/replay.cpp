@@ -3,11 +3,11 @@
 #include "common/error.hpp"
 #include "exchange/channel.hpp"
 #include "exchange/endpoint.hpp"
+#include "message_file.hpp"
 #include "process.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <unistd.h>
 
@@ -21,21 +21,6 @@ double ReplayReport::max_relative() const {
         r = std::max(r, d.max_recorded > 0 ? d.max_abs / d.max_recorded : d.max_abs);
     return r;
 }
-
-namespace {
-Message load(const std::filesystem::path& file, const MessageSpec& spec) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw InputError("cannot read recorded message '" + file.string() + "'");
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    try {
-        return Message::decode(spec, reinterpret_cast<const std::byte*>(bytes.data()),
-                               bytes.size());
-    } catch (const SchemaError& e) {
-        throw InputError("recorded message '" + file.string() + "': " + e.what());
-    }
-}
-} // namespace
 
 ReplayReport replay(const std::filesystem::path& dir, const std::string& role,
                     const std::string& executable, const std::vector<std::string>& args,
@@ -96,16 +81,16 @@ ReplayReport replay(const std::filesystem::path& dir, const std::string& role,
     Message got(out_spec);
     if (role == "dem") { // the DEM speaks first: its initial state
         r.receive_into(got, wait);
-        compare(got, load(file(0, out_spec), out_spec));
+        compare(got, load_message(file(0, out_spec), out_spec));
     }
     for (long step = first; step <= last; ++step) {
-        Message in = load(file(step, in_spec), in_spec);
+        Message in = load_message(file(step, in_spec), in_spec);
         in.command = "advance";
         w.publish(in, wait);
         r.receive_into(got, wait);
-        compare(got, load(file(step, out_spec), out_spec));
+        compare(got, load_message(file(step, out_spec), out_spec));
     }
-    Message stop = load(file(last, in_spec), in_spec);
+    Message stop = load_message(file(last, in_spec), in_spec);
     stop.command = "stop";
     w.publish(stop, wait);
     child.wait_exit(timeout_s);

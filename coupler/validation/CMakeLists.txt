@@ -13,6 +13,7 @@ target_link_libraries(mush_coupled_validation PUBLIC mush_exchange mush_coupler)
 # coupled.consolidation.lbm_mush is the same run under its variant name (not run twice by ctest).
 mush_add_validation_case(coupled.consolidation TIMEOUT 180)
 mush_add_validation_case(coupled.settling_disk TIMEOUT 180)
+mush_add_validation_case(coupled.settling_disk.parallel TIMEOUT 180)
 
 add_executable(coupled_validate_runner runner.cpp)
 target_link_libraries(coupled_validate_runner PRIVATE mush_coupled_validation)

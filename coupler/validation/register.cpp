@@ -22,6 +22,15 @@ void register_validation(mush::validation::Registry& r) {
            "a disk (rho_s/rho = 1.5) settling in a channel 4 d wide: terminal Re against 259.5 "
            "(Wachs 2009)",
            [] { return run_settling_disk("mush-dem", "mush-lbm", "coupled.settling_disk"); }});
+    r.add({"coupled.settling_disk.parallel",
+           "the same disk with coupling.scheme = parallel (the DEM takes each step with the "
+           "liquid's forces of the step before): terminal Re against 259.5",
+           [] {
+               SettlingDiskSettings s;
+               s.scheme = "parallel";
+               return run_settling_disk("mush-dem", "mush-lbm", "coupled.settling_disk.parallel",
+                                        s);
+           }});
 }
 
 } // namespace mush::coupled

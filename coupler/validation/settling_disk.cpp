@@ -53,8 +53,9 @@ CaseResult run_settling_disk(const std::string& dem_exe, const std::string& lbm_
       << executable(dem_exe) << "\nlbm = " << executable(lbm_exe)
       << "\n\n[coupling]\ndt = " << num(dt) << "\nn_sub = 1\nsteps = " << steps
       << "\n# the PSM sees the disk at its full radius\nhydrodynamic_radius = 1\n"
-      << "solid_zone_outside_membrane = false\ntimeout_s = 30\n\n[lattice]\ndx = " << num(dx)
-      << "\nnx = " << nx << "\nny = " << ny << "\norigin_x = 0\norigin_y = 0\n\n[dem]\n"
+      << "solid_zone_outside_membrane = false\ntimeout_s = 30\nscheme = " << s.scheme
+      << "\n\n[lattice]\ndx = " << num(dx) << "\nnx = " << nx << "\nny = " << ny
+      << "\norigin_x = 0\norigin_y = 0\n\n[dem]\n"
       << "thickness = " << num(d) << "\ngravity = " << num(g)
       << "\nliquid_density = " << num(s.rho0)
       << "\n\n[dem:run]\nmode = free_disk\n\n[dem:free_disk]\ndiameter = " << num(d)

@@ -21,6 +21,7 @@ struct SettlingDiskSettings {
     double start_diameters = 4;   // start: this far below the top
     double travel_diameters = 16; // run until it has fallen about this far at Re_t = 259.5
     double timeout_s = 600;
+    std::string scheme = "serial"; // coupling.scheme: serial or parallel (forces one step late)
 };
 
 validation::CaseResult run_settling_disk(const std::string& dem_exe, const std::string& lbm_exe,

@@ -1,6 +1,6 @@
-// Restart with the real components: a coupled run of the small sample-C case killed (SIGKILL of mush-dem)
-// after a coordinated checkpoint, resumed with --restart, ends in the same state, bit for bit,
-// as the same run left alone.
+// Restart with the real components: a coupled run of the small sample-C case killed (SIGKILL of
+// mush-dem) after a coordinated checkpoint, resumed with --restart, ends in the same state, bit for
+// bit, as the same run left alone; in the serial and in the parallel coupling scheme.
 #include "common/h5io.hpp"
 #include "test_support.hpp"
 
@@ -14,24 +14,31 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace fs = std::filesystem;
 
 namespace {
-const char* common_args[] = {"--coupling.steps=300", "--coupling.checkpoint_every=100",
-                             "--dem:sample.scale=0.15", "--lbm:run.output_every=100"};
+const std::vector<std::string> common_args{"--coupling.steps=300",
+                                           "--coupling.checkpoint_every=100",
+                                           "--dem:sample.scale=0.15", "--lbm:run.output_every=100"};
 
-pid_t start(const fs::path& run, const fs::path& log) {
+pid_t start(const fs::path& run, const fs::path& log, const std::string& scheme) {
+    std::vector<std::string> args{(mush::test::bin_dir() / "mush-couple").string(),
+                                  std::string(MUSH_SOURCE_DIR_FOR_TESTS) +
+                                      "/workflows/examples/coupled_C_small.ini",
+                                  "--out=" + run.string(), "--coupling.scheme=" + scheme};
+    args.insert(args.end(), common_args.begin(), common_args.end());
     pid_t pid = fork();
     if (pid == 0) {
         int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         dup2(fd, 1);
         dup2(fd, 2);
-        std::string exe = (mush::test::bin_dir() / "mush-couple").string();
-        std::string ini = std::string(MUSH_SOURCE_DIR_FOR_TESTS) + "/workflows/examples/coupled_C_small.ini";
-        std::string out = "--out=" + run.string();
-        execl(exe.c_str(), exe.c_str(), ini.c_str(), out.c_str(), common_args[0], common_args[1],
-              common_args[2], common_args[3], static_cast<char*>(nullptr));
+        std::vector<char*> argv;
+        for (auto& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
         _exit(127);
     }
     return pid;
@@ -52,12 +59,14 @@ fs::path last_snapshot(const fs::path& dir) {
 }
 } // namespace
 
-TEST_CASE("a killed coupled run resumed from its checkpoint ends bitwise equal") {
-    fs::path base = fs::temp_directory_path() / ("mush-restart-real-" + std::to_string(getpid()));
+namespace {
+void check_resumed_run_is_bitwise_equal(const std::string& scheme) {
+    fs::path base = fs::temp_directory_path() /
+                    ("mush-restart-real-" + scheme + "-" + std::to_string(getpid()));
     fs::remove_all(base);
     fs::create_directories(base);
     // The uninterrupted run.
-    pid_t whole = start(base / "whole", base / "whole.txt");
+    pid_t whole = start(base / "whole", base / "whole.txt", scheme);
     int st = 0;
     waitpid(whole, &st, 0);
     INFO(mush::test::slurp(base / "whole.txt"));
@@ -65,7 +74,7 @@ TEST_CASE("a killed coupled run resumed from its checkpoint ends bitwise equal")
     REQUIRE(WEXITSTATUS(st) == 0);
 
     // The same run, killed once the checkpoint of step 100 is consistent.
-    pid_t broken = start(base / "broken", base / "broken.txt");
+    pid_t broken = start(base / "broken", base / "broken.txt", scheme);
     auto t0 = std::chrono::steady_clock::now();
     while (!fs::exists(base / "broken" / "checkpoints" / "latest.json") &&
            std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
@@ -94,4 +103,15 @@ TEST_CASE("a killed coupled run resumed from its checkpoint ends bitwise equal")
     // Liquid and coupling history: the series of the coupler, line for line.
     CHECK(mush::test::slurp(base / "whole" / "coupling.dat") ==
           mush::test::slurp(base / "broken" / "coupling.dat"));
+}
+} // namespace
+
+TEST_CASE("a killed coupled run resumed from its checkpoint ends bitwise equal") {
+    check_resumed_run_is_bitwise_equal("serial");
+}
+
+// The parallel scheme's DEM takes each step with the liquid's forces of the step before: those
+// of the checkpointed step travel with the checkpoint, so the resumed run takes the same ones.
+TEST_CASE("the parallel scheme resumed from its checkpoint ends bitwise equal") {
+    check_resumed_run_is_bitwise_equal("parallel");
 }
