@@ -46,3 +46,20 @@ if [ -x "$bin/bench_mapping" ]; then
     OMP_NUM_THREADS=$t "$bin/bench_mapping" "$rec/record" 290 370 40e-6 -8e-4 -8e-4 50
   done
 fi
+# The two coupling schemes at the workflows' 5 DEM substeps, on the same sample, in this run:
+# the parallel scheme's wall time as a ratio of the serial one's (docs/coupling.md, "The parallel
+# scheme"). Each process takes OMP_NUM_THREADS as given; unset, the parallel run gives each one.
+scheme_steps="${MUSH_BENCH_SCHEME_STEPS:-600}"
+for scheme in serial parallel; do
+  "$bin/mush" run "$root/workflows/examples/coupled_C_small.ini" --out "$out-$scheme" \
+    --dem:run.input="$sample" --lattice.nx=290 --lattice.ny=370 --lattice.origin_x=-8e-4 \
+    --lattice.origin_y=-8e-4 --coupling.n_sub=5 --coupling.steps="$scheme_steps" \
+    --coupling.scheme="$scheme" --lbm:run.output_every=100000 > "$out-$scheme.log" 2>&1 ||
+    { echo "bench/coupled: the $scheme run failed (see $out-$scheme.log)"; exit 1; }
+done
+python3 - "$out-serial/summary.json" "$out-parallel/summary.json" <<'PY'
+import json, sys
+s, p = (json.load(open(f))["wall_s"]["total"] for f in sys.argv[1:3])
+print(f"bench/coupled: schemes at 5 DEM substeps: serial {s:.2f} s, parallel {p:.2f} s "
+      f"-> parallel / serial = {p/s:.3f}")
+PY
