@@ -53,8 +53,13 @@ void circle_grid_areas(double cx, double cy, double r, const std::vector<double>
 void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
                        const std::vector<double>& ys, std::vector<double>& out,
                        GridAreaScratch& sc) {
+    out.assign((xs.size() - 1) * (ys.size() - 1), 0.0);
+    circle_grid_areas(cx, cy, r, xs, ys, out.data(), sc);
+}
+
+void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
+                       const std::vector<double>& ys, double* out, GridAreaScratch& sc) {
     const size_t nx = xs.size() - 1, ny = ys.size() - 1;
-    out.assign(nx * ny, 0.0);
     // Per column line: x (relative, clamped) and g(x). Per row line: y, its chord half-width
     // xc and g(-xc), g(xc). G(x, y) is then arithmetic only (see G above).
     auto& X = sc.X;
@@ -94,11 +99,21 @@ void circle_grid_areas(double cx, double cy, double r, const std::vector<double>
             return s * gm[l] + y * (x + xc);
         return s * gm[l] + y * 2.0 * xc + s * (gX[k] - gp[l]);
     };
-    for (size_t j = 0; j < ny; ++j)
+    // G at every grid corner once (each is shared by up to four cells), then per cell the
+    // same difference of the four as circle_rectangle_area takes.
+    auto& corner = sc.corner;
+    corner.resize((nx + 1) * (ny + 1));
+    for (size_t l = 0; l <= ny; ++l)
+        for (size_t k = 0; k <= nx; ++k)
+            corner[l * (nx + 1) + k] = Gt(k, l);
+    for (size_t j = 0; j < ny; ++j) {
+        const double* lo = corner.data() + j * (nx + 1);
+        const double* hi = lo + (nx + 1);
         for (size_t i = 0; i < nx; ++i) {
-            double a = (Gt(i + 1, j + 1) - Gt(i, j + 1)) - (Gt(i + 1, j) - Gt(i, j));
+            double a = (hi[i + 1] - hi[i]) - (lo[i + 1] - lo[i]);
             out[j * nx + i] = std::max(0.0, a);
         }
+    }
 }
 
 } // namespace mush::coupler

@@ -13,12 +13,15 @@ double circle_rectangle_area(double cx, double cy, double r, double x0, double x
 // so a block costs O(nx + ny) square roots and arcsines. out[j * nx + i] for cell (i, j).
 // `scratch` holds the per-line tables between calls (one per thread): no allocation per disc.
 struct GridAreaScratch {
-    std::vector<double> X, gX, Y, XC, gm, gp;
+    std::vector<double> X, gX, Y, XC, gm, gp, corner;
 };
 void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
                        const std::vector<double>& ys, std::vector<double>& out,
                        GridAreaScratch& scratch);
 void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
                        const std::vector<double>& ys, std::vector<double>& out);
+// The same into out[0 .. nx * ny): a slot the caller owns (the mapping's per-circle areas).
+void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
+                       const std::vector<double>& ys, double* out, GridAreaScratch& scratch);
 
 } // namespace mush::coupler

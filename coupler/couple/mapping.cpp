@@ -37,7 +37,15 @@ bool segment_crosses_cell(double x0, double y0, double ex, double ey, double cx,
 
 using exchange::NodeKind;
 
-Mapping::Mapping(LatticeGeometry g, MappingOptions o) : g_(g), o_(o) {}
+Mapping::Mapping(LatticeGeometry g, MappingOptions o) : g_(g), o_(o) {
+    // The same values node_x / node_y give, looked up in the loops over cells.
+    node_x_.resize(g_.nx);
+    node_y_.resize(g_.ny);
+    for (size_t i = 0; i < g_.nx; ++i)
+        node_x_[i] = g_.node_x(i);
+    for (size_t j = 0; j < g_.ny; ++j)
+        node_y_[j] = g_.node_y(j);
+}
 
 bool point_in_polygon(double x, double y, const std::vector<double>& px,
                       const std::vector<double>& py) {
@@ -65,9 +73,13 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
 
     body_x_.assign(n_bodies_, 0);
     body_y_.assign(n_bodies_, 0);
+    body_cos_.resize(n_bodies_);
+    body_sin_.resize(n_bodies_);
     for (size_t b = 0; b < n_bodies_; ++b) {
         body_x_[b] = pos[2 * b];
         body_y_[b] = pos[2 * b + 1];
+        body_cos_[b] = std::cos(ang[b]);
+        body_sin_[b] = std::sin(ang[b]);
     }
     // Each circle's candidate cells (its bounding box) get fixed slots in area_, filled in
     // parallel; the sums below run over circles in order, so they do not depend on the threads.
@@ -79,7 +91,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         if (b >= n_bodies_)
             throw exchange::SchemaError("dem_state: circle " + std::to_string(c) + " names body " +
                                         std::to_string(b) + " of " + std::to_string(n_bodies_));
-        double ca = std::cos(ang[b]), sa = std::sin(ang[b]);
+        const double ca = body_cos_[b], sa = body_sin_[b];
         Box& bx = boxes_[c];
         bx.cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
         bx.cy = pos[2 * b + 1] + sa * coff[2 * c] + ca * coff[2 * c + 1];
@@ -102,7 +114,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     // also running the solvers.
     const bool team = fork_team(nc > kParallelCircles);
     struct AreaScratch {
-        std::vector<double> xs, ys, areas;
+        std::vector<double> xs, ys;
         GridAreaScratch grid;
     };
     const auto circle_areas = [&](size_t c, AreaScratch& sc) {
@@ -115,9 +127,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             sc.xs.push_back(g_.node_x(static_cast<size_t>(i)) - half);
         for (long j = bx.j0; j <= bx.j1 + 1; ++j)
             sc.ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
-        circle_grid_areas(bx.cx, bx.cy, bx.r, sc.xs, sc.ys, sc.areas, sc.grid);
-        std::copy(sc.areas.begin(), sc.areas.end(),
-                  area_.begin() + static_cast<std::ptrdiff_t>(first_[c]));
+        circle_grid_areas(bx.cx, bx.cy, bx.r, sc.xs, sc.ys, area_.data() + first_[c], sc.grid);
     };
     if (team) {
 #pragma omp parallel
@@ -158,13 +168,13 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             const long width = bx.i1 - bx.i0 + 1;
             for (long j = j_lo; j <= j_hi; ++j) {
                 const double* a = area_.data() + first_[c] + (j - bx.j0) * width;
-                const double ry = g_.node_y(static_cast<size_t>(j)) - body_y_[b];
+                const double ry = node_y_[static_cast<size_t>(j)] - body_y_[b];
                 const size_t row = static_cast<size_t>(j) * g_.nx;
                 for (long i = bx.i0; i <= bx.i1; ++i, ++a) {
                     if (*a <= 0)
                         continue;
                     const size_t n = row + static_cast<size_t>(i);
-                    const double rx = g_.node_x(static_cast<size_t>(i)) - body_x_[b];
+                    const double rx = node_x_[static_cast<size_t>(i)] - body_x_[b];
                     node_area_[n] += *a;
                     // rigid-body velocity at the node: v + omega x r
                     usol[2 * n] += *a * (vx - w * ry);
@@ -212,18 +222,48 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         }
         // Scanline: per row the polygon's crossings, sorted; a node is inside when an odd
         // number of crossings lie to its right (the even-odd rule of point_in_polygon).
+        // Each edge is tested only on the rows its y range spans (one row of slack each way;
+        // the test itself is point_in_polygon's), not on every row.
         const size_t nv = px.size();
+        const long ny_l = static_cast<long>(g_.ny);
+        edge_rows_.assign(g_.ny + 1, 0);
+        const auto row_span = [&](size_t v, size_t w, long& lo, long& hi) {
+            const double y_lo = std::min(py[v], py[w]), y_hi = std::max(py[v], py[w]);
+            lo = std::max(0L, static_cast<long>(std::floor((y_lo - g_.origin_y) / dx - 0.5)) - 1);
+            hi = std::min(ny_l - 1,
+                          static_cast<long>(std::ceil((y_hi - g_.origin_y) / dx - 0.5)) + 1);
+        };
+        for (size_t v = 0, w = nv - 1; v < nv; w = v++) {
+            long lo, hi;
+            row_span(v, w, lo, hi);
+            for (long j = lo; j <= hi; ++j)
+                ++edge_rows_[static_cast<size_t>(j) + 1];
+        }
+        for (size_t j = 0; j < g_.ny; ++j)
+            edge_rows_[j + 1] += edge_rows_[j];
+        row_edges_.resize(edge_rows_[g_.ny]);
+        {
+            std::vector<size_t> fill(edge_rows_.begin(), edge_rows_.end() - 1);
+            for (size_t v = 0, w = nv - 1; v < nv; w = v++) {
+                long lo, hi;
+                row_span(v, w, lo, hi);
+                for (long j = lo; j <= hi; ++j)
+                    row_edges_[fill[static_cast<size_t>(j)]++] = static_cast<uint32_t>(v);
+            }
+        }
         for_each_index(static_cast<int64_t>(g_.ny), nn > kParallelNodes, [&](int64_t row) {
             const auto j = static_cast<size_t>(row);
-            const double y = g_.node_y(j);
+            const double y = node_y_[j];
             std::vector<double> cross;
-            for (size_t v = 0, w = nv - 1; v < nv; w = v++)
+            for (size_t e = edge_rows_[j]; e < edge_rows_[j + 1]; ++e) {
+                const size_t v = row_edges_[e], w = v == 0 ? nv - 1 : v - 1;
                 if ((py[v] > y) != (py[w] > y))
                     cross.push_back((px[w] - px[v]) * (y - py[v]) / (py[w] - py[v]) + px[v]);
+            }
             std::sort(cross.begin(), cross.end());
             size_t right = 0; // crossings at or left of the node
             for (size_t i = 0; i < g_.nx; ++i) {
-                const double x = g_.node_x(i);
+                const double x = node_x_[i];
                 while (right < cross.size() && cross[right] <= x)
                     ++right;
                 if ((cross.size() - right) % 2 == 0)
@@ -262,8 +302,35 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             const double margin = 0.5 * dx / len; // the wall band's reach past its ends
             for_each_index(static_cast<int64_t>(g_.ny), nn > kParallelNodes, [&](int64_t row) {
                 const auto j = static_cast<size_t>(row);
-                for (size_t i = 0; i < g_.nx; ++i) {
-                    const double rx = g_.node_x(i) - x0, ry = g_.node_y(j) - y0;
+                // On a row both conditions below are linear in x: the nodes that can meet them
+                // lie in one x interval; a node of slack each side, then the exact test.
+                const double ryj = node_y_[j] - y0;
+                double x_lo = -1e300, x_hi = 1e300;
+                const auto keep = [&](double slope, double at0, double lo, double hi) {
+                    // lo <= slope * rx + at0 <= hi
+                    if (slope > 0) {
+                        x_lo = std::max(x_lo, (lo - at0) / slope);
+                        x_hi = std::min(x_hi, (hi - at0) / slope);
+                    } else if (slope < 0) {
+                        x_lo = std::max(x_lo, (hi - at0) / slope);
+                        x_hi = std::min(x_hi, (lo - at0) / slope);
+                    } else if (at0 < lo || at0 > hi) {
+                        x_hi = -1e300;
+                    }
+                };
+                keep(ex / (len * len), ryj * ey / (len * len), -margin, 1 + margin);
+                keep(nx_, ryj * ny_, -1e300, -0.5 * dx);
+                if (!(x_lo <= x_hi))
+                    return;
+                const double f_lo = std::max(-1.0, (x0 + x_lo - g_.origin_x) / dx - 0.5 - 1),
+                             f_hi = std::min(static_cast<double>(g_.nx),
+                                             (x0 + x_hi - g_.origin_x) / dx - 0.5 + 1);
+                if (!(f_lo <= f_hi))
+                    return;
+                const size_t i_lo = static_cast<size_t>(std::max(0.0, std::floor(f_lo)));
+                const size_t i_hi = std::min(g_.nx, static_cast<size_t>(std::ceil(f_hi)) + 1);
+                for (size_t i = i_lo; i < i_hi; ++i) {
+                    const double rx = node_x_[i] - x0, ry = node_y_[j] - y0;
                     const double t = (rx * ex + ry * ey) / (len * len);
                     if (t < -margin || t > 1 + margin || rx * nx_ + ry * ny_ > -0.5 * dx)
                         continue;
@@ -426,7 +493,7 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
         const double* a = area_.data() + first_[c];
         double fx_b = 0, fy_b = 0, t_b = 0;
         for (long j = bx.j0; j <= bx.j1; ++j) {
-            const double ry = g_.node_y(static_cast<size_t>(j)) - body_y_[b];
+            const double ry = node_y_[static_cast<size_t>(j)] - body_y_[b];
             const size_t row = static_cast<size_t>(j) * g_.nx;
             for (long i = bx.i0; i <= bx.i1; ++i, ++a) {
                 const size_t n = row + static_cast<size_t>(i);
@@ -434,7 +501,7 @@ void Mapping::to_bodies(const exchange::Message& lbm_output, exchange::Message& 
                     continue;
                 const double w = *a / node_area_[n];
                 const double fx = w * f[2 * n], fy = w * f[2 * n + 1];
-                const double rx = g_.node_x(static_cast<size_t>(i)) - body_x_[b];
+                const double rx = node_x_[static_cast<size_t>(i)] - body_x_[b];
                 fx_b += fx;
                 fy_b += fy;
                 t_b += rx * fy - ry * fx;

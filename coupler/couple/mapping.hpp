@@ -55,7 +55,13 @@ class Mapping {
     std::vector<double> area_;      // m^2 of each circle inside each cell of its box
     std::vector<double> node_area_; // total solid area per node (before clipping)
     std::vector<uint8_t> kind_;     // node kinds of the last to_lattice
-    std::vector<double> body_x_, body_y_;
+    std::vector<double> body_x_, body_y_;     // m, centroids of the last to_lattice
+    std::vector<double> body_cos_, body_sin_; // of the bodies' angles
+    std::vector<double> node_x_, node_y_;     // m, g_.node_x(i), g_.node_y(j)
+    // The membrane polygon's edges (by their second vertex) that may cross each row:
+    // row_edges_[edge_rows_[j] .. edge_rows_[j + 1]).
+    std::vector<size_t> edge_rows_;
+    std::vector<uint32_t> row_edges_;
     std::vector<double> circle_load_; // per circle: force x, y (N), torque (N m) of to_bodies
     // MappingOptions::solid_zone_moves: rim nodes get the velocity of the nearest membrane body.
     // outside_membrane: the kinds right after the membrane's solid zone was marked.

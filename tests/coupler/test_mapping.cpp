@@ -334,6 +334,90 @@ TEST_CASE("a tilted wall is a closed staircase: no D2Q9 link crosses it") {
     }
 }
 
+TEST_CASE("solid zone: vertices on node rows and beyond the lattice, as point_in_polygon says") {
+    // The scanline tests each edge only on the rows its y range spans: edges that start or end
+    // exactly on a row of nodes, horizontal edges and edges leaving the lattice must not be
+    // missed.
+    LatticeGeometry g{40, 30, 1e-4, 0.0, 0.0};
+    Mapping map(g, MappingOptions{0.8, true, false});
+    const size_t nb = 10;
+    // y on node rows (j + 1/2) dx, two vertices beyond the top and bottom, one horizontal edge
+    const double vx[nb] = {0.2e-3, 1.5e-3, 3.05e-3, 3.8e-3, 4.6e-3,
+                           3.3e-3, 2.5e-3, 1.7e-3,  0.9e-3, 0.35e-3};
+    const double vy[nb] = {0.25e-3, -0.4e-3, 0.75e-3, 0.75e-3, 1.55e-3,
+                           3.6e-3,  2.05e-3, 2.05e-3, 2.85e-3, 1.45e-3};
+    std::map<std::string, size_t> dims{
+        {"n_bodies", nb}, {"n_circles", nb}, {"n_walls", 0}, {"n_membrane", nb}};
+    Message s = filled_message(dem_state(), dims, 5);
+    std::vector<double> pos(2 * nb), px(vx, vx + nb), py(vy, vy + nb);
+    std::vector<int64_t> chain(nb);
+    for (size_t b = 0; b < nb; ++b) {
+        pos[2 * b] = vx[b];
+        pos[2 * b + 1] = vy[b];
+        chain[b] = static_cast<int64_t>(b);
+    }
+    s.put("bodies/position", pos, {nb, 2});
+    s.put("circles/body", chain, {nb});
+    s.put("circles/offset", std::vector<double>(2 * nb, 0.0), {nb, 2});
+    s.put("circles/radius", std::vector<double>(nb, 1e-6), {nb});
+    s.put("membrane/body", chain, {nb});
+    Message in(lbm_input());
+    map.to_lattice(s, in);
+    const auto& kind = in.u8("node_kind");
+    size_t mismatches = 0, inside = 0;
+    for (size_t j = 0; j < g.ny; ++j)
+        for (size_t i = 0; i < g.nx; ++i) {
+            const bool zone = kind[j * g.nx + i] == static_cast<uint8_t>(NodeKind::SolidZone);
+            const bool in_polygon = point_in_polygon(g.node_x(i), g.node_y(j), px, py);
+            inside += in_polygon;
+            mismatches += zone == in_polygon;
+        }
+    CHECK(mismatches == 0);
+    CHECK(inside > 100);
+}
+
+TEST_CASE("the wake behind a moving wall is every node behind it within its ends' reach") {
+    // The nodes the push plate has swept become solid zone: behind its face by more than half a
+    // spacing and within half a spacing (along the wall) of its ends. Checked node by node
+    // against that definition, for walls along and off the axes, moving along their normal.
+    const LatticeGeometry g{50, 40, 1e-4, -0.2e-3, 0.1e-3};
+    Mapping map(g, MappingOptions{0.8, false, true});
+    std::map<std::string, size_t> dims{
+        {"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 1}, {"n_membrane", 0}};
+    for (double angle : {0.0, 0.2, -0.35, 1.2, M_PI / 2, 2.5, M_PI}) {
+        Message s = filled_message(dem_state(), dims, 3);
+        s.put("bodies/position", std::vector<double>{4.0e-3, 3.5e-3}, {1, 2});
+        s.put("circles/body", std::vector<int64_t>{0}, {1});
+        s.put("circles/offset", std::vector<double>{0, 0}, {1, 2});
+        s.put("circles/radius", std::vector<double>{1e-6}, {1});
+        const double L = 2.2e-3, x0 = 1.6e-3, y0 = 1.9e-3;
+        const double ex = L * std::cos(angle), ey = L * std::sin(angle);
+        const double nx = -ey / L, ny = ex / L, speed = 3e-5; // moving along +normal
+        s.put("walls/endpoints", std::vector<double>{x0, y0, x0 + ex, y0 + ey}, {1, 4});
+        s.put("walls/velocity", std::vector<double>{speed * nx, speed * ny}, {1, 2});
+        Message in(lbm_input());
+        map.to_lattice(s, in);
+        const auto& kind = in.u8("node_kind");
+        size_t mismatches = 0, wake = 0;
+        const double margin = 0.5 * g.dx / L;
+        for (size_t j = 0; j < g.ny; ++j)
+            for (size_t i = 0; i < g.nx; ++i) {
+                const uint8_t k = kind[j * g.nx + i];
+                if (k == static_cast<uint8_t>(NodeKind::MovingWall))
+                    continue; // the wall's own band, drawn over its wake
+                const double rx = g.node_x(i) - x0, ry = g.node_y(j) - y0;
+                const double t = (rx * ex + ry * ey) / (L * L);
+                const bool behind =
+                    t >= -margin && t <= 1 + margin && rx * nx + ry * ny <= -0.5 * g.dx;
+                wake += behind;
+                mismatches += behind != (k == static_cast<uint8_t>(NodeKind::SolidZone));
+            }
+        INFO("wall at " << angle << " rad: " << wake << " wake nodes");
+        CHECK(mismatches == 0);
+        CHECK(wake > 50);
+    }
+}
+
 TEST_CASE("mapping a paper-size state gives bitwise the same answer on 1 and 2 threads") {
     // 3000 two-circle clumps (6000 circles, above the threshold where the mapping goes
     // parallel) scattered over a 200 x 150 lattice, with velocities and spins.
