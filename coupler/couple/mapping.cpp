@@ -229,9 +229,13 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
         edge_rows_.assign(g_.ny + 1, 0);
         const auto row_span = [&](size_t v, size_t w, long& lo, long& hi) {
             const double y_lo = std::min(py[v], py[w]), y_hi = std::max(py[v], py[w]);
-            lo = std::max(0L, static_cast<long>(std::floor((y_lo - g_.origin_y) / dx - 0.5)) - 1);
+            // clamped as doubles first: a vertex far off the lattice stays a valid row index
+            const double rows = static_cast<double>(g_.ny);
+            lo = std::max(0L, static_cast<long>(std::clamp(
+                                  std::floor((y_lo - g_.origin_y) / dx - 0.5) - 1, -1.0, rows)));
             hi = std::min(ny_l - 1,
-                          static_cast<long>(std::ceil((y_hi - g_.origin_y) / dx - 0.5)) + 1);
+                          static_cast<long>(std::clamp(
+                              std::ceil((y_hi - g_.origin_y) / dx - 0.5) + 1, -1.0, rows)));
         };
         for (size_t v = 0, w = nv - 1; v < nv; w = v++) {
             long lo, hi;
@@ -325,7 +329,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 const double f_lo = std::max(-1.0, (x0 + x_lo - g_.origin_x) / dx - 0.5 - 1),
                              f_hi = std::min(static_cast<double>(g_.nx),
                                              (x0 + x_hi - g_.origin_x) / dx - 0.5 + 1);
-                if (!(f_lo <= f_hi))
+                if (!(f_lo <= f_hi) || f_hi < 0)
                     return;
                 const size_t i_lo = static_cast<size_t>(std::max(0.0, std::floor(f_lo)));
                 const size_t i_hi = std::min(g_.nx, static_cast<size_t>(std::ceil(f_hi)) + 1);
