@@ -1,7 +1,9 @@
 #include "value_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace mush::exchange {
@@ -20,7 +22,38 @@ std::string bad(const std::string& message, const DatasetSpec& d, size_t i,
            "; expected " + expected;
 }
 
+// Whether every value is finite and in its range: a branch-free pass the compiler vectorises
+// (a message is checked on every receive; the loop below, which names the bad element, runs only
+// when this one fails). NaN fails every comparison, so it fails each test here.
+bool all_f64_ok(const DatasetSpec& d, const std::vector<double>& v) {
+    double lo = -std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::max();
+    bool strict_lo = false;
+    if (d.range.kind == ValueRange::Kind::Positive) {
+        lo = 0;
+        strict_lo = true;
+    } else if (d.range.kind == ValueRange::Kind::UnitInterval) {
+        lo = 0;
+        hi = 1;
+    }
+    if (d.range.max_abs > 0) {
+        lo = std::max(lo, -d.range.max_abs);
+        hi = std::min(hi, d.range.max_abs);
+    }
+    const double* x = v.data();
+    const size_t n = v.size();
+    size_t out_of_range = 0; // a count, not a flag: this form of the loop GCC vectorises
+    if (strict_lo)
+        for (size_t i = 0; i < n; ++i)
+            out_of_range += !(x[i] > lo) | !(x[i] <= hi);
+    else
+        for (size_t i = 0; i < n; ++i)
+            out_of_range += !(x[i] >= lo) | !(x[i] <= hi);
+    return out_of_range == 0;
+}
+
 void check_f64(const std::string& name, const DatasetSpec& d, const std::vector<double>& v) {
+    if (all_f64_ok(d, v))
+        return;
     const auto kind = d.range.kind;
     for (size_t i = 0; i < v.size(); ++i) {
         const double x = v[i];
@@ -51,6 +84,11 @@ void check_index(const Message& m, const DatasetSpec& d, const std::vector<T>& v
     } else {
         return;
     }
+    size_t out_of_range = 0; // branch-free first, as all_f64_ok
+    for (size_t i = 0; i < v.size(); ++i)
+        out_of_range += (static_cast<int64_t>(v[i]) < 0) | (static_cast<int64_t>(v[i]) >= n);
+    if (out_of_range == 0)
+        return;
     for (size_t i = 0; i < v.size(); ++i)
         if (static_cast<int64_t>(v[i]) < 0 || static_cast<int64_t>(v[i]) >= n)
             throw SchemaError(

@@ -1,7 +1,9 @@
 #include "exchange/message.hpp"
+#include "exchange/value_check.hpp"
 #include "fill.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 #include <hdf5.h>
 
@@ -153,4 +155,58 @@ TEST_CASE("a message re-encoded with the same layout is the image HDF5 writes, a
     bad[40] = std::byte(0xff);
     bad[41] = std::byte(0xff);
     CHECK_THROWS_AS(Message::decode_into(bad.data(), bad.size(), reader), SchemaError);
+}
+
+TEST_CASE("values out of their range are refused naming the first bad element; bounds pass") {
+    // check_values runs a vectorised pass first and looks for the element only when it fails:
+    // both must agree on every range kind, at the bounds and just past them.
+    for (const auto* spec : all_messages())
+        for (const auto& d : spec->datasets) {
+            if (d.dtype != DType::F64)
+                continue;
+            const Message clean = filled_message(*spec, small_dims, 7);
+            const size_t n = clean.f64(d.name).size();
+            if (n < 3)
+                continue;
+            const double big = 1e300;
+            std::vector<double> good, bad{NAN, INFINITY, -INFINITY};
+            switch (d.range.kind) {
+            case ValueRange::Kind::Positive:
+                good = {1e-300};
+                bad.insert(bad.end(), {0.0, -1e-300});
+                break;
+            case ValueRange::Kind::UnitInterval:
+                good = {0.0, 1.0};
+                bad.insert(bad.end(), {-1e-300, std::nextafter(1.0, 2.0)});
+                break;
+            default: good = {-1.0, 0.0}; break;
+            }
+            if (d.range.max_abs > 0) {
+                if (d.range.kind == ValueRange::Kind::Any)
+                    good.insert(good.end(), {d.range.max_abs, -d.range.max_abs});
+                bad.push_back(std::nextafter(d.range.max_abs, big));
+            } else if (d.range.kind == ValueRange::Kind::Any) {
+                good.insert(good.end(), {big, -big});
+            }
+            for (double v : good) {
+                Message m = clean;
+                m.f64_mut(d.name)[n / 2] = v;
+                INFO(spec->name << " " << d.name << " = " << v);
+                CHECK_NOTHROW(check_values(m));
+            }
+            for (double v : bad) {
+                Message m = clean;
+                m.f64_mut(d.name)[n / 2] = v;
+                m.f64_mut(d.name)[n - 1] = v; // a later bad element is not the one named
+                INFO(spec->name << " " << d.name << " = " << v);
+                try {
+                    check_values(m);
+                    FAIL("accepted");
+                } catch (const SchemaError& e) {
+                    const std::string what = e.what();
+                    CHECK(what.find("'" + d.name + "' element " + std::to_string(n / 2) + " ") !=
+                          std::string::npos);
+                }
+            }
+        }
 }
