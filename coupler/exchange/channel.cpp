@@ -25,7 +25,7 @@ namespace mush::exchange {
 
 namespace {
 constexpr uint64_t magic_value = 0x3148435855534D4DULL; // "MMUSXCH1" little-endian
-constexpr uint32_t layout_version = 1;
+constexpr uint32_t layout_version = 2;                  // 2: the CRC-32C checksum (checksum.hpp)
 constexpr size_t payload_offset = 4096;
 
 enum State : uint32_t { Open = 0, Closed = 1 };

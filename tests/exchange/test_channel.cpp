@@ -1,8 +1,10 @@
 // Channels between real processes: fork() gives a second process with its own address space;
 // only the shared-memory segment connects them.
 #include "exchange/channel.hpp"
+#include "exchange/checksum.hpp"
 #include "fill.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <csignal>
@@ -178,6 +180,41 @@ TEST_CASE("a corrupted payload is rejected by its checksum") {
     } catch (const ChannelError& e) {
         CHECK(std::string(e.what()).find("bad checksum") != std::string::npos);
     }
+}
+
+TEST_CASE("the payload checksum: CRC-32C streams, the instruction and the table agree") {
+    // The published check value of CRC-32C (Castagnoli): "123456789" -> 0xE3069283.
+    const char* digits = "123456789";
+    CHECK((crc32c_update_portable(0xFFFFFFFFu, digits, 9) ^ 0xFFFFFFFFu) == 0xE3069283u);
+    // The checksum is part of the channel layout: the CPU's crc32 path and the portable one give
+    // the same bits at every length (whole word triples, single words and bytes left over).
+    std::vector<unsigned char> buf(5000);
+    uint64_t x = 0x243F6A8885A308D3ULL;
+    for (auto& b : buf) {
+        x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+        b = static_cast<unsigned char>(x >> 56);
+    }
+    for (size_t n : {0, 1, 7, 8, 9, 23, 24, 25, 31, 48, 71, 72, 1000, 4999, 5000})
+        CHECK(checksum64(buf.data(), n) == checksum64_portable(buf.data(), n));
+    // Every single-bit error in a 600-byte payload changes it, and so does a swap of two words
+    // of one stream (24 bytes apart), of two streams (8 bytes apart), and a longer payload of
+    // zeros.
+    const uint64_t ref = checksum64(buf.data(), 600);
+    size_t missed = 0;
+    for (size_t bit = 0; bit < 600 * 8; ++bit) {
+        buf[bit / 8] ^= static_cast<unsigned char>(1u << (bit % 8));
+        missed += checksum64(buf.data(), 600) == ref;
+        buf[bit / 8] ^= static_cast<unsigned char>(1u << (bit % 8));
+    }
+    CHECK(missed == 0);
+    for (size_t apart : {8, 24}) {
+        std::vector<unsigned char> swapped(buf.begin(), buf.begin() + 600);
+        std::swap_ranges(swapped.begin() + 96, swapped.begin() + 104,
+                         swapped.begin() + 96 + static_cast<std::ptrdiff_t>(apart));
+        CHECK(checksum64(swapped.data(), 600) != ref);
+    }
+    const std::vector<unsigned char> zeros(64, 0);
+    CHECK(checksum64(zeros.data(), 48) != checksum64(zeros.data(), 64));
 }
 
 TEST_CASE("a segment of another schema version is refused when opened") {
