@@ -172,6 +172,8 @@ StepWedgeExperiment load_stepwedge(const Options& o, const std::filesystem::path
         s.sample = load("stepwedge.sample");
         s.bb_empty = load("stepwedge.bb_empty");
         s.bb_sample = load("stepwedge.bb_sample");
+        if (!o.get_text("stepwedge.bb_open_beam").empty())
+            s.bb_open_beam = load("stepwedge.bb_open_beam");
         s.spots_replaced = spots;
 
         // Open-beam region, found from the first set: where neither the wedges nor their frames
@@ -201,6 +203,12 @@ StepWedgeExperiment load_stepwedge(const Options& o, const std::filesystem::path
                                         e.open_region, "the dose of the black-body empty image");
         s.dose_bb_sample = masked_median(analysis::box_mean(ratio(s.bb_sample, s.open_beam), 2),
                                          e.open_region, "the dose of the black-body sample image");
+        if (!s.bb_open_beam.pixels.empty()) {
+            s.dose_bb_open_beam =
+                masked_median(analysis::box_mean(ratio(s.bb_open_beam, s.open_beam), 2),
+                              e.open_region, "the dose of the black-body open-beam image");
+            scale(s.bb_open_beam, s.dose_bb_open_beam);
+        }
         s.open_level = masked_median(s.open_beam, e.open_region, "the open-beam level");
         scale(s.empty, s.dose_empty);
         scale(s.sample, s.dose_sample);

@@ -22,6 +22,12 @@ struct StepWedgeSet {
     // scale): `sample` = filled wedges, `empty` = empty wedges, bb_* the same with the dot grid.
     analysis::Image open_beam, empty, sample, bb_empty, bb_sample;
     double dose_empty = 1, dose_sample = 1, dose_bb_empty = 1, dose_bb_sample = 1;
+    // The open beam with the dot grid (`stepwedge.bb_open_beam`, optional; empty if not given):
+    // the background with no wedge in the beam, the instrument's own. Not in the model (its
+    // reference is the empty wedges, so the open beam's background cancels in the doses); it
+    // is measured and reported beside the empty and filled scenes' backgrounds.
+    analysis::Image bb_open_beam;
+    double dose_bb_open_beam = 1;
     size_t spots_replaced = 0;
     double open_level = 0; // mean dark-subtracted open-beam counts in the open region
 };

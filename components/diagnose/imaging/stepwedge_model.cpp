@@ -135,6 +135,14 @@ StepWedgeModel::StepWedgeModel(const Options& o, const std::filesystem::path& da
             masked_median(ratio_image(bg_empty, s.open_beam), e.open_region, "background");
         sj["background_open_sample"] = open_bg_sample;
         sj["background_open_reference"] = open_bg_empty;
+        if (!s.bb_open_beam.pixels.empty()) {
+            // The instrument's own background (no wedge in the beam), for the report only.
+            const auto dots_open = sample_dots(s.bb_open_beam, e.bb_mask, dot_margin);
+            const Image bg_open = background_field(dots_open, e.width, e.height);
+            sj["dose_bb_open_beam"] = s.dose_bb_open_beam;
+            sj["background_open_open_beam"] = masked_median(
+                ratio_image(bg_open, s.open_beam), e.open_region, "the open beam's background");
+        }
         facts_["sets"].push_back(sj);
         for (const Plateau& p : search_.steps) {
             StepObservation st;
@@ -266,6 +274,17 @@ std::string StepWedgeModel::report_section() const {
     for (const auto& p : search_.rejected)
         o << "| rejected | " << p.pixels.size() << " | " << num(p.x_center, "%.0f") << ", "
           << num(p.y_center, "%.0f") << " | " << num(p.level, "%.4f") << " |\n";
+    o << "\nBackground behind the black-body dots over the open-beam region, as a fraction of the "
+         "open beam (the open beam's own, from `bb_open_beam`, is the instrument's: it is not in "
+         "the model, whose reference is the empty wedges):\n\n"
+      << "| set | open beam | empty wedges | filled wedges |\n|---|---|---|---|\n";
+    for (const auto& sj : facts_.at("sets"))
+        o << "| " << sj.at("name").get<std::string>() << " | "
+          << (sj.contains("background_open_open_beam")
+                  ? num(sj.at("background_open_open_beam").get<double>(), "%.4f")
+                  : std::string("not given"))
+          << " | " << num(sj.at("background_open_reference").get<double>(), "%.4f") << " | "
+          << num(sj.at("background_open_sample").get<double>(), "%.4f") << " |\n";
     o << "\nPer step and data set (background = black-body field / reference intensity):\n\n"
       << "| set | l [mm] | -ln T | -ln T / l [1/m] | background sample | background reference "
          "| block s.e. of -ln T |\n|---|---|---|---|---|---|---|\n";
