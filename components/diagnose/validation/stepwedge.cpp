@@ -38,6 +38,19 @@ mush::validation::Case stepwedge_case() {
                                                     d.final.error / d.base.error, 0.5));
                 r.metrics.push_back(
                     Metric::within("mu(20 s) / mu(60 s) - 1", mu20 / mu60 - 1, 0.0, 0.02));
+                // The open beam's own black-body background (bb_open_beam, reported, not in the
+                // model): more matter in the beam scatters more, so it lies between zero and the
+                // empty wedges' background.
+                const nlohmann::json facts = e.model->describe(); // kept: the loop reads it
+                for (const auto& sj : facts.at("sets")) {
+                    const double ratio = sj.at("background_open_open_beam").get<double>() /
+                                         sj.at("background_open_reference").get<double>();
+                    const std::string set = sj.at("name").get<std::string>();
+                    r.metrics.push_back(
+                        Metric::at_least("open-beam / empty-wedge background, " + set, ratio, 0.0));
+                    r.metrics.push_back(
+                        Metric::at_most("open-beam / empty-wedge background, " + set, ratio, 1.0));
+                }
                 char b[512];
                 std::snprintf(b, sizeof b,
                               "base: error %.4f (noise floor %.4f), mu 20s %.2f 1/m, 60s %.2f 1/m;"
