@@ -32,16 +32,14 @@ inline uint64_t load(const unsigned char* p) {
     return v;
 }
 
-inline uint32_t step_portable(uint32_t crc, uint64_t word) {
-    for (int k = 0; k < 8; ++k)
-        crc = kTable[(crc ^ static_cast<uint32_t>(word >> (8 * k))) & 0xFFu] ^ (crc >> 8);
-    return crc;
-}
-
 struct Portable {
-    static uint32_t word(uint32_t crc, uint64_t w) { return step_portable(crc, w); }
     static uint32_t byte(uint32_t crc, unsigned char b) {
         return kTable[(crc ^ b) & 0xFFu] ^ (crc >> 8);
+    }
+    static uint32_t word(uint32_t crc, uint64_t w) { // its bytes, lowest first, as crc32 takes them
+        for (int k = 0; k < 8; ++k)
+            crc = byte(crc, static_cast<unsigned char>(w >> (8 * k)));
+        return crc;
     }
 };
 
