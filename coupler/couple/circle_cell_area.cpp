@@ -57,8 +57,8 @@ void circle_grid_areas(double cx, double cy, double r, const std::vector<double>
     circle_grid_areas(cx, cy, r, xs, ys, out.data(), sc);
 }
 
-void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
-                       const std::vector<double>& ys, double* out, GridAreaScratch& sc) {
+void circle_grid_areas(double cx, double cy, double r, std::span<const double> xs,
+                       std::span<const double> ys, double* out, GridAreaScratch& sc) {
     const size_t nx = xs.size() - 1, ny = ys.size() - 1;
     // Per column line: x (relative, clamped) and g(x). Per row line: y, its chord half-width
     // xc and g(-xc), g(xc). G(x, y) is then arithmetic only (see G above).

@@ -1,5 +1,6 @@
 #pragma once
 // Exact area of a disc inside axis-aligned rectangles, in closed form (no sampling error).
+#include <span>
 #include <vector>
 
 namespace mush::coupler {
@@ -20,8 +21,9 @@ void circle_grid_areas(double cx, double cy, double r, const std::vector<double>
                        GridAreaScratch& scratch);
 void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
                        const std::vector<double>& ys, std::vector<double>& out);
-// The same into out[0 .. nx * ny): a slot the caller owns (the mapping's per-circle areas).
-void circle_grid_areas(double cx, double cy, double r, const std::vector<double>& xs,
-                       const std::vector<double>& ys, double* out, GridAreaScratch& scratch);
+// The same into out[0 .. nx * ny): a slot the caller owns (the mapping's per-circle areas),
+// the grid lines a view into the caller's tables (the lattice's cell edges).
+void circle_grid_areas(double cx, double cy, double r, std::span<const double> xs,
+                       std::span<const double> ys, double* out, GridAreaScratch& scratch);
 
 } // namespace mush::coupler

@@ -45,6 +45,13 @@ Mapping::Mapping(LatticeGeometry g, MappingOptions o) : g_(g), o_(o) {
         node_x_[i] = g_.node_x(i);
     for (size_t j = 0; j < g_.ny; ++j)
         node_y_[j] = g_.node_y(j);
+    // The lines between cells, one past the last node too (a box's last edge may lie there).
+    edge_x_.resize(g_.nx + 1);
+    edge_y_.resize(g_.ny + 1);
+    for (size_t i = 0; i <= g_.nx; ++i)
+        edge_x_[i] = g_.node_x(i) - 0.5 * g_.dx;
+    for (size_t j = 0; j <= g_.ny; ++j)
+        edge_y_[j] = g_.node_y(j) - 0.5 * g_.dx;
 }
 
 bool point_in_polygon(double x, double y, const std::vector<double>& px,
@@ -69,28 +76,49 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     const auto& crad = s.f64("circles/radius");
     n_bodies_ = s.dim("n_bodies");
     size_t nn = g_.nodes();
-    const double dx = g_.dx, half = 0.5 * dx, cell = dx * dx;
+    const double dx = g_.dx, cell = dx * dx;
+    const size_t nc = cbody.size();
+    // Checked before the passes below, so that they have no error path (some run in a team).
+    for (size_t c = 0; c < nc; ++c)
+        if (static_cast<size_t>(cbody[c]) >= n_bodies_)
+            throw exchange::SchemaError("dem_state: circle " + std::to_string(c) + " names body " +
+                                        std::to_string(cbody[c]) + " of " +
+                                        std::to_string(n_bodies_));
 
-    body_x_.assign(n_bodies_, 0);
-    body_y_.assign(n_bodies_, 0);
+    body_x_.resize(n_bodies_);
+    body_y_.resize(n_bodies_);
     body_cos_.resize(n_bodies_);
     body_sin_.resize(n_bodies_);
-    for (size_t b = 0; b < n_bodies_; ++b) {
+    boxes_.resize(nc);
+    first_.resize(nc + 1);
+    first_[0] = 0;
+    // The message's arrays of the previous step are taken back (no allocation, no fresh pages
+    // per step); every element is written below, row band by row band.
+    auto reuse_f64 = [&](const char* name, size_t n) {
+        std::vector<double> v;
+        if (out.has(name))
+            v = std::move(out.f64_mut(name));
+        v.resize(n);
+        return v;
+    };
+    std::vector<double> frac = reuse_f64("solid_fraction", nn),
+                        usol = reuse_f64("solid_velocity", 2 * nn);
+    std::vector<uint8_t> kind;
+    if (out.has("node_kind"))
+        kind = std::move(out.u8_mut("node_kind"));
+    kind.resize(nn);
+    node_area_.resize(nn);
+
+    const auto body_pass = [&](size_t b) {
         body_x_[b] = pos[2 * b];
         body_y_[b] = pos[2 * b + 1];
         body_cos_[b] = std::cos(ang[b]);
         body_sin_[b] = std::sin(ang[b]);
-    }
+    };
     // Each circle's candidate cells (its bounding box) get fixed slots in area_, filled in
     // parallel; the sums below run over circles in order, so they do not depend on the threads.
-    const size_t nc = cbody.size();
-    boxes_.resize(nc);
-    first_.assign(nc + 1, 0);
-    for (size_t c = 0; c < nc; ++c) {
-        size_t b = static_cast<size_t>(cbody[c]);
-        if (b >= n_bodies_)
-            throw exchange::SchemaError("dem_state: circle " + std::to_string(c) + " names body " +
-                                        std::to_string(b) + " of " + std::to_string(n_bodies_));
+    const auto box_pass = [&](size_t c) {
+        const auto b = static_cast<size_t>(cbody[c]);
         const double ca = body_cos_[b], sa = body_sin_[b];
         Box& bx = boxes_[c];
         bx.cx = pos[2 * b] + ca * coff[2 * c] - sa * coff[2 * c + 1];
@@ -103,60 +131,43 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                          static_cast<long>(std::floor((bx.cx + bx.r - g_.origin_x) / dx)));
         bx.j1 = std::min(static_cast<long>(g_.ny) - 1,
                          static_cast<long>(std::floor((bx.cy + bx.r - g_.origin_y) / dx)));
-        size_t cells = (bx.i1 >= bx.i0 && bx.j1 >= bx.j0)
-                           ? static_cast<size_t>((bx.i1 - bx.i0 + 1) * (bx.j1 - bx.j0 + 1))
-                           : 0;
-        first_[c + 1] = first_[c] + cells;
-    }
-    area_.resize(first_[nc]); // kept between steps: no fresh pages to fault in
-    // Threads only pay off for large states: on a small one (the demo, a few hundred grains)
-    // the team's fork and barrier cost more than the work, and far more when the two cores are
-    // also running the solvers.
-    const bool team = fork_team(nc > kParallelCircles);
-    struct AreaScratch {
-        std::vector<double> xs, ys;
-        GridAreaScratch grid;
+        first_[c + 1] = (bx.i1 >= bx.i0 && bx.j1 >= bx.j0)
+                            ? static_cast<size_t>((bx.i1 - bx.i0 + 1) * (bx.j1 - bx.j0 + 1))
+                            : 0;
     };
-    const auto circle_areas = [&](size_t c, AreaScratch& sc) {
+    const auto place_slots = [&] {
+        for (size_t c = 0; c < nc; ++c)
+            first_[c + 1] += first_[c];
+        area_.resize(first_[nc]); // kept between steps: no fresh pages to fault in
+    };
+    const auto circle_areas = [&](size_t c, GridAreaScratch& sc) {
         const Box& bx = boxes_[c];
         if (bx.i1 < bx.i0 || bx.j1 < bx.j0)
             return;
-        sc.xs.clear();
-        sc.ys.clear();
-        for (long i = bx.i0; i <= bx.i1 + 1; ++i)
-            sc.xs.push_back(g_.node_x(static_cast<size_t>(i)) - half);
-        for (long j = bx.j0; j <= bx.j1 + 1; ++j)
-            sc.ys.push_back(g_.node_y(static_cast<size_t>(j)) - half);
-        circle_grid_areas(bx.cx, bx.cy, bx.r, sc.xs, sc.ys, area_.data() + first_[c], sc.grid);
+        const auto i0 = static_cast<size_t>(bx.i0), j0 = static_cast<size_t>(bx.j0);
+        circle_grid_areas(
+            bx.cx, bx.cy, bx.r,
+            std::span<const double>(edge_x_).subspan(i0, static_cast<size_t>(bx.i1 - bx.i0) + 2),
+            std::span<const double>(edge_y_).subspan(j0, static_cast<size_t>(bx.j1 - bx.j0) + 2),
+            area_.data() + first_[c], sc);
     };
-    if (team) {
-#pragma omp parallel
-        {
-            AreaScratch sc;
-#pragma omp for schedule(static)
-            for (size_t c = 0; c < nc; ++c)
-                circle_areas(c, sc);
-        }
-    } else {
-        AreaScratch sc;
-        for (size_t c = 0; c < nc; ++c)
-            circle_areas(c, sc);
-    }
-
-    // The message's arrays of the previous step are taken back: no allocation per step.
-    auto reuse = [&](const char* name, size_t n) {
-        std::vector<double> v;
-        if (out.has(name))
-            v = std::move(out.f64_mut(name));
-        v.assign(n, 0.0);
-        return v;
-    };
-    std::vector<double> frac = reuse("solid_fraction", nn), usol = reuse("solid_velocity", 2 * nn);
-    std::vector<uint8_t> kind(nn, static_cast<uint8_t>(NodeKind::Liquid));
-    node_area_.assign(nn, 0.0);
     // Sums per node over the circles covering it, in circle order. Threads take bands of rows
     // and each visits every circle's rows inside its band: a node's sum has the same terms in
-    // the same order whatever the thread count.
+    // the same order whatever the thread count. A band is cleared just before its sums, by the
+    // thread that sums it, and finished by it (while it is in that core's cache).
+    const auto clear_band = [&](long band_lo, long band_hi) {
+        const auto n0 = static_cast<size_t>(band_lo) * g_.nx,
+                   n1 = static_cast<size_t>(band_hi) * g_.nx;
+        std::fill(node_area_.begin() + static_cast<std::ptrdiff_t>(n0),
+                  node_area_.begin() + static_cast<std::ptrdiff_t>(n1), 0.0);
+        std::fill(frac.begin() + static_cast<std::ptrdiff_t>(n0),
+                  frac.begin() + static_cast<std::ptrdiff_t>(n1), 0.0);
+        std::fill(usol.begin() + static_cast<std::ptrdiff_t>(2 * n0),
+                  usol.begin() + static_cast<std::ptrdiff_t>(2 * n1), 0.0);
+        std::fill(kind.begin() + static_cast<std::ptrdiff_t>(n0),
+                  kind.begin() + static_cast<std::ptrdiff_t>(n1),
+                  static_cast<uint8_t>(NodeKind::Liquid));
+    };
     const auto add_band = [&](long band_lo, long band_hi) {
         for (size_t c = 0; c < nc; ++c) {
             const Box& bx = boxes_[c];
@@ -183,33 +194,58 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             }
         }
     };
-    const auto finish_node = [&](size_t n) {
-        if (node_area_[n] > 0) {
-            usol[2 * n] /= node_area_[n];
-            usol[2 * n + 1] /= node_area_[n];
-            frac[n] = std::min(1.0, node_area_[n] / cell);
-            kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
-        }
+    const auto finish_band = [&](long band_lo, long band_hi) {
+        for (size_t n = static_cast<size_t>(band_lo) * g_.nx,
+                    end = static_cast<size_t>(band_hi) * g_.nx;
+             n < end; ++n)
+            if (node_area_[n] > 0) {
+                usol[2 * n] /= node_area_[n];
+                usol[2 * n + 1] /= node_area_[n];
+                frac[n] = std::min(1.0, node_area_[n] / cell);
+                kind[n] = static_cast<uint8_t>(NodeKind::PartiallySaturated);
+            }
     };
-    if (team) {
+    const auto band = [&](long lo, long hi) {
+        clear_band(lo, hi);
+        add_band(lo, hi);
+        finish_band(lo, hi);
+    };
+    // Threads only pay off for large states: on a small one (the demo, a few hundred grains)
+    // the team's fork and barrier cost more than the work, and far more when the two cores are
+    // also running the solvers. One team does every pass: a fork per pass costs its wake-ups.
+    if (fork_team(nc > kParallelCircles)) {
 #pragma omp parallel
         {
+#pragma omp for schedule(static)
+            for (size_t b = 0; b < n_bodies_; ++b)
+                body_pass(b);
+#pragma omp for schedule(static)
+            for (size_t c = 0; c < nc; ++c)
+                box_pass(c);
+#pragma omp single
+            place_slots();
+            GridAreaScratch sc;
+#pragma omp for schedule(static)
+            for (size_t c = 0; c < nc; ++c)
+                circle_areas(c, sc);
             long band_lo = 0, band_hi = static_cast<long>(g_.ny);
 #ifdef _OPENMP
             const long threads = omp_get_num_threads(), me = omp_get_thread_num();
             band_lo = static_cast<long>(g_.ny) * me / threads;
             band_hi = static_cast<long>(g_.ny) * (me + 1) / threads;
 #endif
-            add_band(band_lo, band_hi);
-#pragma omp barrier
-#pragma omp for schedule(static)
-            for (size_t n = 0; n < nn; ++n)
-                finish_node(n);
+            band(band_lo, band_hi);
         }
     } else {
-        add_band(0, static_cast<long>(g_.ny));
-        for (size_t n = 0; n < nn; ++n)
-            finish_node(n);
+        for (size_t b = 0; b < n_bodies_; ++b)
+            body_pass(b);
+        for (size_t c = 0; c < nc; ++c)
+            box_pass(c);
+        place_slots();
+        GridAreaScratch sc;
+        for (size_t c = 0; c < nc; ++c)
+            circle_areas(c, sc);
+        band(0, static_cast<long>(g_.ny));
     }
 
     // Solid zone: nodes outside the polygon through the membrane bodies' centroids.
@@ -255,10 +291,10 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                     row_edges_[fill[static_cast<size_t>(j)]++] = static_cast<uint32_t>(v);
             }
         }
-        for_each_index(static_cast<int64_t>(g_.ny), nn > kParallelNodes, [&](int64_t row) {
-            const auto j = static_cast<size_t>(row);
+        // One list of crossings per thread, kept over its rows.
+        const auto scan_row = [&](size_t j, std::vector<double>& cross) {
             const double y = node_y_[j];
-            std::vector<double> cross;
+            cross.clear();
             for (size_t e = edge_rows_[j]; e < edge_rows_[j + 1]; ++e) {
                 const size_t v = row_edges_[e], w = v == 0 ? nv - 1 : v - 1;
                 if ((py[v] > y) != (py[w] > y))
@@ -273,7 +309,20 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 if ((cross.size() - right) % 2 == 0)
                     kind[j * g_.nx + i] = static_cast<uint8_t>(NodeKind::SolidZone);
             }
-        });
+        };
+        if (fork_team(nn > kParallelNodes)) {
+#pragma omp parallel
+            {
+                std::vector<double> cross;
+#pragma omp for schedule(static)
+                for (size_t j = 0; j < g_.ny; ++j)
+                    scan_row(j, cross);
+            }
+        } else {
+            std::vector<double> cross;
+            for (size_t j = 0; j < g_.ny; ++j)
+                scan_row(j, cross);
+        }
     }
     // The zone the membrane makes, before the walls add theirs: only its rim moves.
     std::vector<uint8_t> outside_membrane;

@@ -58,6 +58,7 @@ class Mapping {
     std::vector<double> body_x_, body_y_;     // m, centroids of the last to_lattice
     std::vector<double> body_cos_, body_sin_; // of the bodies' angles
     std::vector<double> node_x_, node_y_;     // m, g_.node_x(i), g_.node_y(j)
+    std::vector<double> edge_x_, edge_y_;     // m, the cells' edges: node_x(i) - dx / 2, i <= nx
     // The membrane polygon's edges (by their second vertex) that may cross each row:
     // row_edges_[edge_rows_[j] .. edge_rows_[j + 1]).
     std::vector<size_t> edge_rows_;

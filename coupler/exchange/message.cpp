@@ -138,6 +138,10 @@ std::vector<double>& Message::f64_mut(const std::string& n) {
     return const_cast<std::vector<double>&>(typed<double>(data_, *spec_, n));
 }
 
+std::vector<uint8_t>& Message::u8_mut(const std::string& n) {
+    return const_cast<std::vector<uint8_t>&>(typed<uint8_t>(data_, *spec_, n));
+}
+
 const std::vector<size_t>& Message::shape(const std::string& name) const {
     auto it = shapes_.find(name);
     if (it == shapes_.end())

@@ -43,6 +43,7 @@ class Message {
     const std::vector<int64_t>& i64(const std::string& name) const;
     const std::vector<uint8_t>& u8(const std::string& name) const;
     std::vector<double>& f64_mut(const std::string& name);
+    std::vector<uint8_t>& u8_mut(const std::string& name);
     const std::vector<size_t>& shape(const std::string& name) const;
     bool has(const std::string& name) const { return data_.count(name) != 0; }
     // Value of a symbolic dimension ("n_bodies"), from the datasets stored.
