@@ -157,6 +157,7 @@ TEST_CASE("paper sizes from the grain size match Table 2") {
 }
 
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 TEST_CASE("DIC CSV round-trips through read_dic_csv") {
@@ -182,5 +183,37 @@ TEST_CASE("DIC CSV round-trips through read_dic_csv") {
     CHECK(b.y(2) == 40);
     CHECK(b.u[7] == Approx(0.7));
     CHECK(std::isnan(b.v[5]));
+    std::filesystem::remove(p);
+}
+
+TEST_CASE("read_dic_csv keeps the grid of an export with points and columns left out, and "
+          "refuses a cell that is not a number") {
+    const auto p = std::filesystem::temp_directory_path() /
+                   ("mush-dic-gap-" + std::to_string(getpid()) + ".csv");
+    auto write = [&](const std::string& body) {
+        std::ofstream o(p);
+        o << "x,y,u,v,exx,eyy,exy,quality\n" << body;
+    };
+    // x = 10, 20, 40 (the column at 30 left out), y = 10, 20: pitch 10, 4 columns. The point
+    // at x = 40 used to land in a fourth column of a 3-column grid: (40, 10) over (10, 20) and
+    // (40, 20) past the end of the arrays.
+    write("10,10,1,0,0,0,0,0.9\n20,10,2,0,0,0,0,0.9\n40,10,4,0,0,0,0,0.9\n"
+          "10,20,5,0,0,0,0,0.9\n20,20,6,0,0,0,0,0.9\n40,20,8,0,0,0,0,0.9\n");
+    const DicField f = read_dic_csv(p);
+    CHECK(f.nx == 4);
+    CHECK(f.ny == 2);
+    CHECK(f.step == 10);
+    CHECK(f.u[f.index(3, 0)] == 4);
+    CHECK(f.u[f.index(0, 1)] == 5);
+    CHECK(f.u[f.index(3, 1)] == 8);
+    CHECK_FALSE(f.valid(f.index(2, 0))); // the column left out
+    CHECK(f.valid_count() == 6);
+    write("10,10,1,,0,0,0,0.9\n");
+    CHECK_THROWS_WITH(read_dic_csv(p),
+                      Catch::Contains("line 2, column 4") && Catch::Contains("is not a number"));
+    write("10,10,1,0,0,0,0,0.9\n10,10,2,0,0,0,0,0.9\n");
+    CHECK_THROWS_WITH(read_dic_csv(p), Catch::Contains("appears twice"));
+    write("10.5,10,1,0,0,0,0,0.9\n");
+    CHECK_THROWS_WITH(read_dic_csv(p), Catch::Contains("whole pixels"));
     std::filesystem::remove(p);
 }

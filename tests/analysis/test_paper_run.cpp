@@ -264,6 +264,15 @@ TEST_CASE("a synthetic coupled run through mush-analyze paper and paper-compare"
     std::ifstream md(run / "compare" / "compare.md");
     const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
     CHECK(text.find("| A |") != std::string::npos);
+    {
+        // q in the runs' convention (the deviator by default), the paper's M = 0.428 of it.
+        std::ifstream gp(run / "compare" / "compare_fig13ef_q_p.gp");
+        const std::string g((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+        CHECK(g.find("u 12:14") != std::string::npos);
+        CHECK(g.find("u 20:22") != std::string::npos);
+        CHECK(g.find("x*0.428") != std::string::npos);
+        CHECK(g.find("u 12:13") == std::string::npos);
+    }
     CHECK_THROWS(load_analysed_run(run / "dem", "X"));
     // The `mush run` stage layout: the shear run names its sample in dem/config.ini [run] input
     // and the generation's figures sit beside that sample.
@@ -307,4 +316,17 @@ TEST_CASE("a DEM-only run: liquid skipped and said so") {
     CHECK(said);
     CHECK_THROWS_AS(discover_run(run / "nothing"), InputError);
     fs::remove_all(run);
+}
+
+TEST_CASE("paper-compare labels runs by the folder above their stage directory, and refuses a "
+          "label twice") {
+    CHECK(run_labels({"runs/C/analyse", "runs/D/analysis/", "/x/y/E"}, {}) ==
+          std::vector<std::string>{"C", "D", "E"});
+    CHECK(run_labels({"a/analyse", "b/analyse"}, {"one run", "two"}) ==
+          std::vector<std::string>{"one_run", "two"});
+    // Two `mush run` directories of one name (the old label, "analyse", twice, made the second
+    // run's data files overwrite the first's and every overlay draw the last run).
+    CHECK_THROWS_WITH(run_labels({"s1/C/analyse", "s2/C/analyse"}, {}),
+                      Catch::Contains("both labelled 'C'") && Catch::Contains("--names"));
+    CHECK_THROWS_WITH(run_labels({"a", "b"}, {"x"}), Catch::Contains("1 labels for 2"));
 }

@@ -38,22 +38,10 @@ int run_paper_compare(int argc, char** argv) {
             if (!n.empty())
                 names.push_back(n);
     }
-    if (!names.empty() && names.size() != pos.size())
-        throw InputError("--names has " + std::to_string(names.size()) + " labels for " +
-                         std::to_string(pos.size()) + " directories");
+    const std::vector<std::string> labels = paper::run_labels(pos, names);
     std::vector<paper::AnalysedRun> runs;
-    for (size_t k = 0; k < pos.size(); ++k) {
-        std::filesystem::path p(pos[k]);
-        std::string label = names.empty() ? p.lexically_normal().filename().string() : names[k];
-        if (label.empty() || label == "analysis")
-            label = p.lexically_normal().parent_path().filename().string();
-        if (label.empty())
-            label = "run" + std::to_string(k + 1);
-        for (char& c : label)
-            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
-                c = '_';
-        runs.push_back(paper::load_analysed_run(p, label));
-    }
+    for (size_t k = 0; k < pos.size(); ++k)
+        runs.push_back(paper::load_analysed_run(pos[k], labels[k]));
     const bool difference = o.get_flag("difference");
     if (difference && runs.size() != 2)
         throw InputError("--difference compares exactly two runs, got " +

@@ -196,33 +196,42 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
     }
     const double R = 0.5 * s.circle_diameter_d * r.d_mean_m;
     const double gap = s.gap_d * r.d_mean_m;
-    // Pass 2 (parallel): areas, circles, plate stress.
+    // Pass 2 (parallel): areas, circles, plate stress. As in pass 1, an error is kept per
+    // state and thrown after the loop: an exception may not leave an OpenMP region (it would
+    // end the program without its message), and the first state's error in file order is the
+    // one reported whatever the thread count.
 #pragma omp parallel for schedule(dynamic, 1)
-    for (long k = 0; k < long(n); ++k) {
-        DemState& st = *states[size_t(k)];
-        DemRow row;
-        row.file = files[size_t(k)].string();
-        row.step = st.step;
-        row.time_s = st.time_s;
-        row.has_plate = st.plate.found;
-        row.plate_y_front_m = st.plate.found ? st.plate.y_front : r.plate_y_start_m;
-        row.u_y_m = row.plate_y_front_m - r.plate_y_start_m;
-        row.u_over_d = row.u_y_m / r.d_mean_m;
-        row.plate_stress_N_m = plate_normal_stress(*st.sim, st.plate);
-        row.area = assembly_area(st.membrane, {r.plate_x_left_m, r.plate_x_right_m,
-                                               r.plate_y_start_m, row.plate_y_front_m});
-        const dem::Measurer m(*st.sim);
-        const double front = s.circles_follow_plate ? row.plate_y_front_m : r.plate_y_start_m;
-        const double cy = front + gap + R;
-        row.black = read_circle(m, 0.5 * (r.plate_x_left_m + r.plate_x_right_m), cy, R);
-        row.blue = read_circle(m, r.plate_x_right_m, cy, R);
-        row.black.inside_assembly = disk_inside_polygon(st.membrane, row.black.cx, cy, R);
-        row.blue.inside_assembly = disk_inside_polygon(st.membrane, row.blue.cx, cy, R);
-        row.contacts = st.sim->contacts().size();
-        r.membranes[size_t(k)] = st.membrane;
-        r.dem[size_t(k)] = row;
-        states[size_t(k)].reset(); // frees the simulation
-    }
+    for (long k = 0; k < long(n); ++k)
+        try {
+            DemState& st = *states[size_t(k)];
+            DemRow row;
+            row.file = files[size_t(k)].string();
+            row.step = st.step;
+            row.time_s = st.time_s;
+            row.has_plate = st.plate.found;
+            row.plate_y_front_m = st.plate.found ? st.plate.y_front : r.plate_y_start_m;
+            row.u_y_m = row.plate_y_front_m - r.plate_y_start_m;
+            row.u_over_d = row.u_y_m / r.d_mean_m;
+            row.plate_stress_N_m = plate_normal_stress(*st.sim, st.plate);
+            row.area = assembly_area(st.membrane, {r.plate_x_left_m, r.plate_x_right_m,
+                                                   r.plate_y_start_m, row.plate_y_front_m});
+            const dem::Measurer m(*st.sim);
+            const double front = s.circles_follow_plate ? row.plate_y_front_m : r.plate_y_start_m;
+            const double cy = front + gap + R;
+            row.black = read_circle(m, 0.5 * (r.plate_x_left_m + r.plate_x_right_m), cy, R);
+            row.blue = read_circle(m, r.plate_x_right_m, cy, R);
+            row.black.inside_assembly = disk_inside_polygon(st.membrane, row.black.cx, cy, R);
+            row.blue.inside_assembly = disk_inside_polygon(st.membrane, row.blue.cx, cy, R);
+            row.contacts = st.sim->contacts().size();
+            r.membranes[size_t(k)] = st.membrane;
+            r.dem[size_t(k)] = row;
+            states[size_t(k)].reset(); // frees the simulation
+        } catch (const std::exception& e) {
+            errors[size_t(k)] = e.what();
+        }
+    for (size_t k = 0; k < n; ++k)
+        if (!errors[k].empty())
+            throw InputError("'" + files[k].string() + "': " + errors[k]);
     r.area_initial_m2 = r.dem[0].area.area();
     for (auto& row : r.dem)
         row.eps_vol = volumetric_strain(row.area.area(), r.area_initial_m2);

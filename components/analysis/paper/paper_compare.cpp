@@ -1,5 +1,7 @@
 #include "paper/paper_compare.hpp"
 
+#include <cctype>
+
 #include "common/error.hpp"
 #include "common/plot.hpp"
 #include "paper/critical_state_fit.hpp"
@@ -97,9 +99,55 @@ std::string compare_table(const std::vector<AnalysedRun>& runs) {
     return t.str();
 }
 
+std::vector<std::string> run_labels(const std::vector<std::string>& dirs,
+                                    const std::vector<std::string>& names) {
+    if (!names.empty() && names.size() != dirs.size())
+        throw InputError("--names has " + std::to_string(names.size()) + " labels for " +
+                         std::to_string(dirs.size()) + " directories");
+    std::vector<std::string> labels;
+    for (size_t k = 0; k < dirs.size(); ++k) {
+        std::string label;
+        if (!names.empty()) {
+            label = names[k];
+        } else {
+            fs::path p = fs::path(dirs[k]).lexically_normal();
+            if (p.filename().empty()) // "RUN/analyse/"
+                p = p.parent_path();
+            label = p.filename().string();
+            if (label == "analysis" || label == "analyse")
+                label = p.parent_path().filename().string();
+        }
+        if (label.empty() || label == "." || label == "..")
+            label = "run" + std::to_string(k + 1);
+        for (char& c : label)
+            if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'))
+                c = '_';
+        for (size_t q = 0; q < labels.size(); ++q)
+            if (labels[q] == label)
+                throw InputError("paper-compare: '" + dirs[q] + "' and '" + dirs[k] +
+                                 "' are both labelled '" + label +
+                                 "' (their data files and plot series would overwrite each "
+                                 "other); give each its own label with --names=A,B,...");
+        labels.push_back(label);
+    }
+    return labels;
+}
+
 nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& rd) {
     if (runs.empty())
         throw InputError("paper-compare needs at least one analysed run");
+    // q in the runs' own convention (figures.q_convention, "q = s1 - s2" or "q = (s1 - s2)/2"):
+    // the plot's q must be the one their M and the paper's 0.428 (a deviator) are in.
+    const auto deviator = [](const AnalysedRun& r) {
+        return r.figures.value("q_convention", "").rfind("q = s1 - s2", 0) == 0;
+    };
+    const bool dev = deviator(runs[0]);
+    for (const auto& r : runs)
+        if (deviator(r) != dev)
+            throw InputError("paper-compare: '" + runs[0].analysis.string() + "' and '" +
+                             r.analysis.string() +
+                             "' were analysed with different q conventions; analyse both with "
+                             "the same --paper.q_convention");
     std::string a, b, c, qp, eu;
     std::vector<double> p, e;
     std::ostringstream finals;
@@ -113,8 +161,9 @@ nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& 
         const std::string sep = k ? ", " : "plot ";
         a += sep + "'" + n + "_plate_stress.dat' u 1:2 w l lw 2 t '" + n + "'";
         b += sep + "'" + n + "_dem_series.dat' u 4:9 w lp pt 7 lw 2 t '" + n + "'";
-        qp += sep + "'" + n + "_dem_series.dat' u 12:13 w lp pt 7 t '" + n +
-              " black', '' u 20:21 w lp pt 6 dt 2 t '" + n + " blue'";
+        qp += sep + "'" + n + "_dem_series.dat' u " + (dev ? "12:14" : "12:13") + " w lp pt 7 t '" +
+              n + " black', '' u " + (dev ? "20:22" : "20:21") + " w lp pt 6 dt 2 t '" + n +
+              " blue'";
         eu += sep + "'" + n + "_dem_series.dat' u 4:15 w lp pt 7 t '" + n +
               " black', '' u 4:23 w lp pt 6 dt 2 t '" + n + " blue'";
         std::error_code ec;
@@ -149,10 +198,14 @@ nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& 
     if (any_liquid)
         draw("compare_fig13c_mean_dp",
              "set xlabel 'u_y / d'\nset ylabel 'mean liquid pressure change [Pa]'\n" + c + "\n");
-    draw("compare_fig13ef_q_p", "set xlabel \"p' [N/m]\"\nset ylabel 'q = (s_1 - s_2)/2 [N/m]'\n"
-                                "set key left top\n" +
-                                    qp +
-                                    ", x*0.428 w l dt 3 lc rgb 'gray40' t 'paper M = 0.428'\n");
+    // The paper's M = 0.428 is of the deviator (docs/analysis-paper.md): half of it in the
+    // Mohr-radius convention.
+    draw("compare_fig13ef_q_p", std::string("set xlabel \"p' [N/m]\"\nset ylabel '") +
+                                    (dev ? "q = s_1 - s_2" : "q = (s_1 - s_2)/2") +
+                                    " [N/m]'\nset key left top\n" + qp + ", x*" +
+                                    (dev ? "0.428" : "0.214") +
+                                    " w l dt 3 lc rgb 'gray40' t 'paper M = 0.428 (q = s_1 - "
+                                    "s_2)'\n");
     draw("compare_fig13gh_e_u", "set xlabel 'u_y / d'\nset ylabel 'void ratio e'\n" + eu + "\n");
     nlohmann::json fig;
     fig["runs"] = nlohmann::json::array();

@@ -23,6 +23,14 @@ struct AnalysedRun {
 // directory holding analysis/. InputError otherwise (says to run `mush-analyze paper` first).
 AnalysedRun load_analysed_run(const std::filesystem::path& dir, const std::string& name);
 
+// The label of each run directory: names[k] if given, else the directory's name, or the
+// name of the folder above a stage directory (`analysis`, which mush-analyze paper writes, or
+// `analyse`, which mush run writes); characters other than letters, digits, '-', '_' and '.'
+// become '_'. Two runs with one label would overwrite each other's files: InputError naming
+// both directories.
+std::vector<std::string> run_labels(const std::vector<std::string>& dirs,
+                                    const std::vector<std::string>& names);
+
 // Returns the summary figures written.
 nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& rd);
 

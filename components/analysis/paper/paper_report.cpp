@@ -141,9 +141,10 @@ void series_plots(const PaperResult& r, RunDirectory& rd) {
              (dev ? "q = s_1 - s_2" : "q = (s_1 - s_2)/2") +
              " [N/m]'\nset key left top\nplot 'dem_series.dat' u " + (dev ? "12:14" : "12:13") +
              " w lp pt 7 lc rgb 'black' t 'black circle', '' u " + (dev ? "20:22" : "20:21") +
-             " w lp pt 7 lc rgb 'blue' t 'blue circle', x*" +
-             M + " w l dt 2 lc rgb 'red' t 'fit M = " + std::string(M3) +
-             "', x*0.428 w l dt 3 lc rgb 'gray40' t 'paper M = 0.428'\n");
+             " w lp pt 7 lc rgb 'blue' t 'blue circle', x*" + M +
+             " w l dt 2 lc rgb 'red' t 'fit M = " + std::string(M3) + "', x*" +
+             (dev ? "0.428" : "0.214") +
+             " w l dt 3 lc rgb 'gray40' t 'paper M = 0.428 (q = s_1 - s_2)'\n");
     plot(rd, "fig13gh_e_u",
          "set xlabel 'u_y / d'\nset ylabel 'void ratio e'\nplot 'dem_series.dat' u 4:15 w lp "
          "pt 7 lc rgb 'black' t 'black circle', '' u 4:23 w lp pt 7 lc rgb 'blue' t 'blue "

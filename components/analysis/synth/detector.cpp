@@ -9,7 +9,16 @@ namespace mush::analysis {
 namespace {
 
 std::mt19937_64 rng_for(const DetectorModel& d, int frame, uint64_t stream, int row) {
-    std::seed_seq seq{d.seed, static_cast<uint64_t>(frame), stream, static_cast<uint64_t>(row)};
+    // std::seed_seq keeps 32 bits of each value: a seed's high word goes in as a value of its
+    // own (seeds below 2^32 keep the streams they always had).
+    const auto lo = static_cast<uint32_t>(d.seed), hi = static_cast<uint32_t>(d.seed >> 32);
+    const auto f = static_cast<uint32_t>(frame), st = static_cast<uint32_t>(stream),
+               rw = static_cast<uint32_t>(row);
+    if (hi == 0 && (stream >> 32) == 0) {
+        std::seed_seq seq{lo, f, st, rw};
+        return std::mt19937_64(seq);
+    }
+    std::seed_seq seq{lo, f, st, rw, hi, static_cast<uint32_t>(stream >> 32)};
     return std::mt19937_64(seq);
 }
 
@@ -22,7 +31,13 @@ void add_noise(Image& im, const DetectorModel& d, int frame, uint64_t stream) {
         for (int i = 0; i < im.width; ++i) {
             double v = std::max(0.0, double(r[i]));
             if (d.poisson) {
-                if (v < 1000) {
+                if (v <= 0) {
+                    // No counts. poisson_distribution needs a mean > 0; the draw it made here
+                    // (libstdc++'s: one number from the engine) is still taken, so that the
+                    // pixels after it keep their noise.
+                    rng.discard(1);
+                    v = 0;
+                } else if (v < 1000) {
                     std::poisson_distribution<long> p(v);
                     v = double(p(rng));
                 } else { // Gaussian limit of the Poisson law, much faster
