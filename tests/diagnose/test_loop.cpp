@@ -57,6 +57,7 @@ class LineModel final : public Model {
             c.upper = curvature_upper_;
             c.bound_reason = "c <= " + std::to_string(curvature_upper_);
         }
+        c.lower = curvature_lower;
         return {{"curvature", "c x^2", {c}},
                 {"step", "s [x > 0.6]", {{"s", "1", 0.0, 1e-2, ""}}},
                 {"oscillation", "o sin(6 pi x)", {{"o", "1", 0.0, 1e-2, ""}}}};
@@ -74,6 +75,9 @@ class LineModel final : public Model {
                                    sigma_ * (1 + noise_growth_ * std::max(0.0, c.effects[0][0])));
     }
     std::string noise_at_source() const override { return "sigma (1 + growth c)"; }
+    // A one-sided curvature (c >= 0, as gravity or a wall's presence): below its bound the
+    // model is not defined.
+    double curvature_lower = -std::numeric_limits<double>::infinity();
 
   private:
     double curvature_upper_, sigma_, noise_growth_;
@@ -192,7 +196,7 @@ TEST_CASE("a residual consistent with the noise gets nothing added", "[diagnose]
     LoopSettings s;
     const Diagnosis d = run_loop(m, s);
     INFO("base chi2 " << d.base.chi2 << " for " << d.base.dof << " dof");
-    REQUIRE(gsl_cdf_chisq_Q(d.base.chi2, d.base.dof) >= s.attribution.alpha);
+    REQUIRE(gsl_cdf_chisq_Q(d.base.chi2, d.base.dof) >= s.explained_p);
     CHECK(d.added.empty());
     CHECK(d.verdict == verdict_explained);
     CHECK(d.stop_reason.find("consistent with the noise floor") != std::string::npos);
@@ -335,4 +339,94 @@ TEST_CASE("with the noise known the calibrated chi2 is the chi2", "[diagnose]") 
     CHECK(r.chi2 == Approx(3.0));
     CHECK(r.chi2_calibrated == Approx(3.0));
     CHECK(r.p_noise == Approx(gsl_cdf_chisq_Q(3.0, 2)));
+}
+
+TEST_CASE("a one-sided effect whose signature fits with the wrong sign explains nothing",
+          "[diagnose]") {
+    // The truth curves down (c = -0.3); the curvature candidate allows c >= 0 only. Its
+    // unbounded projection explained most of chi2 with c = -0.3 and was called significant;
+    // the loop then refitted it from there, the fit sat at c = 0 and the loop stopped without
+    // trying anything else.
+    for (bool refit : {false, true}) {
+        Truth t;
+        t.curvature = -0.3;
+        LineModel m(t, 0.01, 7);
+        m.curvature_lower = 0.0;
+        LoopSettings s;
+        s.attribution.refit = refit;
+        const Diagnosis d = run_loop(m, s);
+        INFO("refit attribution " << refit);
+        REQUIRE_FALSE(d.steps.empty());
+        for (const auto& a : d.steps.front().candidates)
+            if (a.name == "curvature") {
+                CHECK_FALSE(a.significant);
+                CHECK(a.explained_fraction == Approx(0.0).margin(1e-9));
+                REQUIRE(a.amplitudes.size() == 1);
+                CHECK(a.amplitudes[0] >= 0.0);
+            }
+        for (int k : d.added)
+            CHECK(k != 0);
+    }
+}
+
+TEST_CASE("a fit started beyond a bound moves back inside to the optimum", "[diagnose]") {
+    Truth t;
+    t.curvature = 0.6;
+    const LineModel m(t, 0.01, 7, 40, 1.0); // c <= 1
+    Configuration start = m.base_configuration();
+    start.effects[0][0] = 2.0; // a linearised amplitude past the bound
+    const FitResult f = fit_model(m, start, {0});
+    CHECK(value_of(f, "curvature.c") == Approx(0.6).margin(0.065));
+    CHECK(f.bound.back().empty());
+}
+
+TEST_CASE("the noise guard and the verdict agree: a residual called noise is explained",
+          "[diagnose]") {
+    // 400 observables and an oscillation of 0.6 sigma (worth a chi2 of about 72, which its own
+    // tests find significant): the base chi2 (398 dof) falls on either side of explained_p
+    // (0.01) and often between alpha (1e-3) and it, where the guard had stopped with
+    // "consistent with the noise floor" and the verdict then said "no known effect explains
+    // the residual". Now the guard is the verdict's test: there the oscillation is added.
+    int guarded = 0, window = 0;
+    for (unsigned seed = 1; seed <= 24; ++seed) {
+        Truth t;
+        t.oscillation = 0.006;
+        const LineModel m(t, 0.01, seed, 400);
+        LoopSettings s;
+        const Diagnosis d = run_loop(m, s);
+        const double p = gsl_cdf_chisq_Q(d.base.chi2, d.base.dof);
+        INFO("seed " << seed << ", base p " << p << ", " << d.stop_reason);
+        if (d.stop_reason.find("consistent with the noise floor") != std::string::npos) {
+            ++guarded;
+            CHECK(p >= s.explained_p);
+            CHECK(d.verdict == verdict_explained);
+            CHECK(d.added.empty());
+        }
+        if (p >= s.attribution.alpha && p < s.explained_p) {
+            ++window;
+            REQUIRE(d.added.size() == 1);
+            CHECK(d.steps.front().added_name == "oscillation");
+            CHECK(d.verdict == verdict_explained);
+        }
+    }
+    CHECK(guarded > 0);
+    CHECK(window > 0);
+}
+
+TEST_CASE("a candidate that a refit cannot test is not refitted: too few observables",
+          "[diagnose]") {
+    // 4 observables: the base line (2) with a pair of candidates (2) leaves no degree of
+    // freedom; the refit attribution threw for it (fit_model: 4 observables cannot fit 4).
+    Truth t;
+    t.curvature = 0.3;
+    const LineModel m(t, 0.01, 7, 4);
+    LoopSettings s;
+    s.attribution.refit = true;
+    s.attribution.max_combination = 2;
+    Diagnosis d;
+    REQUIRE_NOTHROW(d = run_loop(m, s));
+    for (const auto& step : d.steps)
+        for (const auto& a : step.candidates)
+            if (a.effects.size() == 2)
+                CHECK_FALSE(a.significant);
 }

@@ -3,9 +3,11 @@
 #include "diagnose/residual.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_multifit.h>
+#include <limits>
 
 namespace mush::diagnose {
 namespace {
@@ -41,6 +43,76 @@ double projected_chi2(const Eigen::MatrixXd& A, const std::vector<double>& r, in
     gsl_vector_free(y);
     gsl_matrix_free(X);
     return chi2;
+}
+
+// The same fit with the last `lo.size()` coefficients kept inside [lo, hi] (the candidates'
+// physical ranges, relative to their current values; the free parameters' columns before them
+// are not bounded). Exact for a convex quadratic: the optimum lies inside one face of the box,
+// so every face (each bounded coefficient free, at its lower or at its upper bound) is solved
+// and the best feasible one kept; a candidate has one or two parameters, so that is 3^k <= 81
+// small fits. The unbounded fit when it is inside (the usual case, and then the same numbers).
+double bounded_chi2(const Eigen::MatrixXd& A, const std::vector<double>& r,
+                    const std::vector<double>& lo, const std::vector<double>& hi,
+                    std::vector<double>* coef) {
+    const int k = int(lo.size()), kf = int(A.cols()) - k;
+    const auto inside = [&](const std::vector<double>& c) {
+        for (int j = 0; j < k; ++j)
+            if (!(c[size_t(j)] >= lo[size_t(j)] && c[size_t(j)] <= hi[size_t(j)]))
+                return false;
+        return true;
+    };
+    std::vector<double> free_coef;
+    const double chi2 = projected_chi2(A, r, k, &free_coef);
+    if (inside(free_coef) || k > 4) {
+        *coef = free_coef;
+        return chi2;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    int faces = 1;
+    for (int j = 0; j < k; ++j)
+        faces *= 3;
+    for (int face = 1; face < faces; ++face) {            // face 0 (all free) is the fit above
+        std::vector<int> side(static_cast<size_t>(k), 0); // 0 free, 1 at lo, 2 at hi
+        bool finite = true;
+        for (int j = 0, f = face; j < k; ++j, f /= 3) {
+            side[size_t(j)] = f % 3;
+            const double b = side[size_t(j)] == 1 ? lo[size_t(j)] : hi[size_t(j)];
+            finite = finite && (side[size_t(j)] == 0 || std::isfinite(b));
+        }
+        if (!finite)
+            continue;
+        std::vector<double> rr = r;
+        std::vector<int> free_cols;
+        std::vector<double> c(size_t(k), 0.0);
+        for (int j = 0; j < k; ++j) {
+            if (side[size_t(j)] == 0) {
+                free_cols.push_back(j);
+                continue;
+            }
+            c[size_t(j)] = side[size_t(j)] == 1 ? lo[size_t(j)] : hi[size_t(j)];
+            for (size_t i = 0; i < rr.size(); ++i)
+                rr[i] -= A(Eigen::Index(i), kf + j) * c[size_t(j)];
+        }
+        double chi2_face = 0;
+        if (kf + int(free_cols.size()) == 0) {
+            for (double v : rr)
+                chi2_face += v * v;
+        } else {
+            Eigen::MatrixXd B(A.rows(), kf + Eigen::Index(free_cols.size()));
+            B.leftCols(kf) = A.leftCols(kf);
+            for (size_t q = 0; q < free_cols.size(); ++q)
+                B.col(kf + Eigen::Index(q)) = A.col(kf + free_cols[q]);
+            std::vector<double> fc;
+            chi2_face = projected_chi2(B, rr, int(free_cols.size()), &fc);
+            for (size_t q = 0; q < free_cols.size(); ++q)
+                c[size_t(free_cols[q])] = fc[q];
+        }
+        if (inside(c) && chi2_face < best) {
+            best = chi2_face;
+            *coef = c;
+        }
+    }
+    return best;
 }
 
 } // namespace
@@ -82,8 +154,18 @@ std::vector<Attribution> attribute(const Model& model, const FitResult& current,
         for (int c = 0; c < a.parameters; ++c)
             for (size_t i = 0; i < m.size(); ++i)
                 A(i, kf + c) = S(i, cols[c]) / m.noise[i];
+        // Each amplitude within its parameter's physical range: a one-sided effect (gravity,
+        // a wall's presence) whose signature fits the residual with a negative amplitude
+        // explains nothing, as the model (which predicts off below off) says.
+        std::vector<double> lo, hi;
+        for (int c = 0; c < a.parameters; ++c) {
+            const auto [k, j] = pairs[cols[c]];
+            const ParameterSpec& ps = effects[k].parameters[size_t(j)];
+            lo.push_back(ps.lower - current.config.effects[k][j]);
+            hi.push_back(ps.upper - current.config.effects[k][j]);
+        }
         std::vector<double> coef;
-        const double chi2_with = projected_chi2(A, r, a.parameters, &coef);
+        const double chi2_with = bounded_chi2(A, r, lo, hi, &coef);
         a.delta_chi2 = std::max(0.0, chi2_now - chi2_with);
         a.explained_fraction = chi2_now > 0 ? a.delta_chi2 / chi2_now : 0.0;
         a.p_value = gsl_cdf_chisq_Q(a.delta_chi2, a.parameters);
@@ -103,7 +185,11 @@ std::vector<Attribution> attribute(const Model& model, const FitResult& current,
             const auto [k, j] = pairs[cols[c]];
             a.amplitudes.push_back(current.config.effects[k][j] + coef[c]);
         }
-        if (s.refit) {
+        // A refit needs more observables than free parameters (a step wedge of 3 steps and 2
+        // sets has 6, and the base with two 2-parameter effects 6 too): such a candidate cannot
+        // be tested by one and keeps the linear score, whose lack-of-fit test has no degrees of
+        // freedom left either (p = 1: not significant).
+        if (s.refit && m.size() > current.values.size() + size_t(a.parameters)) {
             Configuration start = current.config;
             std::vector<int> on = active;
             for (int c = 0; c < a.parameters; ++c) {

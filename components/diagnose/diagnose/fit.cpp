@@ -120,7 +120,16 @@ FitResult fit_model(const Model& model, const Configuration& start, const std::v
     if (n <= k)
         throw InputError("diagnose: " + std::to_string(n) + " observables cannot fit " +
                          std::to_string(k) + " free parameters");
-    Problem problem{&model, &observed, &free, start};
+    // The fit starts inside the physical range: from a start beyond a bound (a linearised
+    // amplitude past it) every step near x = 0 would be clamped to the bound, chi2 flat, and
+    // the fit stuck there (a presence in [0, 1] started at 1.4 stayed at 1 with the optimum at
+    // 0.8).
+    Configuration inside = start;
+    for (size_t j = 0; j < k; ++j) {
+        double& v = slot(inside, free.index[j]);
+        v = std::clamp(v, free.spec[j].lower, free.spec[j].upper);
+    }
+    Problem problem{&model, &observed, &free, inside};
     // GSL's default handler aborts the process; a failed fit is reported through its status.
     gsl_set_error_handler_off();
 

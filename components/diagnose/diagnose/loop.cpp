@@ -41,19 +41,17 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             break;
         }
         step.candidates = attribute(model, current, d.added, s.attribution);
-        const Attribution* best = nullptr;
+        std::vector<const Attribution*> significant;
         for (const auto& a : step.candidates)
-            if (a.effects.size() == 1 && a.significant) {
-                best = &a;
-                break;
-            }
+            if (a.effects.size() == 1 && a.significant)
+                significant.push_back(&a);
         for (const auto& a : step.candidates)
             if (a.effects.size() == 1)
                 say(log,
                     "  candidate " + a.name + ": explains " + fmt("%.3f", a.explained_fraction) +
                         ", p_noise " + fmt("%.3g", a.p_value) + ", p_lack_of_fit " +
                         fmt("%.3g", a.p_lack_of_fit) + (a.significant ? " (significant)" : ""));
-        if (!best) {
+        if (significant.empty()) {
             d.stop_reason = "no remaining candidate is significant";
             d.steps.push_back(std::move(step));
             break;
@@ -67,8 +65,15 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         // hold an effect that a candidate's own tests find. A plate tilt of 0.18 rad (error
         // 1.36 x a 3-member floor, calibrated p 0.13) is one: plate_tilt explained 0.65 of
         // chi2 at p 4e-12 (lack of fit 3e-10), and the calibrated guard added nothing.
+        // It is the verdict's own test (error within explained_factor of the floor, p of at
+        // least explained_p) on that strict chi2, so a residual it calls noise is one the
+        // verdict calls explained (the calibrated p is never below the exact one). At alpha it
+        // had stopped on residuals the verdict then called unexplained (p between alpha and
+        // explained_p): "consistent with the noise floor" and "no known effect explains the
+        // residual" in one report.
         const double p_noise = res.dof > 0 ? gsl_cdf_chisq_Q(res.chi2, res.dof) : 0.0;
-        if (s.stop_at_noise && p_noise >= s.attribution.alpha) {
+        if (s.stop_at_noise && p_noise >= s.explained_p &&
+            res.error <= s.explained_factor * res.noise_floor) {
             d.stop_reason = "the residual is consistent with the noise floor (chi2 " +
                             fmt("%.4g", res.chi2) + " for " + std::to_string(res.dof) +
                             " degrees of freedom, p = " + fmt("%.3g", p_noise) +
@@ -76,18 +81,40 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             d.steps.push_back(std::move(step));
             break;
         }
-        // Switch it on from its linearised amplitude and refit every free parameter.
-        Configuration start = current.config;
-        for (size_t j = 0; j < best->amplitudes.size(); ++j)
-            start.effects[best->effects[0]][j] = best->amplitudes[j];
-        std::vector<int> active = d.added;
-        active.push_back(best->effects[0]);
-        FitResult refit = best->refitted ? best->fit : fit_model(model, start, active);
-        const double drop = current.chi2 - refit.chi2;
-        step.refit_delta_chi2 = drop;
-        step.refit_p_value = drop > 0 ? gsl_cdf_chisq_Q(drop, best->parameters) : 1.0;
-        if (!(step.refit_p_value < s.attribution.alpha)) {
-            d.stop_reason = "the refit with " + best->name + " does not lower chi2 significantly";
+        // Switch on the best significant candidate from its linearised amplitude and refit
+        // every free parameter; when its refit does not lower chi2 significantly (a nonlinear
+        // effect whose linear score overstated it), the next significant one is tried.
+        const Attribution* best = nullptr;
+        FitResult refit;
+        std::vector<int> active;
+        std::string refused;
+        for (const Attribution* cand : significant) {
+            Configuration start = current.config;
+            for (size_t j = 0; j < cand->amplitudes.size(); ++j)
+                start.effects[cand->effects[0]][j] = cand->amplitudes[j];
+            std::vector<int> on = d.added;
+            on.push_back(cand->effects[0]);
+            FitResult f = cand->refitted ? cand->fit : fit_model(model, start, on);
+            const double drop = current.chi2 - f.chi2;
+            const double p_drop = drop > 0 ? gsl_cdf_chisq_Q(drop, cand->parameters) : 1.0;
+            if (p_drop < s.attribution.alpha) {
+                best = cand;
+                refit = std::move(f);
+                active = std::move(on);
+                step.refit_delta_chi2 = drop;
+                step.refit_p_value = p_drop;
+                break;
+            }
+            say(log, "  the refit with " + cand->name + " lowers chi2 by " + fmt("%.4g", drop) +
+                         " (p " + fmt("%.3g", p_drop) + "): not significant, not added");
+            refused += (refused.empty() ? "" : ", ") + cand->name;
+            if (cand == significant.front()) {
+                step.refit_delta_chi2 = drop;
+                step.refit_p_value = p_drop;
+            }
+        }
+        if (!best) {
+            d.stop_reason = "the refit with " + refused + " does not lower chi2 significantly";
             d.steps.push_back(std::move(step));
             break;
         }
@@ -121,9 +148,12 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
                 n[i] = std::min(n[i], m.noise[i]);
             return n;
         };
-        Observables at = m;
+        // `used`: the noise the current fit was weighted by. The final fit is judged against
+        // that same noise, also when the third pass still moved (then the noise at its new
+        // configuration, which no fit was weighted by, is not asked for: an ensemble saved).
+        Observables used = m, at = m;
         at.noise = smaller_noise(model.noise_at(current.config));
-        for (int pass = 0; pass < 3 && at.noise.size() == m.size() && at.noise != m.noise;
+        for (int pass = 0; pass < 3 && at.noise.size() == m.size() && at.noise != used.noise;
              ++pass) {
             const FitResult refit = fit_model(model, current.config, d.added, &at);
             bool moved = false;
@@ -134,7 +164,8 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
                          std::to_string(pass + 1) + "): chi2 " + fmt("%.4g", refit.chi2) +
                          (moved ? ", moved" : ", settled"));
             current = refit;
-            if (!moved)
+            used = at;
+            if (!moved || pass == 2)
                 break;
             at.noise = smaller_noise(model.noise_at(current.config));
         }
@@ -143,7 +174,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         // make a residual look like noise (with 3 members a side wall's ensemble on one
         // assembly put the floor at 8.4 x the base's and read "explained" for an error that had
         // not halved).
-        d.final = summarize_residual(at, current.prediction, int(current.values.size()));
+        d.final = summarize_residual(used, current.prediction, int(current.values.size()));
         d.final_at_base_noise = summarize_residual(m, current.prediction, int(current.values.size()));
         if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
             say(log, "final fit against the noise at its configuration: floor " +

@@ -25,7 +25,10 @@ std::string num(double v, const char* f = "%.4g") {
 // Signature ensembles: friction (key -1) at its step; effect parameter u at 2^octave steps
 // (key u * 16 + octave, octaves 0..max_octave), or at -2^octave steps (key u * 16 + 8 + octave,
 // the negative side of a two-sided effect).
-constexpr int max_octave = 4;
+// Octave 5 (32 steps) brackets gravity up to its bound (9.81 m/s^2 is 19.6 steps of 0.5; at
+// 4 octaves the prediction beyond 8 m/s^2 was extrapolated from the 4-8 segment); the keys
+// hold octaves up to 7.
+constexpr int max_octave = 5;
 int unit_key(int u, int octave, bool negative = false) {
     return u < 0 ? -1 : u * 16 + (negative ? 8 : 0) + octave;
 }
