@@ -3,8 +3,9 @@
 #include "lbm/solver.hpp"
 
 #include <catch2/catch.hpp>
-#include <filesystem>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <unistd.h>
 
 using namespace mush::lbm;
@@ -33,6 +34,58 @@ TEST_CASE("liquid at rest stays at rest, dp = 0, no force") {
         CHECK(std::abs(dp) < 1e-9);
     for (double v : s.velocity())
         CHECK(std::abs(v) < 1e-15);
+}
+
+TEST_CASE("a one-sided wall in liquid at rest feels no force: the wall force is of the "
+          "pressure change") {
+    // A row of fixed-wall nodes on the south edge wall: liquid above it only. The momentum
+    // exchange with the full populations gave each node rho0 c_s^2 dx t (the lattice's own
+    // reference pressure), which changes with dt.
+    const size_t nx = 12, ny = 8;
+    Solver s(small(nx, ny));
+    std::vector<NodeKind> kind(nx * ny, NodeKind::Liquid);
+    for (size_t i = 0; i < nx; ++i)
+        kind[i] = NodeKind::FixedWall;
+    s.set_node_kind(kind);
+    s.run(20);
+    const auto f = s.hydro_force();
+    const double reference = s.units().pressure_scale() * 40e-6 * 180e-6; // rho0 c_s^2 dx t
+    REQUIRE(reference > 1e-9);
+    for (size_t i = 0; i < nx; ++i) {
+        CHECK(std::abs(f[2 * i]) < 1e-12 * reference);
+        CHECK(std::abs(f[2 * i + 1]) < 1e-12 * reference);
+    }
+    // A pressure change dp on it pushes with dp dx t (the gauge pressure the solver reports).
+    s.initialise_uniform(2948 * 1.001, 0, 0);
+    s.set_node_kind(kind);
+    s.step();
+    const auto g = s.hydro_force();
+    const double dp = s.pressure_change()[5 * nx + 5];
+    CHECK(g[2 * 5 + 1] == Approx(-dp * 40e-6 * 180e-6).epsilon(2e-3));
+}
+
+TEST_CASE("bad initial velocities and Zou-He edge values are refused") {
+    Solver s(small(8, 8));
+    std::vector<double> rho(64, 2948.0), u(128, 0.0);
+    u[7] = std::nan("");
+    CHECK_THROWS_WITH(s.initialise(rho, u),
+                      Catch::Contains("node 3") && Catch::Contains("must be finite"));
+    u[7] = 1.5 * s.units().velocity_scale(); // faster than a lattice spacing per step
+    CHECK_THROWS_WITH(s.initialise(rho, u), Catch::Contains("below one lattice spacing"));
+    SolverParameters p = small(8, 8);
+    p.edges = {Edge::ZouHePressure, Edge::Outflow, Edge::Wall, Edge::Wall};
+    p.edge_value = {-1.01 * s.units().pressure_scale(), 0, 0, 0}; // a negative density
+    CHECK_THROWS_WITH(Solver(p), Catch::Contains("lbm.edge_west_value") &&
+                                     Catch::Contains("above -rho0 c_s^2"));
+    p.edge_value = {std::nan(""), 0, 0, 0};
+    CHECK_THROWS_WITH(Solver(p), Catch::Contains("must be finite"));
+    p.edges = {Edge::ZouHeVelocity, Edge::Outflow, Edge::Wall, Edge::Wall};
+    p.edge_value = {0.0, 0, 0, 0};
+    {
+        const Solver probe(p);
+        p.edge_value = {probe.units().velocity_scale(), 0, 0, 0}; // lattice speed 1
+    }
+    CHECK_THROWS_WITH(Solver(p), Catch::Contains("speed of sound"));
 }
 
 TEST_CASE("pressure change is (rho - rho0) c_s^2 in Pa (Eq. 10)") {

@@ -103,6 +103,25 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
     if (p_.collision != CollisionModel::BGK && !(p_.trt_magic > 0))
         throw InputError("TRT magic parameter must be positive, got " +
                          std::to_string(p_.trt_magic));
+    // Zou-He edge values: a pressure change that would make the density negative, a speed of
+    // the lattice's own (or beyond: the velocity edge divides by 1 - u), or NaN would run and
+    // give NaN populations.
+    for (int e = 0; e < 4; ++e) {
+        const double v = p_.edge_value[e];
+        const std::string key = std::string("lbm.edge_") + edge_name(e) + "_value";
+        if (p_.edges[e] == Edge::ZouHePressure &&
+            !(std::isfinite(v) && 1.0 + v / units_.pressure_scale() > 0))
+            throw InputError(
+                key + " = " + std::to_string(v) +
+                " Pa: a Zou-He pressure change must be finite and above -rho0 c_s^2 = " +
+                std::to_string(-units_.pressure_scale()) + " Pa");
+        if (p_.edges[e] == Edge::ZouHeVelocity &&
+            !(std::isfinite(v) && std::abs(v / units_.velocity_scale()) < 1.0 / std::sqrt(3.0)))
+            throw InputError(key + " = " + std::to_string(v) +
+                             " m/s: a Zou-He velocity must be finite and below the lattice's "
+                             "speed of sound c_s = " +
+                             std::to_string(units_.velocity_scale() / std::sqrt(3.0)) + " m/s");
+    }
     lat_ = Lattice(p_.nx, p_.ny);
     // MUSH_LBM_NO_AVX2 runs the baseline build, MUSH_LBM_NO_AVX512 at most the AVX2 one (tests
     // compare them bit for bit)
@@ -340,6 +359,13 @@ void Solver::initialise(std::span<const double> density, std::span<const double>
         if (!(rho > 0) || !std::isfinite(rho))
             throw InputError("LBM initialise: density must be positive and finite");
         const double ux = velocity[2 * i] / vs, uy = velocity[2 * i + 1] / vs;
+        // std::max(v, NaN) is v: a NaN velocity would pass the Mach check below unseen.
+        if (!(std::isfinite(ux) && std::isfinite(uy)) || std::hypot(ux, uy) >= 1.0)
+            throw InputError("LBM initialise: the velocity at node " + std::to_string(i) + " (" +
+                             std::to_string(velocity[2 * i]) + ", " +
+                             std::to_string(velocity[2 * i + 1]) +
+                             ") m/s must be finite and below one lattice spacing per step (" +
+                             std::to_string(vs) + " m/s)");
         vmax = std::max(vmax, std::hypot(velocity[2 * i], velocity[2 * i + 1]));
         double heq[d2q9::q];
         d2q9::equilibrium_deviation(rho - 1.0, p_.incompressible ? 1.0 : rho, ux, uy, heq);

@@ -70,7 +70,13 @@ inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, dou
         }
         L.f[i][l.wall] = back;
         if (accumulate_force && l.force_node >= 0) {
-            const double sum = out + back + 2.0 * d2q9::w[i]; // f_opp^* + f_i
+            // f_opp^* + f_i less 2 w_i: the momentum exchange relative to the reference state
+            // rho0, so the force is that of the pressure change (the gauge pressure the solver
+            // reports) and the shear. With the full populations a one-sided wall (the push
+            // plate, a channel's lid) also carried rho0 c_s^2 x its length, a pressure that
+            // exists only in lattice units and changes with dt (1.6e-6 N on a lid whose shear
+            // was 1.8e-8 N). On a closed body the two agree.
+            const double sum = out + back; // h = f - w
             force_x[l.force_node] -= sum * d2q9::cx[i];
             force_y[l.force_node] -= sum * d2q9::cy[i];
         }
