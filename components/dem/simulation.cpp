@@ -37,11 +37,32 @@ Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
 Simulation::Simulation(Parameters p) { set_parameters(p); }
 
 void Simulation::set_parameters(const Parameters& p) {
-    if (!(p.thickness > 0))
-        throw InputError("dem thickness must be > 0 m");
-    if (!(p.dt >= 0) || !std::isfinite(p.dt))
-        throw InputError("dem dt must be finite and >= 0 s (0: dt_safety * critical), not " +
-                         std::to_string(p.dt));
+    // The same ranges the options take (app/config.cpp): a snapshot's stored parameters come
+    // here too, and are checked only to be finite there (kappa 0 is an infinite shear
+    // stiffness, NaN forces reported as an unstable dt; damping above 1 feeds energy in).
+    const auto need = [](bool ok, const std::string& what, double v) {
+        if (!ok)
+            throw InputError("dem parameters: " + what + ", not " + std::to_string(v));
+    };
+    const auto& cp = p.contact;
+    need(p.thickness > 0 && std::isfinite(p.thickness), "thickness must be > 0 m", p.thickness);
+    need(p.dt >= 0 && std::isfinite(p.dt), "dt must be finite and >= 0 s (0: dt_safety * critical)",
+         p.dt);
+    need(p.dt > 0 || (p.dt_safety > 0 && p.dt_safety <= 1),
+         "dt_safety must lie in (0, 1] when dt = 0", p.dt_safety);
+    need(p.local_damping >= 0 && p.local_damping < 1, "local damping must lie in [0, 1)",
+         p.local_damping);
+    need(cp.kn_elastic > 0 && std::isfinite(cp.kn_elastic), "k_n,e must be > 0 N/m", cp.kn_elastic);
+    need(cp.kappa > 0 && std::isfinite(cp.kappa), "kappa (k_n / k_s) must be > 0", cp.kappa);
+    for (const auto& [name, v] : {std::pair{"k_n,p", cp.kn_plastic},
+                                  {"k_n,mem", cp.kn_membrane},
+                                  {"k_n,wall", cp.kn_wall},
+                                  {"U_y - U_0", cp.yield_overlap},
+                                  {"friction", cp.friction},
+                                  {"rolling", cp.rolling},
+                                  {"wall friction", cp.wall_friction},
+                                  {"wall rolling", cp.wall_rolling}})
+        need(v >= 0 && std::isfinite(v), std::string(name) + " must be finite and >= 0", v);
     params_ = p;
     gravity_mass_.clear();
     critical_dt_ = 0;
@@ -684,7 +705,10 @@ std::vector<PairState> Simulation::pair_states() const {
 
 std::vector<WallPairState> Simulation::wall_pair_states() const {
     std::vector<WallPairState> out;
-    for (const auto& s : wall_pairs_)
+    // As pair_states(): restored but not yet merged (no step since restore()): those. A snapshot
+    // written then had lost every wall contact's shear and rolling history.
+    const auto& source = pending_wall_pairs_.empty() ? wall_pairs_ : pending_wall_pairs_;
+    for (const auto& s : source)
         if (s.shear_force != 0 || s.rolling_moment != 0)
             out.push_back(s);
     return out;

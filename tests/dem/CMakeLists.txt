@@ -29,3 +29,25 @@ mush_add_catch_test(test_dem_snapshot_restart test_snapshot_restart.cpp LIBS mus
 mush_add_catch_test(test_dem_measurement test_measurement.cpp LIBS mush_dem LABELS dem)
 mush_add_catch_test(test_dem_size_gradient test_size_gradient.cpp LIBS mush_dem LABELS dem TIMEOUT 120)
 mush_add_catch_test(test_dem_placement test_placement.cpp LIBS mush_dem LABELS dem TIMEOUT 120)
+
+# A shear run from a stored sample takes the dem.* keys set by hand (it had ignored them) and
+# refuses a thickness other than the sample's (its grains' masses carry it).
+set(_dem_cli ${CMAKE_CURRENT_BINARY_DIR}/cli)
+add_test(NAME dem.cli.generate_small
+         COMMAND mush-dem --run.mode=generate --sample.preset=C --sample.scale=0.08
+                 --generate.measurement_circles=20 --out=${_dem_cli}/generate)
+set_tests_properties(dem.cli.generate_small PROPERTIES LABELS "dem" TIMEOUT 120
+                     ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_SETUP dem_cli_sample)
+add_test(NAME dem.cli.sample_takes_set_keys
+         COMMAND sh -c "$<TARGET_FILE:mush-dem> --run.mode=shear --run.input=${_dem_cli}/generate/sample.h5 \
+                 --dem.friction=0.2 --shear.max_steps=20 --out=${_dem_cli}/shear && \
+                 grep -q 'dem.friction = 0.200000 (set) replaces the 0.050000' ${_dem_cli}/shear/log.txt")
+set_tests_properties(dem.cli.sample_takes_set_keys PROPERTIES LABELS "dem" TIMEOUT 120
+                     ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_REQUIRED dem_cli_sample)
+add_test(NAME dem.cli.sample_refuses_thickness
+         COMMAND mush-dem --run.mode=shear --run.input=${_dem_cli}/generate/sample.h5
+                 --dem.thickness=0.5 --shear.max_steps=20 --out=${_dem_cli}/shear_bad)
+set_tests_properties(dem.cli.sample_refuses_thickness PROPERTIES LABELS "dem" TIMEOUT 120
+                     ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_REQUIRED dem_cli_sample
+                     PASS_REGULAR_EXPRESSION "dem.thickness = 0.500000 m, but .* was generated at 1.000000 m")
+

@@ -3,6 +3,7 @@
 // the options a snapshot keeps; the generation's walls kept for the shear stage.
 #include "generate/sample.hpp"
 #include "io/snapshot.hpp"
+#include "measure/measurement_circle.hpp"
 #include "walls/push_plate.hpp"
 
 #include <catch2/catch.hpp>
@@ -55,6 +56,68 @@ TEST_CASE("restart from a snapshot continues bit for bit") {
         plastic += c.residual_overlap > 0 ? 1 : 0;
     CHECK(plastic > 0);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a snapshot written right after a restart keeps the walls' contact history") {
+    // Read, write again before any step, read, run on: the same run. The walls' shear and
+    // rolling history waits for the first rebuild after a restore, and was not written then
+    // (the grains' was): the second restart lost it.
+    SampleSpec spec;
+    spec.scale = 0.12;
+    spec.measurement_circles = 20;
+    spec.shear.dt = 2e-4;
+    GenerationReport rep;
+    Simulation sim = generate_sample(spec, rep);
+    add_push_plate(sim, 0.2, 0.8, 2e-3);
+    const auto dir = std::filesystem::temp_directory_path() / "mush_dem_rewrite_test";
+    std::filesystem::create_directories(dir);
+    sim.advance(300);
+    REQUIRE_FALSE(sim.wall_pair_states().empty()); // the plate's contacts slide
+    io::write_snapshot(sim, dir / "a.h5");
+    Simulation once = io::read_snapshot(dir / "a.h5");
+    CHECK(once.wall_pair_states().size() == sim.wall_pair_states().size());
+    io::write_snapshot(once, dir / "b.h5");
+    Simulation twice = io::read_snapshot(dir / "b.h5");
+    sim.advance(300);
+    twice.advance(300);
+    bool same = true;
+    for (size_t b = 0; b < sim.bodies().size(); ++b)
+        same = same && sim.bodies().position[b] == twice.bodies().position[b] &&
+               sim.bodies().angular_velocity[b] == twice.bodies().angular_velocity[b];
+    CHECK(same);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a generated sample's packing fraction takes the contacts' overlaps out") {
+    // The generation measures its packing after the shear-stage parameters are switched in,
+    // when the contact list is empty until the next step: the lenses were not subtracted.
+    SampleSpec spec;
+    spec.scale = 0.12;
+    spec.measurement_circles = 200;
+    GenerationReport rep;
+    Simulation sim = generate_sample(spec, rep);
+    // The report's own circles: its diameter, centres over the compressed box (about the
+    // pack's centroid), measured on the sample as it is saved and on a copy stepped once.
+    Vec2 mid{0, 0};
+    for (const auto& x : sim.bodies().position)
+        mid += x;
+    mid /= double(sim.bodies().size());
+    Simulation probe = sim;
+    probe.step();
+    const Measurer on_sample(sim), on_probe(probe);
+    const double D = rep.measurement_diameter;
+    double without_lenses = 0, with_lenses = 0;
+    const int n = 50;
+    for (int k = 0; k < n; ++k) {
+        const double u = (k % 7) / 6.0 - 0.5, v = (k / 7 % 7) / 6.0 - 0.5;
+        const Vec2 c = mid + Vec2{(rep.box_width - D) * u, (rep.box_height - D) * v};
+        without_lenses += on_sample.measure(c, 0.5 * D).packing_fraction / n;
+        with_lenses += on_probe.measure(c, 0.5 * D).packing_fraction / n;
+    }
+    INFO("report " << rep.packing_fraction << ", without lenses " << without_lenses << ", with "
+                   << with_lenses);
+    REQUIRE(without_lenses - with_lenses > 0.003); // the generated pack overlaps
+    CHECK(std::abs(rep.packing_fraction - with_lenses) < 0.25 * (without_lenses - with_lenses));
 }
 
 TEST_CASE("a snapshot keeps gravity, buoyancy and window friction for the restart") {

@@ -24,6 +24,59 @@ namespace mush::dem::app {
 
 namespace {
 
+// A shear run from a stored sample keeps the sample's parameters, except the keys set by hand
+// (in the INI or on the command line): those win, as a PFC or LAMMPS user changes a property
+// after restoring a state. Until session 21 they were ignored without a word (a sample
+// sheared with --dem.friction=0.2 ran at the friction it was generated with); dt, damping,
+// window friction and the membrane's reference are set above. The thickness sets the grains'
+// masses, which the sample fixed: a different one is refused. dem.yield_increment and
+// dem.initial_contact_force are not among them: the generation turned them into the sample's
+// U_0, U_y = U_0 + the increment, F_y and F_N, which are stored (generate again to change them).
+void apply_set_contact_keys(const Options& opts, Parameters& p, const std::string& sample,
+                            Log& log) {
+    const Parameters wanted = shear_parameters(opts);
+    using Field = double& (*)(Parameters&);
+    const std::pair<const char*, Field> keys[] = {
+        {"dem.kn_elastic", [](Parameters& q) -> double& { return q.contact.kn_elastic; }},
+        {"dem.kn_plastic", [](Parameters& q) -> double& { return q.contact.kn_plastic; }},
+        {"dem.kn_membrane", [](Parameters& q) -> double& { return q.contact.kn_membrane; }},
+        {"dem.kn_wall", [](Parameters& q) -> double& { return q.contact.kn_wall; }},
+        {"dem.kappa", [](Parameters& q) -> double& { return q.contact.kappa; }},
+        {"dem.friction", [](Parameters& q) -> double& { return q.contact.friction; }},
+        {"dem.rolling", [](Parameters& q) -> double& { return q.contact.rolling; }},
+        {"dem.wall_friction", [](Parameters& q) -> double& { return q.contact.wall_friction; }},
+        {"dem.wall_rolling", [](Parameters& q) -> double& { return q.contact.wall_rolling; }},
+        {"dem.bond_kn", [](Parameters& q) -> double& { return q.bond.normal_stiffness_per_area; }},
+        {"dem.bond_radius", [](Parameters& q) -> double& { return q.bond.radius_multiplier; }},
+        {"dem.bond_tensile", [](Parameters& q) -> double& { return q.bond.tensile_strength; }},
+        {"dem.bond_shear", [](Parameters& q) -> double& { return q.bond.shear_strength; }},
+        {"dem.liquid_density", [](Parameters& q) -> double& { return q.liquid_density; }},
+    };
+    Parameters want = wanted;
+    for (const auto& [key, field] : keys) {
+        if (opts.source(key) == "default")
+            continue;
+        double& have = field(p);
+        const double set = field(want);
+        if (have != set) {
+            log.line(std::string(key) + " = " + std::to_string(set) + " (set) replaces the " +
+                     std::to_string(have) + " stored with " + sample);
+            have = set;
+        }
+    }
+    p.bond.kappa = p.contact.kappa;
+    if (opts.source("dem.gravity") != "default" && p.gravity.y() != wanted.gravity.y()) {
+        log.line("dem.gravity = " + std::to_string(-wanted.gravity.y()) + " (set) replaces the " +
+                 std::to_string(-p.gravity.y()) + " stored with " + sample);
+        p.gravity = wanted.gravity;
+    }
+    if (opts.source("dem.thickness") != "default" && wanted.thickness != p.thickness)
+        throw InputError("dem.thickness = " + std::to_string(wanted.thickness) + " m, but " +
+                         sample + " was generated at " + std::to_string(p.thickness) +
+                         " m (its grains' masses carry it): leave dem.thickness out, or "
+                         "generate the sample again");
+}
+
 // Mean equivalent diameter of the grains, from the exact union area of each clump.
 double mean_diameter(const Simulation& sim) {
     const auto& B = sim.bodies();
@@ -210,6 +263,7 @@ int run_command(int argc, char** argv) {
         // friction); a restart continues with the value its snapshot stored.
         p.window_friction = opts.get_real("dem.window_friction");
         p.membrane_relative = opts.get_text("dem.membrane_reference") == "sample";
+        apply_set_contact_keys(opts, p, opts.get_text("run.input"), dir.log());
         sim.set_parameters(p);
     }
     sim.on_bond_break([&](const std::string& m) { dir.log().line(m); });

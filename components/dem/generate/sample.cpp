@@ -425,7 +425,14 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
     }
 
     // --- packing fraction from random measurement circles inside the compressed box ---
-    const Measurer measurer(sim);
+    // The circles' overlaps are subtracted through the contact list, which restore() above
+    // emptied: measured on the sample itself no lens was subtracted (the list held only the
+    // membrane's bonds) and the packing read 0.012-0.015 high (a review in session 21). A copy
+    // takes one step at rest to rebuild its contacts (its grains move by F dt^2 / m); the sample
+    // saved is not stepped.
+    Simulation probe = sim;
+    probe.step();
+    const Measurer measurer(probe);
     const double x0 = mid.x() - 0.5 * rep.box_width, y0 = mid.y() - 0.5 * rep.box_height;
     const double D = std::min({s.measurement_diameter * s.mean_diameter, 0.9 * rep.box_width,
                                0.9 * rep.box_height});

@@ -99,7 +99,9 @@ MeasurementResult Measurer::measure(const Vec2& center, double R) const {
     // Contact overlaps (circle-circle only; a wall takes no area inside).
     for_circles_near(center, R, contact_start_, contact_items_, [&](int32_t k) {
         const ContactView& cv = contacts_[size_t(k)];
-        if (cv.circle_i < 0 || cv.overlap <= 0 || (cv.point - center).norm() >= R)
+        // A bonded pair that touches is listed twice, as a contact and as its bond: its lens
+        // is taken out once, with the contact.
+        if (cv.circle_i < 0 || cv.bonded || cv.overlap <= 0 || (cv.point - center).norm() >= R)
             return;
         const auto i = size_t(cv.circle_i), j = size_t(cv.circle_j);
         solid -= lens_moments({C.position[i], C.radius[i]}, {C.position[j], C.radius[j]}).area;
