@@ -428,9 +428,13 @@ void finish_sample(Simulation& sim, const SampleSpec& s, GenerationReport& rep) 
     // The circles' overlaps are subtracted through the contact list, which restore() above
     // emptied: measured on the sample itself no lens was subtracted (the list held only the
     // membrane's bonds) and the packing read 0.012-0.015 high (a review in session 21). A copy
-    // takes one step at rest to rebuild its contacts (its grains move by F dt^2 / m); the sample
-    // saved is not stepped.
+    // takes one step to rebuild its contacts, at a timestep that moves nothing (the shear
+    // stage's may be one the motion check refuses: that is the shear stage's to report, with
+    // the sample written); the sample saved is not stepped.
     Simulation probe = sim;
+    Parameters at_rest = probe.parameters();
+    at_rest.dt = 1e-30;
+    probe.set_parameters(at_rest);
     probe.step();
     const Measurer measurer(probe);
     const double x0 = mid.x() - 0.5 * rep.box_width, y0 = mid.y() - 0.5 * rep.box_height;
