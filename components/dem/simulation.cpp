@@ -117,6 +117,7 @@ int32_t Simulation::add_body(const std::vector<CircleShape>& world, double densi
 
 int32_t Simulation::add_wall(const Wall& w) {
     walls_.push_back(w);
+    walls_.back().a_placed = w.a;
     need_rebuild_ = true;
     return int32_t(walls_.size() - 1);
 }

@@ -51,3 +51,10 @@ set_tests_properties(dem.cli.sample_refuses_thickness PROPERTIES LABELS "dem" TI
                      ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_REQUIRED dem_cli_sample
                      PASS_REGULAR_EXPRESSION "dem.thickness = 0.500000 m, but .* was generated at 1.000000 m")
 
+# A standalone shear continued from a snapshot shears what is left and ends bitwise where the
+# run left alone ends (it had sheared the whole displacement again, its columns from 0).
+add_test(NAME dem.cli.restart_continues
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.sh $<TARGET_FILE:mush-dem>
+                 ${_dem_cli}/generate/sample.h5 ${_dem_cli}/restart)
+set_tests_properties(dem.cli.restart_continues PROPERTIES LABELS "dem" TIMEOUT 120
+                     ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_REQUIRED dem_cli_sample)

@@ -286,9 +286,18 @@ int run_command(int argc, char** argv) {
         sim.walls()[size_t(plate)].velocity = {0, sim.time() + 0.5 * sim.dt() < hold_until ? 0 : speed};
     };
     set_plate_velocity();
+    // Displacement counts from where the plate was placed: a run continued from a snapshot
+    // shears what is left of shear.displacement, and its columns go on from the snapshot's.
+    const double y_plate0 = sim.walls()[size_t(plate)].a_placed.y();
+    const double travelled = sim.walls()[size_t(plate)].a.y() - y_plate0;              // m
+    const double to_travel = opts.get_real("shear.displacement") * d_mean - travelled; // m
+    if (!restart.empty())
+        dir.log().line("continued from " + restart + ": the plate has moved " +
+                       std::to_string(travelled / d_mean) + " d of shear.displacement = " +
+                       std::to_string(opts.get_real("shear.displacement")) + " d");
     int64_t total = opts.get_integer("shear.max_steps");
     if (total == 0)
-        total = int64_t(std::ceil(opts.get_real("shear.displacement") * d_mean / (speed * sim.dt()) +
+        total = int64_t(std::ceil(std::max(0.0, to_travel) / (speed * sim.dt()) +
                                   std::max(0.0, hold_until - sim.time()) / sim.dt()));
     const int64_t snap_every = opts.get_integer("output.snapshot_every") > 0
                                    ? opts.get_integer("output.snapshot_every")
@@ -299,7 +308,6 @@ int run_command(int argc, char** argv) {
     dir.log().line("shear: " + std::to_string(total) + " steps of " + std::to_string(sim.dt()) +
                    " s, plate at " + std::to_string(speed) + " m/s, mean d " +
                    std::to_string(d_mean) + " m");
-    const double y_plate0 = sim.walls()[size_t(plate)].a.y();
     std::ostringstream series_csv;
     // The last four columns are the y-forces on the grains (N, at the DEM's thickness) that
     // balance the plate's push: the plate's own, the membrane constraint's (its mean since the
@@ -369,14 +377,17 @@ int run_command(int argc, char** argv) {
         write_row();
         write_snapshot();
     }
+    // Rows and snapshots fall on multiples of the step count, so a continued run's land on the
+    // steps of the run it continues.
     for (int64_t k = 1; opts.get_text("couple.prefix").empty() && k <= total; ++k) {
         sim.step();
         set_plate_velocity();
-        if (k % row_every == 0 || k == total) {
+        const int64_t step = sim.step_count();
+        if (step % row_every == 0 || k == total) {
             write_row();
             prog.update(double(k));
         }
-        if (k % snap_every == 0 || k == total) {
+        if (step % snap_every == 0 || k == total) {
             char name[64];
             std::snprintf(name, sizeof name, "snapshot_%09lld.h5", (long long)sim.step_count());
             sim.advance(0);

@@ -224,11 +224,12 @@ void write_snapshot(const Simulation& sim, const std::filesystem::path& path) {
         {
             h5::Handle g = h5::open_or_create_group(f, "walls");
             std::vector<double> ends, seg, target, gain, vmax;
-            std::vector<Vec2> vel, normal;
+            std::vector<Vec2> vel, normal, placed;
             std::vector<int64_t> mode, spans;
             for (const auto& w : sim.walls()) {
                 ends.insert(ends.end(), {w.a.x(), w.a.y(), w.b.x(), w.b.y()});
                 vel.push_back(w.velocity);
+                placed.push_back(w.a_placed);
                 normal.push_back(w.inward_normal);
                 mode.push_back(int64_t(w.mode));
                 target.push_back(w.target_stress);
@@ -240,6 +241,7 @@ void write_snapshot(const Simulation& sim, const std::filesystem::path& path) {
             h5::write(g, "endpoints", ends, {nw, 4}, "m");
             h5::write(g, "segment_xy", ends, {2 * nw, 2}, "m");
             w2(g, "velocity", vel, "m/s");
+            w2(g, "placed_endpoint_a", placed, "m");
             w2(g, "inward_normal", normal, "1");
             wi(g, "mode", mode);
             w1(g, "target_stress", target, "N/m");
@@ -462,6 +464,14 @@ Simulation read_snapshot(const std::filesystem::path& path) {
             w.span_wall_a = int(spans[2 * k]);
             w.span_wall_b = int(spans[2 * k + 1]);
             sim.add_wall(w);
+        }
+        // Snapshots before 2026-12-24 lack it: their walls count as placed where they are.
+        if (h5::exists(g, "placed_endpoint_a")) {
+            const auto placed = r2(g, "placed_endpoint_a");
+            check.length("walls/placed_endpoint_a", placed.size(), w, per_wall);
+            check.finite("walls/placed_endpoint_a", placed);
+            for (size_t k = 0; k < w; ++k)
+                sim.walls()[k].a_placed = placed[k];
         }
     }
     {

@@ -14,6 +14,9 @@ struct Wall {
     std::string name;
     Vec2 a{0, 0}, b{0, 0};     // m, segment endpoints
     Vec2 velocity{0, 0};       // m/s
+    // m, endpoint a where the wall was added to its simulation (Simulation::add_wall sets it;
+    // a snapshot keeps it), so a run continued from a snapshot knows how far the plate has come.
+    Vec2 a_placed{0, 0};
     WallMode mode = WallMode::Prescribed;
     Vec2 inward_normal{0, 1};  // unit normal pointing into the sample (servo motion axis)
     // Servo: target stress (N/m, 2D force per length), gain alpha (PFC: 0.5), speed limit (m/s),
