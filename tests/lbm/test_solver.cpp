@@ -285,3 +285,38 @@ TEST_CASE("Zou-He velocity inlet delivers its mass flux") {
     CHECK(v[2 * (5 * nx)] == Approx(uin).epsilon(1e-9));
     CHECK(flux_mid == Approx(flux_in).epsilon(1e-3));
 }
+
+TEST_CASE("a checkpoint refuses a restart with other physics, naming the option") {
+    const size_t n = 16;
+    SolverParameters p = small(n, n);
+    Solver a(p);
+    a.run(5);
+    const auto file = std::filesystem::temp_directory_path() /
+                      ("mush-lbm-ckpt-physics-" + std::to_string(getpid()) + ".h5");
+    a.write_checkpoint(file);
+    {
+        Solver same(p); // the same physics continues
+        same.read_checkpoint(file);
+        CHECK(same.step_count() == 5);
+    }
+    auto refused = [&](SolverParameters q, const std::string& says) {
+        Solver b(q);
+        CHECK_THROWS_WITH(b.read_checkpoint(file), Catch::Contains(says));
+    };
+    SolverParameters q = p;
+    q.collision = CollisionModel::MRT; // tau stays: only the record tells them apart
+    refused(q, "lbm.collision = trt; this run has lbm.collision = mrt");
+    q = p;
+    q.trt_magic = 1.0 / 12.0;
+    refused(q, "lbm.trt_magic");
+    q = p;
+    q.hele_shaw_gap = 200e-6;
+    refused(q, "lbm.hele_shaw_gap = 0; this run has lbm.hele_shaw_gap = 0.00020");
+    q = p;
+    q.incompressible = true;
+    refused(q, "lbm.incompressible = false");
+    q = p;
+    q.edges[0] = q.edges[1] = Edge::Wall;
+    refused(q, "lbm.edge_west = periodic; this run has lbm.edge_west = wall");
+    std::filesystem::remove(file);
+}

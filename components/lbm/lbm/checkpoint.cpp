@@ -7,6 +7,10 @@
 #include "lbm/solver.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <utility>
+#include <vector>
 
 namespace mush::lbm {
 
@@ -31,6 +35,49 @@ void check_array(const std::filesystem::path& file, const std::string& name,
                              std::to_string(i) + " is " + std::to_string(v[i]) +
                              "; expected a finite number");
 }
+
+// What a checkpoint's populations were stepped with beyond tau: a restart continues the same
+// physics, so a run set otherwise is refused, naming the option. Each entry is written as a
+// text attribute "physics.<option key>".
+template <class E, class Parse>
+std::string name_of(E value, Parse parse, std::initializer_list<const char*> names) {
+    for (const char* n : names)
+        if (parse(n) == value)
+            return n;
+    return "?";
+}
+std::string exact(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+}
+std::vector<std::pair<std::string, std::string>> physics_record(const SolverParameters& p) {
+    std::vector<std::pair<std::string, std::string>> r;
+    r.emplace_back("lbm.collision", name_of(p.collision, parse_collision, {"bgk", "trt", "mrt"}));
+    if (p.collision != CollisionModel::BGK)
+        r.emplace_back("lbm.trt_magic", exact(p.trt_magic));
+    if (p.collision == CollisionModel::MRT) {
+        r.emplace_back("lbm.mrt_s_e", exact(p.mrt_s_e));
+        r.emplace_back("lbm.mrt_s_eps", exact(p.mrt_s_eps));
+    }
+    r.emplace_back("lbm.incompressible", p.incompressible ? "true" : "false");
+    r.emplace_back("lbm.psm_weighting",
+                   name_of(p.psm_weighting, parse_psm_weighting, {"noble-torczynski", "eps"}));
+    r.emplace_back("lbm.solid_operator", name_of(p.solid_operator, parse_solid_operator,
+                                                 {"original", "superposition", "modified"}));
+    const char* sides[4] = {"west", "east", "south", "north"};
+    for (int e = 0; e < 4; ++e) {
+        const std::string key = std::string("lbm.edge_") + sides[e];
+        r.emplace_back(
+            key, name_of(p.edges[size_t(e)], parse_edge,
+                         {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"}));
+        if (p.edges[size_t(e)] == Edge::ZouHePressure || p.edges[size_t(e)] == Edge::ZouHeVelocity)
+            r.emplace_back(key + "_value", exact(p.edge_value[size_t(e)]));
+    }
+    r.emplace_back("lbm.hele_shaw_gap", exact(p.hele_shaw_gap));
+    r.emplace_back("lbm.thickness", exact(p.thickness));
+    return r;
+}
 } // namespace
 
 void Solver::write_checkpoint(const std::filesystem::path& file) const {
@@ -47,6 +94,8 @@ void Solver::write_checkpoint(const std::filesystem::path& file) const {
         h5::attr(f, "rho0", p_.rho0);
         h5::attr(f, "viscosity", p_.viscosity);
         h5::attr(f, "tau", units_.tau());
+        for (const auto& [key, value] : physics_record(p_))
+            h5::attr(f, "physics." + key, value);
         h5::attr(f, "body_acceleration_x", gx_ * units_.acceleration_scale());
         h5::attr(f, "body_acceleration_y", gy_ * units_.acceleration_scale());
         h5::Handle g = h5::open_or_create_group(f, "populations");
@@ -86,6 +135,19 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
                          " was written with tau = " + std::to_string(tau) +
                          "; this solver has tau = " + std::to_string(units_.tau()) +
                          " (dx, dt, rho0 or viscosity differ)");
+    // Checkpoints before 2026-12-24 hold tau only.
+    const bool has_physics = h5::has_attr(f, "physics.lbm.collision");
+    for (const auto& [key, value] :
+         has_physics ? physics_record(p_) : decltype(physics_record(p_)){}) {
+        const std::string name = "physics." + key;
+        const std::string stored =
+            h5::has_attr(f, name) ? h5::read_attr_string(f, name) : std::string("(not set)");
+        if (stored != value)
+            throw InputError("checkpoint " + file.string() + " was stepped with " + key + " = " +
+                             stored + "; this run has " + key + " = " + value +
+                             " (a restart continues the checkpoint's physics: set " + key +
+                             " as it was)");
+    }
     std::vector<hsize_t> shape;
     const auto kinds = h5::read<uint8_t>(f, "node_kind", &shape, 2);
     const auto eps = h5::read<double>(f, "solid_fraction", &shape, 2);
