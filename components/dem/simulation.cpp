@@ -19,6 +19,11 @@
 namespace mush::dem {
 
 namespace {
+// m: the bond beam's depth. Table 3's bond stiffness and strengths are PFC2D's, per 1 m of
+// thickness, as the contacts' N/m are; dem.thickness gives the grains their mass only, so the
+// membrane keeps the same stiffness against the contacts whatever mass the grains are given.
+constexpr double kBondThickness = 1.0;
+
 // Below this many items a loop runs on one thread: a parallel region costs microseconds (much
 // more on an oversubscribed machine), more than a few thousand contacts take to evaluate.
 constexpr int64_t kParallelMin = 4096; // common/index_loops.hpp forks no team below it
@@ -81,8 +86,7 @@ void Simulation::set_parameters(const Parameters& p) {
     bond_sections_.clear();
     for (const auto& b : bonds_)
         bond_sections_.push_back(bond_section(params_.bond, circles_.radius[size_t(b.circle_a)],
-                                              circles_.radius[size_t(b.circle_b)],
-                                              params_.thickness));
+                                              circles_.radius[size_t(b.circle_b)], kBondThickness));
     need_rebuild_ = true;
 }
 
@@ -136,7 +140,7 @@ void Simulation::add_bond(int32_t a, int32_t b) {
     bond.circle_a = a;
     bond.circle_b = b;
     const BondSection s = bond_section(params_.bond, circles_.radius[size_t(a)],
-                                       circles_.radius[size_t(b)], params_.thickness);
+                                       circles_.radius[size_t(b)], kBondThickness);
     bond.radius = s.radius;
     bonds_.push_back(bond);
     bond_sections_.push_back(s);
@@ -799,8 +803,7 @@ void Simulation::restore(double time, int64_t step, std::vector<PairState> pairs
     bond_sections_.clear();
     for (const auto& b : bonds_)
         bond_sections_.push_back(bond_section(params_.bond, circles_.radius[size_t(b.circle_a)],
-                                              circles_.radius[size_t(b.circle_b)],
-                                              params_.thickness));
+                                              circles_.radius[size_t(b.circle_b)], kBondThickness));
 }
 
 } // namespace mush::dem

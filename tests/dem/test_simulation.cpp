@@ -204,6 +204,30 @@ TEST_CASE("a bonded pair resists separation and the bond breaks past its strengt
     CHECK(sim.broken_bond_count() == 1);
 }
 
+TEST_CASE("a bond's stiffness does not scale with dem.thickness, as the contacts' does not") {
+    // dem.thickness sets the grains' mass (rho A t); the contacts' N/m and the bonds' Table 3
+    // values are PFC2D's, per 1 m of thickness, whatever t the mass is given.
+    auto bond_force_after_one_step = [](double thickness) {
+        Parameters p;
+        p.thickness = thickness;
+        p.bond.normal_stiffness_per_area = 1e3;
+        p.dt = 1e-4;
+        Simulation sim(p);
+        const double r = 50e-6;
+        sim.add_body({{{0, 0}, r}}, 2620);
+        sim.add_body({{{2 * r, 0}, r}}, 2620);
+        sim.add_bond(0, 1);
+        sim.mutable_bodies().velocity[0] = {-1e-4, 0};
+        sim.mutable_bodies().velocity[1] = {1e-4, 0};
+        sim.advance(1);
+        return sim.bonds()[0].normal_force;
+    };
+    const double unit = bond_force_after_one_step(1.0);
+    // -k A v_n dt with A = 2 (0.5 r) x 1 m: the pair separates at 2e-4 m/s
+    CHECK(unit == Approx(-1e3 * 2 * 25e-6 * 2e-4 * 1e-4).epsilon(1e-9));
+    CHECK(bond_force_after_one_step(180e-6) == Approx(unit).epsilon(1e-12));
+}
+
 TEST_CASE("a tilted push plate starts clear of the pack, its higher end at the lowest grain") {
     Parameters p;
     p.contact.kn_elastic = 4e-3;

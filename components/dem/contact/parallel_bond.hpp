@@ -27,7 +27,8 @@ struct ParallelBond {
     bool broken = false;
 };
 
-// Geometry of the bond beam for circles of radii r1, r2 and out-of-plane thickness t.
+// Geometry of the bond beam for circles of radii r1, r2 and out-of-plane depth t (the
+// Simulation gives 1 m, PFC2D's, whatever dem.thickness is).
 struct BondSection {
     double radius, area, second_moment;
 };
