@@ -183,20 +183,27 @@ TEST_CASE("a membrane relative to the sample leaves a translation free and resis
     CHECK(sim.membrane_reaction().norm() < 1e-12 * p.membrane_force);
 }
 
+namespace {
+// Two touching disks of radius 50 um, bonded, separating at 2e-4 m/s.
+void add_separating_bonded_pair(Simulation& sim) {
+    const double r = 50e-6;
+    sim.add_body({{{0, 0}, r}}, 2620);
+    sim.add_body({{{2 * r, 0}, r}}, 2620);
+    sim.add_bond(0, 1);
+    sim.mutable_bodies().velocity[0] = {-1e-4, 0};
+    sim.mutable_bodies().velocity[1] = {1e-4, 0};
+}
+} // namespace
+
 TEST_CASE("a bonded pair resists separation and the bond breaks past its strength") {
     Parameters p;
     p.bond.normal_stiffness_per_area = 1e3;
     p.bond.tensile_strength = 1e-3; // Pa, weak on purpose
     p.dt = 1e-4;
     Simulation sim(p);
-    const double r = 50e-6;
-    sim.add_body({{{0, 0}, r}}, 2620);
-    sim.add_body({{{2 * r, 0}, r}}, 2620);
-    sim.add_bond(0, 1);
+    add_separating_bonded_pair(sim);
     int broke = 0;
     sim.on_bond_break([&](const std::string&) { ++broke; });
-    sim.mutable_bodies().velocity[0] = {-1e-4, 0};
-    sim.mutable_bodies().velocity[1] = {1e-4, 0};
     sim.advance(50);
     CHECK(sim.bodies().velocity[1].x() < 1e-4); // pulled back
     sim.advance(5000);
@@ -213,12 +220,7 @@ TEST_CASE("a bond's stiffness does not scale with dem.thickness, as the contacts
         p.bond.normal_stiffness_per_area = 1e3;
         p.dt = 1e-4;
         Simulation sim(p);
-        const double r = 50e-6;
-        sim.add_body({{{0, 0}, r}}, 2620);
-        sim.add_body({{{2 * r, 0}, r}}, 2620);
-        sim.add_bond(0, 1);
-        sim.mutable_bodies().velocity[0] = {-1e-4, 0};
-        sim.mutable_bodies().velocity[1] = {1e-4, 0};
+        add_separating_bonded_pair(sim);
         sim.advance(1);
         return sim.bonds()[0].normal_force;
     };
