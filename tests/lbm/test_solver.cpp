@@ -318,5 +318,8 @@ TEST_CASE("a checkpoint refuses a restart with other physics, naming the option"
     q = p;
     q.edges[0] = q.edges[1] = Edge::Wall;
     refused(q, "lbm.edge_west = periodic; this run has lbm.edge_west = wall");
+    q = p;
+    q.body_acceleration = {0.5, 0.0}; // taken from the checkpoint over the run's until 2026-12-24
+    refused(q, "body acceleration (0, 0) m/s^2; this run has (0.5");
     std::filesystem::remove(file);
 }

@@ -6,6 +6,7 @@
 #include "common/run_directory.hpp"
 #include "lbm/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
@@ -166,7 +167,17 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
         throw InputError("checkpoint " + file.string() + ": body acceleration (" +
                          std::to_string(gx) + ", " + std::to_string(gy) +
                          ") m/s^2; expected finite numbers");
-    set_body_acceleration(gx, gy);
+    // Part of the physics too: refused when the run sets another (it used to be taken from the
+    // checkpoint over the run's lbm.body_ax / lbm.body_ay without a word).
+    const double ax = gx_ * units_.acceleration_scale(), ay = gy_ * units_.acceleration_scale();
+    auto same = [](double a, double b) {
+        return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+    };
+    if (!same(gx, ax) || !same(gy, ay))
+        throw InputError("checkpoint " + file.string() + " was stepped with a body acceleration (" +
+                         exact(gx) + ", " + exact(gy) + ") m/s^2; this run has (" + exact(ax) +
+                         ", " + exact(ay) +
+                         ") m/s^2 (lbm.body_ax, lbm.body_ay: set them as they were)");
     h5::Handle g = h5::open_group(f, "populations");
     for (int i = 0; i < d2q9::q; ++i) {
         auto v = h5::read<double>(g, "h" + std::to_string(i), &shape, 2);
