@@ -435,8 +435,8 @@ TEST_CASE("permeability: Kozeny-Carman and a table of the LBM's own permeability
         std::string(MUSH_DARCY_DATA_DIR) + "/lbm_permeability_square_array.dat", d);
     // at its rows it gives k = L^2 / K, K the LBM's F/(mu U), with L^2 = pi a^2 / eps
     const double a = d / 2;
-    CHECK(t(0.3) == Approx(std::numbers::pi * a * a / 0.3 / 101.19).epsilon(1e-5));
-    CHECK(t(0.5) == Approx(std::numbers::pi * a * a / 0.5 / 515.17).epsilon(1e-5));
+    CHECK(t(0.3) == Approx(std::numbers::pi * a * a / 0.3 / 101.589).epsilon(1e-5));
+    CHECK(t(0.5) == Approx(std::numbers::pi * a * a / 0.5 / 518.49).epsilon(1e-5));
     // monotone between rows and beyond them
     double prev = t(0.0);
     for (double e = 0.01; e < 0.995; e += 0.01) {

@@ -117,6 +117,62 @@ TEST_CASE("a disk moving with the liquid feels no force") {
     CHECK(std::abs(f[1]) < 1e-10 * scale);
 }
 
+// A periodic box of uniformly partially saturated nodes, solid at rest (eps, B uniform).
+namespace {
+Solver uniform_psm_box(SolverParameters p, double eps, double solid_ux) {
+    const size_t n = p.nx * p.ny;
+    Solver s(p);
+    std::vector<double> e(n, eps), us(2 * n, 0.0);
+    for (size_t m = 0; m < n; ++m)
+        us[2 * m] = solid_ux;
+    s.set_solid(e, us);
+    return s;
+}
+} // namespace
+
+TEST_CASE("a forced partially saturated node passes the liquid's share of the body force, "
+          "(1 - B) rho g, to its solid") {
+    // At steady state nothing accelerates, so the solid takes all the momentum the force puts
+    // in: (1 - B) rho0 g dx^2 t per node. Guo's shift inside the (1 - B)-weighted collision
+    // once made it (1 - B) rho g (1 - B omega / 2): 0.88 of it here.
+    const size_t n = 8;
+    SolverParameters p = small(n, n);
+    p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
+    const double g = 0.5; // m/s^2
+    p.body_acceleration = {g, 0.0};
+    const double eps = 0.5;
+    Solver s = uniform_psm_box(p, eps, 0.0);
+    s.run(400);
+    const double b = psm_weight(p.psm_weighting, eps, s.units().tau());
+    const double expected = (1 - b) * p.rho0 * g * p.dx * p.dx * p.thickness * double(n * n);
+    const auto f = s.total_hydro_force();
+    CHECK(f[0] == Approx(expected).epsilon(1e-9));
+    CHECK(std::abs(f[1]) < 1e-12 * expected);
+}
+
+TEST_CASE("a grain moving with the liquid takes no push from the Hele-Shaw friction on it") {
+    // The liquid at the solid's velocity U: the PSM exchange B (rho u_s - j) is zero, whatever
+    // the friction does to the liquid in the step. With the solid operator's fluid equilibrium
+    // at Guo's shifted velocity it was -B F / 2 = B (1 - B) a rho U / 2, 2% of the exchange of a
+    // solid at rest in the same liquid.
+    const size_t n = 8;
+    SolverParameters p = small(n, n);
+    p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
+    p.hele_shaw_gap = 200e-6;
+    const double u = 1e-3 * p.dx / p.dt; // lattice speed 1e-3
+    const double eps = 0.5;
+    Solver moving = uniform_psm_box(p, eps, u);
+    moving.initialise_uniform(p.rho0, u, 0.0);
+    moving.step();
+    Solver at_rest = uniform_psm_box(p, eps, 0.0);
+    at_rest.initialise_uniform(p.rho0, u, 0.0);
+    at_rest.step();
+    const double reference = std::abs(at_rest.total_hydro_force()[0]);
+    REQUIRE(reference > 0);
+    CHECK(std::abs(moving.total_hydro_force()[0]) < 1e-12 * reference);
+    CHECK(std::abs(moving.total_hydro_force()[1]) < 1e-12 * reference);
+}
+
 TEST_CASE("checkpoint restarts bit for bit") {
     const size_t n = 32;
     SolverParameters p = small(n, n);

@@ -71,14 +71,17 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
             double b = 0.0;
             if constexpr (kPsm)
                 b = weight_b[p];
+            // The liquid's force over the step, F_l (lattice momentum per step; with the
+            // Hele-Shaw friction integrated exactly at the node's rate (1 - B) a). The node
+            // collides as (1 - B) x [a whole Guo step with F_l] + B x the solid operator, so it
+            // gains (1 - B) F_l: the velocity shift and the source both carry F_l, and the
+            // (1 - B) weight is on both.
             double fx = 0.0, fy = 0.0;
             if constexpr (kForce) {
-                fx = (1.0 - b) * rho_u * gx;
-                fy = (1.0 - b) * rho_u * gy;
-                if constexpr (kHeleShaw) {
-                    const double a_b = (1.0 - b) * hs;
-                    hele_shaw::add_friction(a_b, kPsm ? hs_phi_b[p] : hs_phi, jx, jy, fx, fy);
-                }
+                fx = rho_u * gx;
+                fy = rho_u * gy;
+                if constexpr (kHeleShaw)
+                    hele_shaw::add_friction(hs, kPsm ? hs_phi_b[p] : hs_phi, jx, jy, fx, fy);
             }
             const double ux = (jx + 0.5 * fx) * inv_rho;
             const double uy = (jy + 0.5 * fy) * inv_rho;
@@ -92,13 +95,22 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
             }
             if constexpr (kForce) {
                 double src[q];
-                guo::source(ux, uy, fx, fy, src);
+                guo::source(ux, uy, (1.0 - b) * fx, (1.0 - b) * fy, src);
                 c.add_source(src, delta);
             }
             if constexpr (kPsm) {
                 double feq_s[q], omega_s[q];
                 d2q9::equilibrium_deviation(drho, rho_u, solid_ux[p], solid_uy[p], feq_s);
-                solid_operator<kOp>(f, feq, feq_s, omega, omega_s);
+                if constexpr (kForce) {
+                    // The solid operator sees the liquid at its unshifted velocity j / rho: at
+                    // Guo's shifted one the exchange would be B (rho u_s - j - F_l / 2), a grain
+                    // moving with the liquid pushed along by half the force on the liquid.
+                    double feq_j[q];
+                    d2q9::equilibrium_deviation(drho, rho_u, jx * inv_rho, jy * inv_rho, feq_j);
+                    solid_operator<kOp>(f, feq_j, feq_s, omega, omega_s);
+                } else {
+                    solid_operator<kOp>(f, feq, feq_s, omega, omega_s);
+                }
                 double px = 0.0, py = 0.0;
 #pragma GCC unroll 9
                 for (int i = 0; i < q; ++i) {

@@ -655,13 +655,13 @@ void Solver::macroscopic(std::vector<double>& drho, std::vector<double>& ux,
             const double r = 1.0 + dr;
             drho[m] = dr;
             const double ru = p_.incompressible ? 1.0 : r;
-            double fx = (1.0 - b) * ru * gx_, fy = (1.0 - b) * ru * gy_;
-            if (hele_shaw_rate_ > 0) {
-                const double a_b = (1.0 - b) * hele_shaw_rate_;
-                hele_shaw::add_friction(a_b, hele_shaw_phi_b_[m], jx, jy, fx, fy);
-            }
-            ux[m] = (jx + 0.5 * fx) / ru;
-            uy[m] = (jy + 0.5 * fy) / ru;
+            // The node's mid-step velocity: half of what the step's force gives the node,
+            // (1 - B) F_l (the kernel's liquid collision shifts its own velocity by F_l / 2).
+            double fx = ru * gx_, fy = ru * gy_;
+            if (hele_shaw_rate_ > 0)
+                hele_shaw::add_friction(hele_shaw_rate_, hele_shaw_phi_b_[m], jx, jy, fx, fy);
+            ux[m] = (jx + 0.5 * (1.0 - b) * fx) / ru;
+            uy[m] = (jy + 0.5 * (1.0 - b) * fy) / ru;
         }
 }
 

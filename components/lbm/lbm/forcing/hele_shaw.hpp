@@ -14,8 +14,9 @@
 // balance then carries phi / (1 - phi a / 2) = 1 - a^2/12 + O(a^3) of the force (0.12% at the
 // paper's a = 0.12; docs/lbm.md).
 //
-// At a partially saturated node of PSM weight B the friction acts on the liquid part: a_B = (1 - B)
-// a, as the body force is (1 - B) rho g there.
+// At a partially saturated node of PSM weight B the liquid's collision carries (1 - B) of the node,
+// so its momentum relaxes at (1 - B) a: F_l = phi((1 - B) a) (rho g - a j) is the liquid's force
+// and the node gains (1 - B) F_l of it, as it gains (1 - B) rho g of a body force (kernel.hpp).
 #include "lbm/isa.hpp"
 
 #include <cmath>
@@ -35,12 +36,12 @@ inline double step_factor(double a) {
     return a > 1e-8 ? -std::expm1(-a) / a : 1.0 - 0.5 * a;
 }
 
-// Turns the body force of one node (fx, fy: (1 - B) rho g, lattice momentum per step) into the
-// exactly integrated body force plus friction, for momentum (jx, jy), liquid part rate a_b and
-// phi(a_b).
-inline void add_friction(double a_b, double phi_b, double jx, double jy, double& fx, double& fy) {
-    fx = phi_b * (fx - a_b * jx);
-    fy = phi_b * (fy - a_b * jy);
+// Turns a body force (fx, fy: rho g, lattice momentum per step) into the exactly integrated body
+// force plus friction, for momentum (jx, jy), friction rate a and the step factor phi of the rate
+// the momentum relaxes at (phi(a) in liquid, phi((1 - B) a) at a partially saturated node).
+inline void add_friction(double a, double phi, double jx, double jy, double& fx, double& fy) {
+    fx = phi * (fx - a * jx);
+    fy = phi * (fy - a * jy);
 }
 
 } // namespace hele_shaw
