@@ -137,17 +137,17 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
                          "; this solver has tau = " + std::to_string(units_.tau()) +
                          " (dx, dt, rho0 or viscosity differ)");
     // Checkpoints before 2026-12-24 hold tau only.
-    const bool has_physics = h5::has_attr(f, "physics.lbm.collision");
-    for (const auto& [key, value] :
-         has_physics ? physics_record(p_) : decltype(physics_record(p_)){}) {
-        const std::string name = "physics." + key;
-        const std::string stored =
-            h5::has_attr(f, name) ? h5::read_attr_string(f, name) : std::string("(not set)");
-        if (stored != value)
-            throw InputError("checkpoint " + file.string() + " was stepped with " + key + " = " +
-                             stored + "; this run has " + key + " = " + value +
-                             " (a restart continues the checkpoint's physics: set " + key +
-                             " as it was)");
+    if (h5::has_attr(f, "physics.lbm.collision")) {
+        for (const auto& [key, value] : physics_record(p_)) {
+            const std::string name = "physics." + key;
+            const std::string stored =
+                h5::has_attr(f, name) ? h5::read_attr_string(f, name) : std::string("(not set)");
+            if (stored != value)
+                throw InputError("checkpoint " + file.string() + " was stepped with " + key +
+                                 " = " + stored + "; this run has " + key + " = " + value +
+                                 " (a restart continues the checkpoint's physics: set " + key +
+                                 " as it was)");
+        }
     }
     std::vector<hsize_t> shape;
     const auto kinds = h5::read<uint8_t>(f, "node_kind", &shape, 2);
