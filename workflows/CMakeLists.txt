@@ -7,8 +7,11 @@ add_executable(mush
   driver/cmd_diagnose.cpp
   driver/workflow_file.cpp
   driver/staged_run.cpp
+  driver/child_process.cpp
+  driver/calibration.cpp
+  driver/calibration_search.cpp
 )
-target_link_libraries(mush PRIVATE mush_exchange mush_coupler) # mush_coupler: the INI split
+target_link_libraries(mush PRIVATE mush_exchange mush_coupler GSL::gsl) # mush_coupler: the INI split; GSL: the calibration's root search
 target_compile_definitions(mush PRIVATE
   MUSH_WORKFLOWS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   MUSH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

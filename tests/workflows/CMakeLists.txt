@@ -12,3 +12,12 @@ foreach(c A B C D D_moving_rim C_darcy)
   set_tests_properties(paper.${c} PROPERTIES LABELS "paper" TIMEOUT 600
                        ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()
+
+# The calibration workflow: its root search (calibration_search.cpp, compiled in) and the
+# driver end to end on paper case C's generation at scale 0.25 (about 30 s).
+mush_add_catch_test(test_calibration test_calibration.cpp
+                    ${CMAKE_SOURCE_DIR}/workflows/driver/calibration_search.cpp
+                    LIBS mush_exchange GSL::gsl nlohmann_json::nlohmann_json LABELS workflows
+                    TIMEOUT 300)
+add_dependencies(test_calibration mush mush-dem)
+target_compile_definitions(test_calibration PRIVATE MUSH_WORKFLOWS="${CMAKE_SOURCE_DIR}/workflows")

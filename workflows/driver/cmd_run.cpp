@@ -1,3 +1,4 @@
+#include "calibration.hpp"
 #include "commands.hpp"
 #include "common/error.hpp"
 #include "common/run_directory.hpp"
@@ -33,12 +34,12 @@ int cmd_run(const std::vector<std::string>& args) {
         file = (fs::path(workflows_dir()) / file).string();
     WorkflowFile wf = read_workflow(file);
     auto it = runners().find(wf.kind);
-    if (it == runners().end()) {
+    if (it == runners().end() && wf.kind != "calibration") {
         std::string kinds;
         for (const auto& [k, v] : runners())
             kinds += (kinds.empty() ? "" : ", ") + k;
         throw InputError("file '" + file + "': [workflow] kind = '" + wf.kind +
-                         "' is not known (known: " + kinds + ")");
+                         "' is not known (known: " + kinds + ", calibration)");
     }
     std::string out;
     std::vector<std::string> pass;
@@ -67,6 +68,12 @@ int cmd_run(const std::vector<std::string>& args) {
     }
     if (out.empty())
         out = (fs::path("runs") / fs::path(file).stem()).string();
+    if (wf.kind == "calibration") {
+        if (!wf.stages.empty())
+            throw InputError("file '" + file + "': a calibration's evaluations run " +
+                             "calibration.stages; [workflow] stages is for kind = coupled");
+        return run_calibration(wf, out, pass, force);
+    }
     if (!wf.stages.empty()) {
         if (wf.kind != "coupled")
             throw InputError("file '" + file + "': [workflow] stages are for kind = coupled");

@@ -1,5 +1,6 @@
 #include "staged_run.hpp"
 
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "common/error.hpp"
 #include "common/h5io.hpp"
@@ -10,17 +11,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <spawn.h>
 #include <sstream>
-#include <sys/wait.h>
 #include <unistd.h>
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -33,26 +29,6 @@ std::string slurp(const fs::path& p) {
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
-}
-
-// Runs a stage's program in the foreground (its progress and ETA reach the user's terminal)
-// and returns its exit status; a signal is reported as 128 + signal, as shells do.
-int run_foreground(const std::vector<std::string>& argv_s) {
-    std::vector<char*> argv;
-    for (const auto& s : argv_s)
-        argv.push_back(const_cast<char*>(s.c_str()));
-    argv.push_back(nullptr);
-    std::fflush(nullptr);
-    pid_t pid = -1;
-    if (::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-        throw RuntimeFailure("cannot start " + argv_s[0]);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
-            throw RuntimeFailure("lost the child process " + argv_s[0]);
-    if (WIFEXITED(status))
-        return WEXITSTATUS(status);
-    return 128 + WTERMSIG(status);
 }
 
 struct Stage {
