@@ -72,3 +72,24 @@ TEST_CASE(
     const std::vector<double> d{0, 1, 2, 3}, s{1, 2, 3};
     CHECK_THROWS(plate_softening(d, s));
 }
+
+TEST_CASE("a start-up transient that decays through the first diameter is not a peak") {
+    // The plate engages over 0.05 d, then the stress decays from 1.4e-4 towards 1e-4 N/m:
+    // 1e-4 (1 + 0.4 exp(-u / 2)). From 1 d on its running mean is highest at 1 d, the edge of
+    // the skipped start, and the last diameter is 0.81 of it: the search's maximum is the
+    // window's edge of a falling curve, which the criterion once called a peak that softens.
+    const auto c = sample(8, [](double d) {
+        const double s = 1e-4 * (1 + 0.4 * std::exp(-d / 2));
+        return d < 0.05 ? s * d / 0.05 : s;
+    });
+    const auto r = plate_softening(c.d, c.s);
+    REQUIRE(r);
+    CHECK(r->peak_at_d == Approx(1.0).margin(0.011));
+    CHECK(r->last_d_mean_N_m < 0.9 * r->peak_N_m);
+    CHECK(r->peak_in_startup);
+    CHECK_FALSE(r->softens);
+    // A peak inside the searched range is no start-up edge: the tent of the first test case.
+    const auto tent =
+        sample(10, [](double d) { return d < 2 ? 1e-4 * (1 + d / 2) : 2e-4 - 7.5e-6 * (d - 2); });
+    CHECK_FALSE(plate_softening(tent.d, tent.s)->peak_in_startup);
+}

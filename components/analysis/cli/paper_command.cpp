@@ -87,7 +87,7 @@ int run_paper(int argc, char** argv) {
     std::printf("paper analysis of %s: %zu DEM states to u_y = %.3g d, %zu LBM fields\n"
                 "  peak plate stress %s N/m at %s d; eps_vol final %s; mean dp final %s Pa\n"
                 "  plate stress, 0.5 d running mean beyond 1 d: peak %s N/m at %s d, last "
-                "diameter %s of it, softens: %s\n"
+                "diameter %s of it, softens: %s (maximum inside the skipped start: %s)\n"
                 "  peak q black %s, blue %s N/m; M (q = %s) %s\n"
                 "wrote %s/ (summary.json, dem_series.dat, fig13*.png, maps, paper_fields.h5 + "
                 ".xmf)\n",
@@ -97,8 +97,9 @@ int run_paper(int argc, char** argv) {
                 show("plate_stress_running_peak").c_str(),
                 show("plate_stress_running_peak_at_d").c_str(),
                 show("plate_stress_last_d_over_peak").c_str(), show("plate_stress_softens").c_str(),
-                show("peak_q_black").c_str(), show("peak_q_blue").c_str(),
-                s.q_deviator ? "s1-s2" : "(s1-s2)/2", show("M_fit").c_str(), out.c_str());
+                show("plate_stress_peak_in_startup").c_str(), show("peak_q_black").c_str(),
+                show("peak_q_blue").c_str(), s.q_deviator ? "s1-s2" : "(s1-s2)/2",
+                show("M_fit").c_str(), out.c_str());
     for (const auto& n : result.notes)
         std::printf("  note: %s\n", n.c_str());
     return 0;

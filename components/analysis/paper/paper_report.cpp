@@ -532,6 +532,7 @@ nlohmann::json headline_figures(const PaperResult& r) {
             j["plate_stress_last_d_mean"] = ps->last_d_mean_N_m;
             j["plate_stress_last_d_over_peak"] = ps->last_d_mean_N_m / ps->peak_N_m;
             j["plate_stress_softens"] = ps->softens;
+            j["plate_stress_peak_in_startup"] = ps->peak_in_startup;
         }
     }
     j["peak_plate_stress"] = peak;

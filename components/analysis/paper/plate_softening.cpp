@@ -25,10 +25,11 @@ std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::sp
             sum -= s[lo++];
         mean[i] = sum / double(hi - lo);
     }
-    size_t imax = 0;
-    while (imax + 1 < n && u[imax] < skip_d)
-        ++imax;
-    for (size_t i = imax; i < n; ++i)
+    size_t first = 0;
+    while (first + 1 < n && u[first] < skip_d)
+        ++first;
+    size_t imax = first;
+    for (size_t i = first; i < n; ++i)
         if (mean[i] > mean[imax])
             imax = i;
     PlateSoftening r;
@@ -43,7 +44,9 @@ std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::sp
             ++count;
         }
     r.last_d_mean_N_m = last / double(count);
-    r.softens = r.peak_at_d < 0.75 * r.travel_d && r.last_d_mean_N_m < 0.9 * r.peak_N_m;
+    r.peak_in_startup = imax == first && first > 0 && mean[first - 1] >= mean[imax];
+    r.softens = !r.peak_in_startup && r.peak_at_d < 0.75 * r.travel_d &&
+                r.last_d_mean_N_m < 0.9 * r.peak_N_m;
     return r;
 }
 
