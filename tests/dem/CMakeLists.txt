@@ -44,6 +44,16 @@ add_test(NAME dem.cli.sample_takes_set_keys
                  grep -q 'dem.friction = 0.200000 (set) replaces the 0.050000' ${_dem_cli}/shear/log.txt")
 set_tests_properties(dem.cli.sample_takes_set_keys PROPERTIES LABELS "dem" TIMEOUT 120
                      ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_REQUIRED dem_cli_sample)
+# F_N = 0.25 F_y holds when the shear sets its own k_n,e on a stored sample (F_y = k_n,e U_y):
+# the run's summary.json, F_N / F_y within 1e-9 of 0.25 at twice the stored stiffness.
+add_test(NAME dem.cli.sample_membrane_force_follows_stiffness
+         COMMAND sh -c "$<TARGET_FILE:mush-dem> --run.mode=shear --run.input=${_dem_cli}/generate/sample.h5 \
+                 --dem.kn_elastic=0.008 --shear.max_steps=20 --out=${_dem_cli}/shear_kn && \
+                 tr -d ' ,' < ${_dem_cli}/shear_kn/summary.json | awk -F: \
+                 '/\"membrane_force_N\"/{fn=$2} /\"yield_force_N\"/{fy=$2} END{r=fn/fy; \
+                 print \"F_N/F_y =\", r; exit !(r > 0.25 - 1e-9 && r < 0.25 + 1e-9)}'")
+set_tests_properties(dem.cli.sample_membrane_force_follows_stiffness PROPERTIES LABELS "dem"
+                     TIMEOUT 120 ENVIRONMENT OMP_NUM_THREADS=2 FIXTURES_REQUIRED dem_cli_sample)
 add_test(NAME dem.cli.sample_refuses_thickness
          COMMAND mush-dem --run.mode=shear --run.input=${_dem_cli}/generate/sample.h5
                  --dem.thickness=0.5 --shear.max_steps=20 --out=${_dem_cli}/shear_bad)

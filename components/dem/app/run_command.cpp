@@ -29,7 +29,9 @@ namespace {
 // after restoring a state. Until session 21 they were ignored without a word (a sample
 // sheared with --dem.friction=0.2 ran at the friction it was generated with); dt, damping,
 // window friction and the membrane's reference are set above. The thickness sets the grains'
-// masses, which the sample fixed: a different one is refused. dem.yield_increment and
+// masses, which the sample fixed: a different one is refused. A different dem.kn_elastic moves
+// F_y = k_n,e U_y, and the membrane's F_N with it (its fraction of F_y is the generation's).
+// dem.yield_increment and
 // dem.initial_contact_force are not among them: the generation turned them into the sample's
 // U_0, U_y = U_0 + the increment, F_y and F_N, which are stored (generate again to change them).
 void apply_set_contact_keys(const Options& opts, Parameters& p, const std::string& sample,
@@ -53,6 +55,7 @@ void apply_set_contact_keys(const Options& opts, Parameters& p, const std::strin
         {"dem.liquid_density", [](Parameters& q) -> double& { return q.liquid_density; }},
     };
     Parameters want = wanted;
+    const double kn_stored = p.contact.kn_elastic;
     for (const auto& [key, field] : keys) {
         if (opts.source(key) == "default")
             continue;
@@ -65,6 +68,16 @@ void apply_set_contact_keys(const Options& opts, Parameters& p, const std::strin
         }
     }
     p.bond.kappa = p.contact.kappa;
+    // The membrane's F_N is a fraction of F_y = k_n,e U_y (Table 3: 0.25): a stiffness set by
+    // hand moves F_y with it, so F_N follows, and the fraction stays the generation's.
+    if (p.contact.kn_elastic != kn_stored && kn_stored > 0) {
+        const double fn = p.membrane_force * p.contact.kn_elastic / kn_stored;
+        log.line("dem.membrane_force F_N = " + std::to_string(fn) + " N follows dem.kn_elastic (" +
+                 std::to_string(p.membrane_force) + " N stored with " + sample +
+                 "): F_N / F_y stays " +
+                 std::to_string(p.membrane_force / (kn_stored * p.contact.yield_overlap)));
+        p.membrane_force = fn;
+    }
     if (opts.source("dem.gravity") != "default" && p.gravity.y() != wanted.gravity.y()) {
         log.line("dem.gravity = " + std::to_string(-wanted.gravity.y()) + " (set) replaces the " +
                  std::to_string(-p.gravity.y()) + " stored with " + sample);
@@ -407,6 +420,10 @@ int run_command(int argc, char** argv) {
     summary.set("broken_bonds", sim.broken_bond_count());
     summary.set("dt_s", sim.dt());
     summary.set("mean_diameter_m", d_mean);
+    // The plastic law's yield and the membrane's constraint force this shear ran with.
+    const Parameters& ran = sim.parameters();
+    summary.set("yield_force_N", ran.contact.kn_elastic * ran.contact.yield_overlap);
+    summary.set("membrane_force_N", ran.membrane_force);
     gnuplot(dir, "plate_stress.gp",
             "set terminal pngcairo size 900,600\nset output 'plate_stress.png'\nset datafile "
             "separator ','\nset xlabel 'plate displacement / mean d'\nset ylabel 'plate stress "
