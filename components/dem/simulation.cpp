@@ -202,9 +202,13 @@ double Simulation::dt() const {
 }
 
 PairKind Simulation::kind_of(int32_t ci, int32_t cj) const {
-    const bool mem = bodies_.group[size_t(circles_.body[size_t(ci)])] == BodyGroup::Membrane ||
-                     bodies_.group[size_t(circles_.body[size_t(cj)])] == BodyGroup::Membrane;
-    return mem ? PairKind::Membrane : PairKind::GrainGrain;
+    const bool mi = bodies_.group[size_t(circles_.body[size_t(ci)])] == BodyGroup::Membrane;
+    const bool mj = bodies_.group[size_t(circles_.body[size_t(cj)])] == BodyGroup::Membrane;
+    if (mi && mj)
+        return PairKind::Membrane;
+    if (mi || mj)
+        return params_.membrane_grain_plastic ? PairKind::GrainGrain : PairKind::Membrane;
+    return PairKind::GrainGrain;
 }
 
 void Simulation::update_circle_positions() {

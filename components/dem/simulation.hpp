@@ -70,6 +70,11 @@ struct Parameters {
     // Fig. 1h), or its velocity relative to the membrane grains' mean (true: the membrane then
     // resists the sample's change of shape, not its translation; docs/paper-cases.md).
     bool membrane_relative = false;
+    // The law of a contact between a membrane grain and a grain inside: false, the membrane's
+    // linear k_n,mem (as between membrane grains); true, the grains' elastic-plastic law (the
+    // paper exempts from Fig. 2a only grain-wall contacts and the bonded membrane-membrane
+    // pairs; which law its FISH code gave a grain touching the membrane it does not say).
+    bool membrane_grain_plastic = false;
 };
 
 // A contact as seen from outside (output, measurement): forces from the last evaluation.

@@ -183,6 +183,31 @@ TEST_CASE("a membrane relative to the sample leaves a translation free and resis
     CHECK(sim.membrane_reaction().norm() < 1e-12 * p.membrane_force);
 }
 
+TEST_CASE("a grain pressed onto a membrane grain: linear at k_n,mem, or the grains' plastic law") {
+    // The square membrane and a grain overlapping its corner at (1 mm, 1 mm) by 5 U_y.
+    auto contact_force = [](bool grain_law) {
+        Parameters p;
+        p.contact.yield_overlap = 4e-7;
+        p.membrane_grain_plastic = grain_law;
+        p.dt = 1e-12; // one force evaluation, nothing moves measurably
+        Simulation sim = square_membrane(p);
+        const double r = 50e-6, overlap = 2e-6;
+        const double off = (2 * r - overlap) / std::sqrt(2.0);
+        sim.add_body({{{1e-3 + off, 1e-3 + off}, r}}, 2620);
+        sim.step();
+        double f = 0;
+        for (const auto& c : sim.contacts())
+            if (c.circle_j >= 0)
+                f = std::max(f, c.force_on_j.norm());
+        return f;
+    };
+    const ContactParameters c;
+    CHECK(contact_force(false) == Approx(c.kn_membrane * 2e-6).epsilon(1e-6));
+    // Past yield on virgin loading: F_y + k_n,p (U - U_y), F_y = k_n,e U_y.
+    CHECK(contact_force(true) ==
+          Approx(c.kn_elastic * 4e-7 + c.kn_plastic * (2e-6 - 4e-7)).epsilon(1e-6));
+}
+
 namespace {
 // Two touching disks of radius 50 um, bonded, separating at 2e-4 m/s.
 void add_separating_bonded_pair(Simulation& sim) {

@@ -111,6 +111,12 @@ void declare_options(mush::Options& o) {
            "the paper's Fig. 1h) or sample (its velocity relative to the membrane's mean: resists "
            "the sample's change of shape, not its translation)",
            {"absolute", "sample"});
+    o.text("dem.membrane_grain_contact", "membrane",
+           "the law between a membrane grain and a grain inside: membrane (linear at "
+           "dem.kn_membrane, as between membrane grains) or grain (the grains' elastic-plastic "
+           "law at dem.kn_elastic; the paper exempts only grain-wall and bonded membrane "
+           "contacts from it)",
+           {"membrane", "grain"});
 }
 
 SampleSpec sample_spec(const mush::Options& o) {
@@ -192,6 +198,7 @@ Parameters shear_parameters(const mush::Options& o) {
     p.liquid_density = o.get_real("dem.liquid_density");
     p.window_friction = o.get_real("dem.window_friction");
     p.membrane_relative = o.get_text("dem.membrane_reference") == "sample";
+    p.membrane_grain_plastic = o.get_text("dem.membrane_grain_contact") == "grain";
     auto& c = p.contact;
     c.plastic = true;
     c.kn_elastic = o.get_real("dem.kn_elastic");

@@ -276,6 +276,7 @@ int run_command(int argc, char** argv) {
         // friction); a restart continues with the value its snapshot stored.
         p.window_friction = opts.get_real("dem.window_friction");
         p.membrane_relative = opts.get_text("dem.membrane_reference") == "sample";
+        p.membrane_grain_plastic = opts.get_text("dem.membrane_grain_contact") == "grain";
         apply_set_contact_keys(opts, p, opts.get_text("run.input"), dir.log());
         sim.set_parameters(p);
     }

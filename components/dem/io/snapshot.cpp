@@ -164,6 +164,9 @@ void each_parameter(Parameters& p, F&& f) {
     double membrane_relative = p.membrane_relative ? 1 : 0;
     f("membrane_relative", membrane_relative);
     p.membrane_relative = membrane_relative != 0;
+    double membrane_grain_plastic = p.membrane_grain_plastic ? 1 : 0;
+    f("membrane_grain_plastic", membrane_grain_plastic);
+    p.membrane_grain_plastic = membrane_grain_plastic != 0;
     auto& c = p.contact;
     double plastic = c.plastic ? 1 : 0;
     f("contact.plastic", plastic);
@@ -347,10 +350,11 @@ Simulation read_snapshot(const std::filesystem::path& path) {
         h5::Handle g = h5::open_group(f, "parameters");
         double gx = 0, gy = 0;
         each_parameter(p, [&](const char* name, double& v) {
-            // Snapshots from before the buoyancy, window-friction and membrane-reference options
-            // have none of them: off.
+            // Snapshots from before the buoyancy, window-friction, membrane-reference and
+            // membrane-grain-law options have none of them: off.
             if ((std::string(name) == "liquid_density" || std::string(name) == "window_friction" ||
-                 std::string(name) == "membrane_relative") &&
+                 std::string(name) == "membrane_relative" ||
+                 std::string(name) == "membrane_grain_plastic") &&
                 !h5::has_attr(g, name)) {
                 v = 0;
                 return;
