@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 #include <vector>
 
 using mush::analysis::paper::plate_softening;
@@ -88,6 +89,30 @@ TEST_CASE("a start-up transient that decays through the first diameter is not a 
     CHECK(r->last_d_mean_N_m < 0.9 * r->peak_N_m);
     CHECK(r->peak_in_startup);
     CHECK_FALSE(r->softens);
+    // With noise the search's maximum falls a little after 1 d on a bump; it is still the
+    // start's edge. AR(1) noise of 4.1% with a correlation length of 0.25 d (C's late plate
+    // stress at scale 1), 200 draws: the half-window rule flags 87% of them in a Python model
+    // of it (a check of the first sample past 1 d alone flagged 64%), so at least 80% here.
+    int flagged = 0, softened = 0;
+    const int draws = 200;
+    for (int seed = 1; seed <= draws; ++seed) {
+        std::mt19937 rng{unsigned(seed)};
+        std::uniform_real_distribution<double> U(-1, 1);
+        const double a = std::exp(-0.01 / 0.25);
+        double e = 0;
+        const auto noisy = sample(8, [&](double d) {
+            e = a * e + std::sqrt(1 - a * a) * 0.041 * std::sqrt(3.0) * U(rng);
+            const double s = 1e-4 * (1 + 0.4 * std::exp(-d / 2)) * (1 + e);
+            return d < 0.05 ? s * d / 0.05 : s;
+        });
+        const auto rn = plate_softening(noisy.d, noisy.s);
+        REQUIRE(rn);
+        flagged += rn->peak_in_startup;
+        softened += rn->softens;
+    }
+    INFO("flagged " << flagged << ", softening " << softened << " of " << draws);
+    CHECK(flagged >= 0.8 * draws);
+    CHECK(softened <= 0.2 * draws);
     // A peak inside the searched range is no start-up edge: the tent of the first test case.
     const auto tent =
         sample(10, [](double d) { return d < 2 ? 1e-4 * (1 + d / 2) : 2e-4 - 7.5e-6 * (d - 2); });

@@ -127,6 +127,12 @@ TEST_CASE("mush run calibrates paper case C's generation friction to a packing f
     CHECK(text3.find("not bracketed") != std::string::npos);
     CHECK(text3.find("no value of dem:generate.friction in [0, 0.3] reaches it") !=
           std::string::npos);
+    // An override of what the calibration sets is refused.
+    auto [rc6, text6] = mush_cmd("run " + ini + " --calibration.workflows=../paper/C.ini" +
+                                 " --calibration.targets=0.89 \"--calibration.overrides=" +
+                                 "--dem:generate.friction=0.1\" --out " + (out / "bad3").string());
+    CHECK(rc6 == 2);
+    CHECK(text6.find("sets what the calibration sets") != std::string::npos);
     // Bad input names the key.
     auto [rc4, text4] = mush_cmd("run " + common + " --calibration.targets=0.89,0.9 --out " +
                                  (out / "bad").string());
@@ -139,4 +145,13 @@ TEST_CASE("mush run calibrates paper case C's generation friction to a packing f
     CHECK(rc5 == 2);
     CHECK(text5.find("'nonsense' is not a number") != std::string::npos);
     fs::remove_all(out);
+}
+
+TEST_CASE("a bracket as narrow as the doubles allow ends the search, run or no run") {
+    // A step across the target on [0, 1e14] with a parameter tolerance far below the doubles'
+    // spacing there: Brent's step lands on values it has evaluated and makes no new run.
+    auto step = [](double x) { return x < 3e13 ? 0.90 : 0.88; };
+    const auto r = calibrate_scalar(step, 0.89, 0.0, 1e14, 1e-3, 1e-3, 100);
+    CHECK(r.status == "bracket closed");
+    CHECK(r.evaluations.size() < 100);
 }

@@ -97,6 +97,7 @@ struct Case {
     CalibrationSearch search;
     std::vector<std::string> dirs; // each evaluation's run folder, in order
     std::vector<double> wall_s;
+    std::vector<CalibrationEvaluation> made; // as they finished (kept when a later run fails)
     std::string failure; // a run that failed, if one did
 };
 
@@ -288,6 +289,14 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
         if (t.rfind("--", 0) != 0)
             throw InputError(source + ": calibration.overrides: '" + t +
                              "' is not an option (expected --section.key=value)");
+        // What the calibration sets itself: an override of it would run every evaluation alike
+        // (the last value wins) or put the runs elsewhere.
+        const std::string key =
+            t.substr(2, t.find('=') == std::string::npos ? std::string::npos : t.find('=') - 2);
+        if (key == s.parameter || key == "out" || key == "force" || key == "workflow.stages")
+            throw InputError(source + ": calibration.overrides: '" + t +
+                             "' sets what the calibration sets for each evaluation (" +
+                             (key == s.parameter ? "calibration.parameter" : "--" + key) + ")");
         s.overrides.push_back(t);
     }
     const auto workflows = split(o.get_text("calibration.workflows"), ',');
@@ -304,9 +313,12 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
         Case c;
         c.workflow = resolve_workflow(workflows[i], wf).lexically_normal();
         c.name = c.workflow.stem().string();
-        for (const Case& earlier : cases)
-            if (earlier.name == c.name)
-                c.name += "_" + std::to_string(i);
+        auto taken = [&](const std::string& n) {
+            return std::any_of(cases.begin(), cases.end(),
+                               [&](const Case& earlier) { return earlier.name == n; });
+        };
+        for (int suffix = 2; taken(c.name); ++suffix)
+            c.name = c.workflow.stem().string() + "_" + std::to_string(suffix);
         try {
             size_t used = 0;
             c.target = std::stod(target_text[i], &used);
@@ -359,6 +371,7 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
             const double f = read_figure(dir, s.stage, s.key);
             c.dirs.push_back(fs::relative(dir, rd.path()).string());
             c.wall_s.push_back(e_wall);
+            c.made.push_back({x, f});
             eval_wall_total += e_wall;
             ++evals_done;
             // At most: the evaluations this workflow may still make and those of the rest.
@@ -372,11 +385,40 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
             rd.log().line("    " + s.key + " = " + number(f) + " (" + number(e_wall) + " s)");
             return f;
         };
+        // A run that fails (or a figure that is not there) ends the case with what it has:
+        // the evaluations made so far are kept and written.
+        auto keep_what_was_made = [&](const std::exception& e) {
+            c.failure = e.what();
+            c.search.evaluations = c.made;
+            double best = INFINITY;
+            for (const auto& m : c.made)
+                if (std::abs(m.figure - c.target) <= best) {
+                    best = std::abs(m.figure - c.target);
+                    c.search.x = m.x;
+                    c.search.figure = m.figure;
+                }
+        };
         try {
             c.search = calibrate_scalar(evaluate, c.target, s.lower, s.upper, s.tolerance,
                                         s.parameter_tolerance, s.max_evaluations);
         } catch (const RuntimeFailure& e) {
-            c.failure = e.what();
+            keep_what_was_made(e);
+        } catch (const InputError& e) {
+            keep_what_was_made(e);
+            write_outputs(rd, wf, s, cases, wall_seconds() - t0);
+            throw;
+        }
+        // Folders of evaluations beyond this search's, left by a longer earlier one (a failed
+        // run's folder stays for its log).
+        for (size_t k = c.made.size(); c.failure.empty(); ++k) {
+            char leaf[32];
+            std::snprintf(leaf, sizeof leaf, "eval_%02zu", k);
+            const fs::path stale = rd.path() / c.name / leaf;
+            std::error_code ec;
+            if (!fs::exists(stale, ec))
+                break;
+            fs::remove_all(stale, ec);
+            rd.log().line("removed " + stale.string() + " (an earlier, longer search's)");
         }
         rd.log().line("calibration " + c.name + ": " +
                       (c.failure.empty() ? c.search.status : c.failure));

@@ -90,17 +90,20 @@ CalibrationSearch calibrate_scalar(const std::function<double(double)>& figure, 
     if (gsl_root_fsolver_set(solver.get(), &fn, lower, upper) != GSL_SUCCESS)
         return finish("not bracketed");
     while (int(r.evaluations.size()) < max_evaluations) {
+        const size_t made = r.evaluations.size();
         const int rc = gsl_root_fsolver_iterate(solver.get());
         if (obj.failure)
             std::rethrow_exception(obj.failure);
         if (rc != GSL_SUCCESS)
-            break;
+            return finish(std::string("search stopped (GSL: ") + gsl_strerror(rc) + ")");
         const double x = gsl_root_fsolver_root(solver.get());
         r.bracket_lower = gsl_root_fsolver_x_lower(solver.get());
         r.bracket_upper = gsl_root_fsolver_x_upper(solver.get());
         if (std::abs(obj.evaluate(x) - target) <= tolerance)
             return finish("converged");
-        if (r.bracket_upper - r.bracket_lower < parameter_tolerance)
+        // At a bracket as narrow as the doubles allow, Brent's step lands on a value it has
+        // already evaluated: no new run is made, so the evaluation count would not end the loop.
+        if (r.bracket_upper - r.bracket_lower < parameter_tolerance || r.evaluations.size() == made)
             return finish("bracket closed");
     }
     return finish("max evaluations");

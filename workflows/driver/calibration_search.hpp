@@ -24,8 +24,8 @@ struct CalibrationSearch {
     double bracket_lower = 0, bracket_upper = 0;
     // "converged" (|figure - target| <= tolerance), "not bracketed" (both ends on one side
     // of the target: no x in [lower, upper] reaches it), "bracket closed" (narrower than the
-    // parameter tolerance with the figure still off: it jumps across the target), or
-    // "max evaluations".
+    // parameter tolerance, or as narrow as the doubles allow, with the figure still off: it jumps
+    // across the target), "max evaluations", or "search stopped (GSL: ...)".
     std::string status;
     bool converged() const { return status == "converged"; }
 };

@@ -322,13 +322,15 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
         L.step = f.step;
         L.time_s = f.time_s;
         if (have_ts) {
-            // Before the series' first row (a field at t = 0) the plate moves from its placing,
-            // u = 0 at t = 0: holding the first row's value put 0.01 d on the field at rest.
+            // Before the series' first row (a field at t = 0) the plate was where the first row
+            // has it less its travel at its speed since, and not below its placing (a hold at
+            // the start keeps it there): holding the first row's value put 0.01 d on the field
+            // at rest.
             const auto& ts_t = in.timeseries.at("time_s");
             const double t1 = ts_t.empty() ? 0.0 : ts_t.front();
-            if (!ts_t.empty() && f.time_s < t1 && t1 > 0)
-                L.u_y_m =
-                    in.timeseries.at("plate_displacement_m").front() * std::max(0.0, f.time_s) / t1;
+            if (!ts_t.empty() && f.time_s < t1 && r.plate_speed_m_s > 0)
+                L.u_y_m = std::max(0.0, in.timeseries.at("plate_displacement_m").front() -
+                                            r.plate_speed_m_s * (t1 - f.time_s));
             else
                 L.u_y_m = in.timeseries.interpolate("time_s", "plate_displacement_m", f.time_s);
         } else {

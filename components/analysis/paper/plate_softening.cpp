@@ -44,7 +44,11 @@ std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::sp
             ++count;
         }
     r.last_d_mean_N_m = last / double(count);
-    r.peak_in_startup = imax == first && first > 0 && mean[first - 1] >= mean[imax];
+    // The start's edge: the running mean in the half window before skip_d is as high as the
+    // peak (not one sample: on a noisy curve a bump just past skip_d hid a falling start).
+    for (size_t i = 0; i < first; ++i)
+        if (u[i] >= skip_d - 0.5 * window_d && mean[i] >= mean[imax])
+            r.peak_in_startup = true;
     r.softens = !r.peak_in_startup && r.peak_at_d < 0.75 * r.travel_d &&
                 r.last_d_mean_N_m < 0.9 * r.peak_N_m;
     return r;

@@ -16,10 +16,10 @@ struct PlateSoftening {
     double peak_at_d = 0;       // where it lies (plate travel in mean diameters)
     double last_d_mean_N_m = 0; // mean plate stress over the last diameter of travel (N/m)
     double travel_d = 0;        // the whole travel (mean diameters)
-    // The maximum from skip_d on is the first point there and the running mean just before it
-    // is as high: the curve was still falling from a maximum inside the skipped start, so what
-    // the search found is the window's edge, not a peak (a start-up transient that decays, or a
-    // peak before skip_d).
+    // The running mean somewhere in the half window before skip_d is as high as the peak: the
+    // curve was still falling from a maximum inside the skipped start, so what the search found
+    // is the window's edge, not a peak (a start-up transient that decays, or a maximum before
+    // skip_d, which the criterion cannot tell apart).
     bool peak_in_startup = false;
     // The peak is not the start's edge, lies before 3/4 of the travel, and the last diameter is
     // more than 10% below it.

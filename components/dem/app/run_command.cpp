@@ -276,7 +276,15 @@ int run_command(int argc, char** argv) {
         // friction); a restart continues with the value its snapshot stored.
         p.window_friction = opts.get_real("dem.window_friction");
         p.membrane_relative = opts.get_text("dem.membrane_reference") == "sample";
-        p.membrane_grain_plastic = opts.get_text("dem.membrane_grain_contact") == "grain";
+        // The sample's law unless set by hand (as apply_set_contact_keys does for the rest).
+        if (opts.source("dem.membrane_grain_contact") != "default") {
+            const bool set = opts.get_text("dem.membrane_grain_contact") == "grain";
+            if (set != p.membrane_grain_plastic)
+                dir.log().line(
+                    "dem.membrane_grain_contact = " + opts.get_text("dem.membrane_grain_contact") +
+                    " (set) replaces the sample's");
+            p.membrane_grain_plastic = set;
+        }
         apply_set_contact_keys(opts, p, opts.get_text("run.input"), dir.log());
         sim.set_parameters(p);
     }

@@ -103,7 +103,7 @@ void stream_collide_run(const Collision& col, const KernelArrays& a, size_t p0, 
                 d2q9::equilibrium_deviation(drho, rho_u, solid_ux[p], solid_uy[p], feq_s);
                 if constexpr (kForce) {
                     // The solid operator sees the liquid at its unshifted velocity j / rho: at
-                    // Guo's shifted one the exchange would be B (rho u_s - j - F_l / 2), a grain
+                    // Guo's shifted one the exchange would be B (rho u_s - j + F_l / 2), a grain
                     // moving with the liquid pushed along by half the force on the liquid.
                     double feq_j[q];
                     d2q9::equilibrium_deviation(drho, rho_u, jx * inv_rho, jy * inv_rho, feq_j);
