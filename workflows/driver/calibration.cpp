@@ -342,11 +342,14 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
         Case& c = cases[ci];
         rd.log().line("calibration " + c.name + ": " + c.workflow.string() + ", target " +
                       number(c.target));
-        auto evaluate = [&](double x) {
-            const size_t k = c.dirs.size();
+        auto eval_dir = [&](size_t k) {
             char leaf[32];
             std::snprintf(leaf, sizeof leaf, "eval_%02zu", k);
-            const fs::path dir = rd.path() / c.name / leaf;
+            return rd.path() / c.name / leaf;
+        };
+        auto evaluate = [&](double x) {
+            const size_t k = c.dirs.size();
+            const fs::path dir = eval_dir(k);
             std::vector<std::string> argv = {self,
                                              "run",
                                              c.workflow.string(),
@@ -390,13 +393,7 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
         auto keep_what_was_made = [&](const std::exception& e) {
             c.failure = e.what();
             c.search.evaluations = c.made;
-            double best = INFINITY;
-            for (const auto& m : c.made)
-                if (std::abs(m.figure - c.target) <= best) {
-                    best = std::abs(m.figure - c.target);
-                    c.search.x = m.x;
-                    c.search.figure = m.figure;
-                }
+            choose_nearest(c.search, c.target);
         };
         try {
             c.search = calibrate_scalar(evaluate, c.target, s.lower, s.upper, s.tolerance,
@@ -411,9 +408,7 @@ int run_calibration(const WorkflowFile& wf, const std::string& out,
         // Folders of evaluations beyond this search's, left by a longer earlier one (a failed
         // run's folder stays for its log).
         for (size_t k = c.made.size(); c.failure.empty(); ++k) {
-            char leaf[32];
-            std::snprintf(leaf, sizeof leaf, "eval_%02zu", k);
-            const fs::path stale = rd.path() / c.name / leaf;
+            const fs::path stale = eval_dir(k);
             std::error_code ec;
             if (!fs::exists(stale, ec))
                 break;

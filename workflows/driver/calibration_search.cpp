@@ -51,6 +51,16 @@ struct GslErrorsAsStatus {
 
 } // namespace
 
+void choose_nearest(CalibrationSearch& r, double target) {
+    double best = INFINITY;
+    for (const auto& e : r.evaluations)
+        if (std::abs(e.figure - target) <= best) {
+            best = std::abs(e.figure - target);
+            r.x = e.x;
+            r.figure = e.figure;
+        }
+}
+
 CalibrationSearch calibrate_scalar(const std::function<double(double)>& figure, double target,
                                    double lower, double upper, double tolerance,
                                    double parameter_tolerance, int max_evaluations) {
@@ -65,13 +75,7 @@ CalibrationSearch calibrate_scalar(const std::function<double(double)>& figure, 
     Objective obj{&figure, target, {}, &r, nullptr};
     auto finish = [&](std::string status) {
         r.status = std::move(status);
-        double best = INFINITY;
-        for (const auto& e : r.evaluations)
-            if (std::abs(e.figure - target) <= best) {
-                best = std::abs(e.figure - target);
-                r.x = e.x;
-                r.figure = e.figure;
-            }
+        choose_nearest(r, target);
         return r;
     };
     const double g_lower = obj.evaluate(lower) - target;

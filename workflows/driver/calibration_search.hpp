@@ -30,6 +30,9 @@ struct CalibrationSearch {
     bool converged() const { return status == "converged"; }
 };
 
+// Sets r.x and r.figure to the evaluation nearest the target (of equals, the latest).
+void choose_nearest(CalibrationSearch& r, double target);
+
 // Brent's method on figure(x) - target over [lower, upper], both ends evaluated first. Each
 // distinct x is evaluated once; at most max_evaluations (>= 2) calls of `figure`, which may
 // throw (the exception propagates, the search is abandoned).
