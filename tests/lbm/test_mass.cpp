@@ -1,5 +1,5 @@
 // A closed box with sliding walls (lid-driven cavity, lid and the opposite wall moving) keeps its
-// mass to round-off: the moving bounce-back's momentum terms cancel pairwise on each wall.
+// mass to round-off: the moving bounce-back's momentum terms cancel wherever the wall's links do.
 #include "lbm/solver.hpp"
 
 #include <catch2/catch.hpp>
@@ -58,6 +58,35 @@ TEST_CASE("closed box with moving walls conserves mass to 1e-12 over 1e4 steps")
         CHECK(drift < 1e-12);
         CHECK(s.max_speed() > 0.1 * u); // the walls did drive a flow
     }
+}
+
+TEST_CASE("a lid that ends against fixed walls keeps the box's mass: the wall's density is "
+          "rho0") {
+    // The lid-driven cavity as it is usually drawn: the side walls own the corners, so the
+    // liquid node under each end of the lid has one diagonal link on the lid and the other on
+    // a wall at rest. With the moving-wall term weighted by the local density rho(x), the two
+    // ends' terms (+U/6 and -U/6) met different densities and the mass drifted (the standalone
+    // channel run, 64 x 64: +0.45% over 1e4 steps, never steady).
+    const size_t n = 48;
+    Solver s(box(n, CollisionModel::TRT));
+    std::vector<NodeKind> kind(n * n, NodeKind::Liquid);
+    std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
+    const double u = 0.05 * s.units().velocity_scale();
+    for (size_t i = 0; i < n; ++i) {
+        kind[(n - 1) * n + i] = NodeKind::MovingWall; // the lid slides right
+        us[2 * ((n - 1) * n + i)] = u;
+    }
+    for (size_t j = 0; j < n; ++j)
+        kind[j * n] = kind[j * n + n - 1] = NodeKind::FixedWall; // the sides own the corners
+    s.set_solid(eps, us);
+    s.set_node_kind(kind);
+    const double m0 = s.total_mass();
+    s.run(5000);
+    s.check_health();
+    const double drift = std::abs(s.total_mass() - m0) / m0;
+    INFO("drift " << drift);
+    CHECK(drift < 1e-12);
+    CHECK(s.max_speed() > 0.1 * u);
 }
 
 // A closed box whose right part is solid zone (the outside of a membrane). The zone retreats by

@@ -8,7 +8,7 @@
 //    (Fig. 13a; where the peak lies is not asserted: at these scales it comes earlier than the
 //    paper's 2 and 3 d, docs/paper-cases.md).
 // The scale and plate travel are set by MUSH_PAPER_SCALE / MUSH_PAPER_TRAVEL_D (defaults below:
-// scale 0.25 for A, 0.3 for B, 0.4 for C and D; 8 d for A and B, 5 d for C and D, sized for CI
+// scale 0.25 for A, 0.4 for B, C and D; 8 d for A and B, 5 d for C and D, sized for CI
 // on 2 cores);
 // docs/paper-cases.md has the scale-1 figures.
 #include "test_support.hpp"
@@ -92,15 +92,17 @@ Outcome run_workflow(const std::string& label, const std::string& ini_and_option
                      double d_mean, double coupling_dt = 6.66e-4);
 
 Outcome run_case(const std::string& name) {
-    // B at 0.3: at 0.25 (about 440 grains) its plate stress, after the stress-free membrane
+    // B at 0.4 (about 1150 grains): at 0.25 its plate stress, after the stress-free membrane
     // installation, rose to 7.1e-5 N/m at 4.9 d and fell 26% by 8 d, contact noise on a small
-    // plate; at 0.3 it rises to the end (7.6e-5 N/m at 7.9 d), as in the paper.
+    // plate; at 0.3 it is a noisy plateau from 3-4 d on whose maximum the noise places (seed 1
+    // with the mass-exact moving wall: 4.80 d, the last diameter 0.87 of it, "softens"); at 0.4
+    // it rises to 6.4-6.8 d on seeds 1-3 and ends at 0.91-0.94 of that (session 24,
+    // docs/paper-cases.md "Reduced scale").
     // C and D at 0.4 (about 800 and 1300 grains): at 0.25 C's plate stress was contact noise
     // around a plateau and its maximum fell where the noise put it (seeds 1-3: 4.2, 4.9, 3.2 d);
     // at 0.4 both peak near 1.1-1.3 d and soften, seeds 1-3 (session 15, below).
-    const double scale = env_or("MUSH_PAPER_SCALE", name == "B"                  ? 0.3
-                                                    : name == "C" || name == "D" ? 0.4
-                                                                                 : 0.25);
+    const double scale =
+        env_or("MUSH_PAPER_SCALE", name == "B" || name == "C" || name == "D" ? 0.4 : 0.25);
     // A and B contract once the plate has compacted the loose pack ahead of it (by 8 d at this
     // scale; their start is dominated by the generated pack relaxing outward, docs/paper-cases.md);
     // C and D peak (at 1.1-1.3 d at scale 0.4) and have softened by 5 d.

@@ -545,7 +545,7 @@ void Solver::prepare() {
         fill_outlet(lat_, Side::South, p_.incompressible);
     if (p_.edges[3] == Edge::Outflow)
         fill_outlet(lat_, Side::North, p_.incompressible);
-    apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true, p_.incompressible,
+    apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true,
                      p_.wall_interpolation == WallInterpolation::CentralLinear);
     for (int e = 0; e < 2; ++e) {
         const bool pressure = p_.edges[e] == Edge::ZouHePressure;

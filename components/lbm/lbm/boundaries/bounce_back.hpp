@@ -31,7 +31,6 @@ struct WallLink {
 // Fills the bounce-back slots in L.f (the current populations) and accumulates the lattice
 // momentum per step taken by each wall node into force_x/force_y (row-major interior arrays,
 // entries for wall nodes are zeroed first). Serial: links are few next to nodes.
-// `incompressible`: the moving-wall term carries rho0 (He & Luo) instead of the local rho.
 // `central_linear`: links with q != 1/2 use Ginzburg's central linear interpolation (CLI),
 //   f_i(x) = f_opp^*(x) + k (f_opp^*(x + c_i) - f_i^*(x)),  k = (1 - 2q) / (1 + 2q),
 // whose wall sits at q whatever the viscosity under TRT (Ginzburg, Verhaeghe & d'Humieres
@@ -40,8 +39,7 @@ struct WallLink {
 // grows from 2.2% at tau 0.6 to 3.1% at tau 1.5, where CLI's stays at 2.04% (neither carries a
 // body-force correction at the wall; tests/lbm/test_interpolated_walls.cpp).
 inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, double* force_x,
-                             double* force_y, bool accumulate_force, bool incompressible,
-                             bool central_linear) {
+                             double* force_y, bool accumulate_force, bool central_linear) {
     if (accumulate_force)
         for (const WallLink& l : links)
             if (l.force_node >= 0)
@@ -61,13 +59,9 @@ inline void apply_wall_links(Lattice& L, const std::vector<WallLink>& links, dou
             else
                 back = out / (2.0 * l.q) + (2.0 * l.q - 1.0) / (2.0 * l.q) * L.f[i][l.fluid];
         }
-        if (l.velocity_coef != 0.0) {
-            double rho = 1.0; // the lattice stores f - w
-            if (!incompressible)
-                for (int k = 0; k < d2q9::q; ++k)
-                    rho += L.f[k][l.fluid];
-            back += l.velocity_coef * rho;
-        }
+        // The wall's density is rho0 (moving_wall.hpp): the terms of a sliding wall cancel
+        // exactly, also at its ends.
+        back += l.velocity_coef;
         L.f[i][l.wall] = back;
         if (accumulate_force && l.force_node >= 0) {
             // f_opp^* + f_i less 2 w_i: the momentum exchange relative to the reference state
