@@ -118,3 +118,31 @@ TEST_CASE("a start-up transient that decays through the first diameter is not a 
         sample(10, [](double d) { return d < 2 ? 1e-4 * (1 + d / 2) : 2e-4 - 7.5e-6 * (d - 2); });
     CHECK_FALSE(plate_softening(tent.d, tent.s)->peak_in_startup);
 }
+
+TEST_CASE("the noise of a window's mean is read from the bins' second differences, which a "
+          "straight rise does not move") {
+    // A noiseless linear rise of 1e-5 N/m per d (10% of the level per d): every second
+    // difference of the 0.5 d bins is zero.
+    const auto rise = sample(10, [](double d) { return 1e-4 + 1e-5 * d; });
+    const auto r = plate_softening(rise.d, rise.s);
+    REQUIRE(r);
+    CHECK(r->window_noise_N_m < 1e-12);
+    // The same rise with every 0.5 d bin shifted by an independent N(0, 4e-6) N/m: over 400
+    // draws the estimate's mean is that sd within 5% (sqrt of an unbiased variance: a little
+    // low, by about 1 / (4 x 17 degrees of freedom)).
+    double sum = 0;
+    const int draws = 400;
+    for (int seed = 1; seed <= draws; ++seed) {
+        std::mt19937 rng{unsigned(seed)};
+        std::normal_distribution<double> N(0, 4e-6);
+        std::vector<double> shift(21);
+        for (double& x : shift)
+            x = N(rng);
+        const auto noisy =
+            sample(10, [&](double d) { return 1e-4 + 1e-5 * d + shift[size_t(d / 0.5 + 1e-9)]; });
+        sum += plate_softening(noisy.d, noisy.s)->window_noise_N_m;
+    }
+    const double mean_noise = sum / draws;
+    INFO("mean estimate " << mean_noise);
+    CHECK(mean_noise == Approx(4e-6).epsilon(0.05));
+}

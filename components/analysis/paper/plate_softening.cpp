@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace mush::analysis::paper {
@@ -44,6 +45,28 @@ std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::sp
             ++count;
         }
     r.last_d_mean_N_m = last / double(count);
+    std::vector<double> bins;
+    size_t next = first;
+    for (double a = skip_d; a + window_d <= u.back() + 1e-9; a += window_d) {
+        double bin_sum = 0;
+        size_t bin_count = 0;
+        for (; next < n && u[next] < a + window_d; ++next)
+            if (u[next] >= a) {
+                bin_sum += s[next];
+                ++bin_count;
+            }
+        if (bin_count > 0)
+            bins.push_back(bin_sum / double(bin_count));
+    }
+    // Second differences: a straight rise or fall cancels, and for independent bins of sd sigma
+    // each has variance 6 sigma^2.
+    double squared_differences = 0;
+    for (size_t k = 2; k < bins.size(); ++k) {
+        const double second = bins[k] - 2.0 * bins[k - 1] + bins[k - 2];
+        squared_differences += second * second;
+    }
+    if (bins.size() > 2)
+        r.window_noise_N_m = std::sqrt(squared_differences / (6.0 * double(bins.size() - 2)));
     // The start's edge: the running mean in the half window before skip_d is as high as the
     // peak (not one sample: on a noisy curve a bump just past skip_d hid a falling start).
     for (size_t i = 0; i < first; ++i)

@@ -16,6 +16,13 @@ struct PlateSoftening {
     double peak_at_d = 0;       // where it lies (plate travel in mean diameters)
     double last_d_mean_N_m = 0; // mean plate stress over the last diameter of travel (N/m)
     double travel_d = 0;        // the whole travel (mean diameters)
+    // The noise of one window-wide mean (N/m): window_d-wide bins from skip_d on, their standard
+    // deviation estimated from their second differences (a straight rise or fall cancels; a
+    // bend, as at a peak, adds to it). The criterion below does not use it; it says
+    // how far the peak's drop to the last diameter stands above what noise alone gives: the
+    // maximum of a running mean over a flat noisy curve lies about 2 of these above its level
+    // (docs/analysis-paper.md).
+    double window_noise_N_m = 0;
     // The running mean somewhere in the half window before skip_d is as high as the peak: the
     // curve was still falling from a maximum inside the skipped start, so what the search found
     // is the window's edge, not a peak (a start-up transient that decays, or a maximum before
