@@ -126,12 +126,14 @@ TEST_CASE("the noise of a window's mean is read from the bins' second difference
     const auto rise = sample(10, [](double d) { return 1e-4 + 1e-5 * d; });
     const auto r = plate_softening(rise.d, rise.s);
     REQUIRE(r);
-    CHECK(r->window_noise_N_m < 1e-12);
-    // The same rise with every 0.5 d bin shifted by an independent N(0, 4e-6) N/m: over 400
-    // draws the estimate's mean is that sd within 5% (sqrt of an unbiased variance: a little
-    // low, by about 1 / (4 x 17 degrees of freedom)).
+    REQUIRE(r->window_noise_N_m);
+    CHECK(*r->window_noise_N_m < 1e-12);
+    // The same rise with every 0.5 d bin shifted by an independent N(0, 4e-6) N/m: 18 bins from
+    // 1 d, 16 overlapping second differences; the square root of their pooled variance reads
+    // 0.974 of the sd on average (a Monte Carlo of 20,000 draws), so over 2000 draws (standard
+    // error 0.6%) the estimate's mean is 0.974 x 4e-6 within 3%.
     double sum = 0;
-    const int draws = 400;
+    const int draws = 2000;
     for (int seed = 1; seed <= draws; ++seed) {
         std::mt19937 rng{unsigned(seed)};
         std::normal_distribution<double> N(0, 4e-6);
@@ -140,9 +142,22 @@ TEST_CASE("the noise of a window's mean is read from the bins' second difference
             x = N(rng);
         const auto noisy =
             sample(10, [&](double d) { return 1e-4 + 1e-5 * d + shift[size_t(d / 0.5 + 1e-9)]; });
-        sum += plate_softening(noisy.d, noisy.s)->window_noise_N_m;
+        sum += plate_softening(noisy.d, noisy.s)->window_noise_N_m.value();
     }
     const double mean_noise = sum / draws;
     INFO("mean estimate " << mean_noise);
-    CHECK(mean_noise == Approx(4e-6).epsilon(0.05));
+    CHECK(mean_noise == Approx(0.974 * 4e-6).epsilon(0.03));
+    // A gap in the series (no sample over 4-5 d) leaves two bins empty: no second difference
+    // spans them, and the straight rise still reads zero.
+    Curve gap;
+    for (size_t i = 0; i < rise.d.size(); ++i)
+        if (rise.d[i] < 4.0 - 1e-9 || rise.d[i] >= 5.0 - 1e-9) {
+            gap.d.push_back(rise.d[i]);
+            gap.s.push_back(rise.s[i]);
+        }
+    CHECK(*plate_softening(gap.d, gap.s)->window_noise_N_m < 1e-12);
+    // Two bins (a travel of 2.2 d) give no estimate; a window of zero is refused.
+    const auto short_rise = sample(2.2, [](double d) { return 1e-4 + 1e-5 * d; });
+    CHECK_FALSE(plate_softening(short_rise.d, short_rise.s)->window_noise_N_m);
+    CHECK_THROWS(plate_softening(rise.d, rise.s, 0.0));
 }

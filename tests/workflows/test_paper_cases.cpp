@@ -96,7 +96,7 @@ Outcome run_case(const std::string& name) {
     // installation, rose to 7.1e-5 N/m at 4.9 d and fell 26% by 8 d, contact noise on a small
     // plate; at 0.3 it is a noisy plateau from 3-4 d on whose maximum the noise places (seed 1
     // with the mass-exact moving wall: 4.80 d, the last diameter 0.87 of it, "softens"); at 0.4
-    // it rises to 6.4-6.8 d on seeds 1-3 and ends at 0.91-0.94 of that (session 24,
+    // it rises to 6.4-8.1 d on seeds 1-3 and ends at 0.91-0.94 of that (session 24,
     // docs/paper-cases.md "Reduced scale").
     // C and D at 0.4 (about 800 and 1300 grains): at 0.25 C's plate stress was contact noise
     // around a plateau and its maximum fell where the noise put it (seeds 1-3: 4.2, 4.9, 3.2 d);

@@ -533,11 +533,11 @@ nlohmann::json headline_figures(const PaperResult& r) {
             j["plate_stress_last_d_over_peak"] = ps->last_d_mean_N_m / ps->peak_N_m;
             j["plate_stress_softens"] = ps->softens;
             j["plate_stress_peak_in_startup"] = ps->peak_in_startup;
-            j["plate_stress_window_noise"] = ps->window_noise_N_m;
+            const auto& noise = ps->window_noise_N_m;
+            j["plate_stress_window_noise"] = noise ? nlohmann::json(*noise) : nlohmann::json();
             j["plate_stress_drop_over_noise"] =
-                ps->window_noise_N_m > 0
-                    ? nlohmann::json((ps->peak_N_m - ps->last_d_mean_N_m) / ps->window_noise_N_m)
-                    : nlohmann::json();
+                noise && *noise > 0 ? nlohmann::json((ps->peak_N_m - ps->last_d_mean_N_m) / *noise)
+                                    : nlohmann::json();
         }
     }
     j["peak_plate_stress"] = peak;

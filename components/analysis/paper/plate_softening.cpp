@@ -3,12 +3,16 @@
 #include "common/error.hpp"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace mush::analysis::paper {
 
 std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::span<const double> s,
                                               double window_d, double skip_d) {
+    if (!(window_d > 0) || !(skip_d >= 0))
+        throw InputError("plate_softening: window " + std::to_string(window_d) + " d and skip " +
+                         std::to_string(skip_d) + " d; expected a window > 0 and a skip >= 0");
     if (u.size() != s.size())
         throw InputError("plate_softening: " + std::to_string(u.size()) + " displacements for " +
                          std::to_string(s.size()) + " stresses");
@@ -45,28 +49,35 @@ std::optional<PlateSoftening> plate_softening(std::span<const double> u, std::sp
             ++count;
         }
     r.last_d_mean_N_m = last / double(count);
+    // Bin k is [skip_d + k w, skip_d + (k + 1) w); an empty one (a gap in the series) is NaN and
+    // no second difference spans it.
     std::vector<double> bins;
     size_t next = first;
-    for (double a = skip_d; a + window_d <= u.back() + 1e-9; a += window_d) {
+    for (size_t k = 0; skip_d + double(k + 1) * window_d <= u.back() + 1e-9; ++k) {
+        const double a = skip_d + double(k) * window_d, b = a + window_d;
         double bin_sum = 0;
         size_t bin_count = 0;
-        for (; next < n && u[next] < a + window_d; ++next)
+        for (; next < n && u[next] < b; ++next)
             if (u[next] >= a) {
                 bin_sum += s[next];
                 ++bin_count;
             }
-        if (bin_count > 0)
-            bins.push_back(bin_sum / double(bin_count));
+        bins.push_back(bin_count > 0 ? bin_sum / double(bin_count)
+                                     : std::numeric_limits<double>::quiet_NaN());
     }
     // Second differences: a straight rise or fall cancels, and for independent bins of sd sigma
     // each has variance 6 sigma^2.
     double squared_differences = 0;
+    size_t terms = 0;
     for (size_t k = 2; k < bins.size(); ++k) {
         const double second = bins[k] - 2.0 * bins[k - 1] + bins[k - 2];
-        squared_differences += second * second;
+        if (std::isfinite(second)) {
+            squared_differences += second * second;
+            ++terms;
+        }
     }
-    if (bins.size() > 2)
-        r.window_noise_N_m = std::sqrt(squared_differences / (6.0 * double(bins.size() - 2)));
+    if (terms > 0)
+        r.window_noise_N_m = std::sqrt(squared_differences / (6.0 * double(terms)));
     // The start's edge: the running mean in the half window before skip_d is as high as the
     // peak (not one sample: on a noisy curve a bump just past skip_d hid a falling start).
     for (size_t i = 0; i < first; ++i)

@@ -18,11 +18,12 @@ struct PlateSoftening {
     double travel_d = 0;        // the whole travel (mean diameters)
     // The noise of one window-wide mean (N/m): window_d-wide bins from skip_d on, their standard
     // deviation estimated from their second differences (a straight rise or fall cancels; a
-    // bend, as at a peak, adds to it). The criterion below does not use it; it says
-    // how far the peak's drop to the last diameter stands above what noise alone gives: the
-    // maximum of a running mean over a flat noisy curve lies about 2 of these above its level
-    // (docs/analysis-paper.md).
-    double window_noise_N_m = 0;
+    // bend, as at a peak, adds to it). It takes the bins as independent, so it reads low on noise
+    // correlated across them (AR(1) of 4.1%, correlation 0.25 d: 2.3% against a 0.5 d mean's
+    // 3.1%), and sqrt of the pooled variance reads about 3% low with 18 bins. The criterion below
+    // does not use it; it says how far the peak's drop to the last diameter stands above noise
+    // (docs/analysis-paper.md has what flat noisy curves give). Empty with fewer than 3 bins.
+    std::optional<double> window_noise_N_m;
     // The running mean somewhere in the half window before skip_d is as high as the peak: the
     // curve was still falling from a maximum inside the skipped start, so what the search found
     // is the window's edge, not a peak (a start-up transient that decays, or a maximum before
