@@ -125,6 +125,17 @@ void RunDirectory::write_text(const std::string& name, std::string_view content)
     write_file_atomic(dir_ / name, content);
 }
 
+nlohmann::json read_json_file(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in)
+        throw InputError("'" + file.string() + "' is missing or cannot be read");
+    try {
+        return nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+        throw InputError("'" + file.string() + "' is not valid JSON: " + e.what());
+    }
+}
+
 void RunDirectory::write_json(const std::string& name, const nlohmann::json& j) const {
     write_text(name, j.dump(2) + "\n");
 }

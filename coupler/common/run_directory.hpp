@@ -14,6 +14,11 @@ namespace mush {
 // Throws RuntimeFailure naming the path and the system error.
 void write_file_atomic(const std::filesystem::path& final_path, std::string_view content);
 
+// The JSON document in `file`: a summary, stamp or cache a run wrote. Throws InputError naming
+// the file when it is missing, unreadable or not JSON, since a reader pointed at a directory
+// without it was pointed at the wrong directory.
+nlohmann::json read_json_file(const std::filesystem::path& file);
+
 // A file being written under a temporary name. commit() renames it into place; destruction
 // without commit() removes the temporary. Use for files written by libraries (HDF5, libtiff).
 class AtomicFile {

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <unistd.h>
 
@@ -63,14 +62,16 @@ void run_process(std::vector<std::string> argv, const fs::path& console, double 
     }
 }
 
+// An output the case's executables were to write: when it is missing or cut, they failed, which
+// is a runtime failure of the case, not a mistake in its input.
 nlohmann::json read_json(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in)
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
         throw RuntimeFailure("expected output '" + file.string() + "' is missing");
     try {
-        return nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-        throw RuntimeFailure("'" + file.string() + "' is not JSON: " + e.what());
+        return read_json_file(file);
+    } catch (const InputError& e) {
+        throw RuntimeFailure(e.what());
     }
 }
 

@@ -40,6 +40,20 @@ TEST_CASE("atomic writes leave no temporary and replace the old file whole") {
     fs::remove_all(rd.path());
 }
 
+TEST_CASE("a JSON file reads back what write_json wrote; a missing or cut one names the file") {
+    mush::RunDirectory rd(fresh_dir("json"));
+    rd.write_json("summary.json", {{"figures", {{"eps_vol_final", -0.049}}}});
+    const nlohmann::json j = mush::read_json_file(rd.file("summary.json"));
+    CHECK(j["figures"]["eps_vol_final"].get<double>() == -0.049);
+    CHECK_THROWS_AS(mush::read_json_file(rd.file("absent.json")), mush::InputError);
+    CHECK_THROWS_WITH(mush::read_json_file(rd.file("absent.json")),
+                      Catch::Contains("absent.json") && Catch::Contains("missing"));
+    rd.write_text("cut.json", "{\"figures\": {\"eps_vol_final\": -0.0");
+    CHECK_THROWS_WITH(mush::read_json_file(rd.file("cut.json")),
+                      Catch::Contains("cut.json") && Catch::Contains("not valid JSON"));
+    fs::remove_all(rd.path());
+}
+
 TEST_CASE("an unwritable directory is a clear error and the old file survives") {
     if (geteuid() == 0) {
         // root ignores permission bits; use a path under a regular file instead

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -83,13 +82,6 @@ std::string number(double v) {
     return b;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 struct Case {
     std::string name;  // the workflow's stem (made unique)
     fs::path workflow; // as resolved
@@ -121,7 +113,7 @@ double read_figure(const fs::path& run, const std::string& stage, const std::str
     if (!fs::exists(file))
         throw InputError("calibration.figure: " + file.string() + " is missing (is '" + stage +
                          "' among calibration.stages?)");
-    const nlohmann::json j = nlohmann::json::parse(slurp(file));
+    const nlohmann::json j = read_json_file(file);
     const nlohmann::json figures = j.value("figures", nlohmann::json::object());
     if (!figures.contains(key) || !figures[key].is_number()) {
         std::string known;

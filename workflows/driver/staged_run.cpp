@@ -13,9 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -23,13 +21,6 @@ namespace fs = std::filesystem;
 namespace mush::driver {
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 struct Stage {
     std::string name;              // generate, shear, analyse
@@ -157,7 +148,7 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
         bool current = false;
         if (!force && fs::exists(s.product) && fs::exists(stamp)) {
             try {
-                current = nlohmann::json::parse(slurp(stamp)).value("fingerprint", "") == fp;
+                current = read_json_file(stamp).value("fingerprint", "") == fp;
             } catch (const std::exception&) {
                 current = false;
             }
@@ -168,7 +159,7 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
                           " (same input; --force reruns it)");
             std::printf("mush run: stage %s reused (%s)\n", s.name.c_str(), s.dir.c_str());
             js["reused"] = true;
-            js["wall_s"] = nlohmann::json::parse(slurp(stamp)).value("wall_s", 0.0);
+            js["wall_s"] = read_json_file(stamp).value("wall_s", 0.0);
             continue;
         }
         // A stale stamp must not vouch for a half-rewritten folder if this run is interrupted.
@@ -210,7 +201,7 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
     // The headline figures are the analysis stage's, when there is one.
     if (fs::exists(root / "analyse" / "summary.json")) {
         try {
-            summary["figures"] = nlohmann::json::parse(slurp(root / "analyse" / "summary.json"))
+            summary["figures"] = read_json_file(root / "analyse" / "summary.json")
                                      .value("figures", nlohmann::json::object());
         } catch (const std::exception& e) {
             throw RuntimeFailure(std::string("cannot read the analysis summary: ") + e.what());

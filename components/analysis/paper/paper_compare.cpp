@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "common/plot.hpp"
+#include "common/run_directory.hpp"
 #include "paper/critical_state_fit.hpp"
 
 #include <gsl/gsl_interp.h>
@@ -31,13 +32,7 @@ AnalysedRun load_analysed_run(const fs::path& dir, const std::string& name) {
                          "' is not an analysed run: no summary.json + dem_series.dat there or in "
                          "analysis/ (run `mush-analyze paper " +
                          dir.string() + "` first)");
-    std::ifstream in(r.analysis / "summary.json");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-        throw InputError("'" + (r.analysis / "summary.json").string() + "': " + e.what());
-    }
+    const nlohmann::json j = read_json_file(r.analysis / "summary.json");
     if (!j.contains("figures") || !j["figures"].contains("q_convention"))
         throw InputError("'" + (r.analysis / "summary.json").string() +
                          "' was not written by mush-analyze paper (no figures.q_convention)");

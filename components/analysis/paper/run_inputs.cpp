@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/ini_text.hpp"
+#include "common/run_directory.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -130,13 +131,8 @@ RunInputs discover_run(const fs::path& run_dir) {
         std::error_code e2;
         if (!fs::is_regular_file(summary, e2))
             return nlohmann::json::object();
-        std::ifstream in(summary);
-        try {
-            const auto j = nlohmann::json::parse(in);
-            return j.contains("figures") ? j["figures"] : nlohmann::json::object();
-        } catch (const std::exception& e) {
-            throw InputError("'" + summary.string() + "' is not valid JSON: " + e.what());
-        }
+        const nlohmann::json j = read_json_file(summary);
+        return j.contains("figures") ? j["figures"] : nlohmann::json::object();
     };
     r.dem_figures = figures_of(r.dem_dir / "summary.json");
     // A shear run started from a sample made elsewhere (`mush run` stages: generate, then

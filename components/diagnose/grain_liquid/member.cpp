@@ -3,6 +3,7 @@
 
 #include "common/error.hpp"
 #include "common/h5io.hpp"
+#include "common/run_directory.hpp"
 #include "common/text.hpp"
 #include "synth/detector.hpp"
 #include "synth/geometry.hpp"
@@ -15,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fcntl.h>
-#include <fstream>
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -293,8 +293,7 @@ std::vector<MemberResult> run_members(const Setup& s, const Frames& f, const std
                                                                       jobs[i].noise_seed)) +
                                  ".json");
         if (fs::exists(obs_file[i])) {
-            std::ifstream in(obs_file[i]);
-            const auto j = nlohmann::json::parse(in);
+            const nlohmann::json j = read_json_file(obs_file[i]);
             MemberResult& m = out[i];
             m.profiles.labels = j.at("labels").get<std::vector<std::string>>();
             m.profiles.group = j.at("group").get<std::vector<std::string>>();
