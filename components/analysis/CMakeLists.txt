@@ -12,6 +12,7 @@ add_library(mush_analysis
   dic/sequence.cpp
   dic/strain.cpp
   dic/subset_correlator.cpp
+  experiment/drift_registration.cpp
   experiment/radiograph_experiment.cpp
   image/filters.cpp
   image/hdf5_stack.cpp
@@ -20,6 +21,7 @@ add_library(mush_analysis
   profiles/grain_strain.cpp
   profiles/roi_profile.cpp
   synth/detector.cpp
+  synth/fiducials.cpp
   synth/grain_state.cpp
   synth/radiograph.cpp
   synth/rasterize.cpp

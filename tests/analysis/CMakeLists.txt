@@ -12,3 +12,5 @@ mush_add_catch_test(test_analysis_paper_run test_paper_run.cpp LIBS mush_analysi
                     LABELS analysis TIMEOUT 60)
 mush_add_catch_test(test_analysis_plate_softening test_plate_softening.cpp LIBS mush_analysis_paper
                     LABELS analysis TIMEOUT 60)
+mush_add_catch_test(test_analysis_drift_registration test_drift_registration.cpp LIBS mush_analysis
+                    LABELS analysis TIMEOUT 60)

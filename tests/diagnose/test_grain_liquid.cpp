@@ -27,7 +27,8 @@ namespace {
 struct Outcome {
     Diagnosis d;
     std::vector<EffectSpec> effects;
-    std::string first; // the top-ranked single candidate of step 1
+    std::string first;    // the top-ranked single candidate of step 1
+    nlohmann::json facts; // the model's description (what the experiment's analysis found)
 };
 
 fs::path test_cache() {
@@ -42,9 +43,9 @@ Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>
     const fs::path dir = cache / ("experiment_" + name);
     const std::string c = "--grain_liquid.cache=" + cache.string();
     const std::string w = "--grain_liquid.workflow=" + (src / "member_600.ini").string();
-    REQUIRE(grain_liquid::synth_experiment_command(
-                {"--truth", (src / ("truth_" + name + ".ini")).string(), "--out", dir.string(),
-                 c, w}) == 0);
+    REQUIRE(grain_liquid::synth_experiment_command({"--truth",
+                                                    (src / ("truth_" + name + ".ini")).string(),
+                                                    "--out", dir.string(), c, w}) == 0);
     // The experiment directory declares no effect.
     REQUIRE(fs::exists(dir / "experiment.ini"));
     std::vector<std::string> overrides = {c, w};
@@ -53,6 +54,7 @@ Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>
     Outcome o;
     o.d = run_loop(*e.model, e.settings);
     o.effects = e.model->candidate_effects();
+    o.facts = e.model->describe();
     if (!o.d.steps.empty() && !o.d.steps.front().candidates.empty())
         o.first = o.d.steps.front().candidates.front().name;
     std::printf("%s: verdict '%s', error before %.4g after %.4g, noise floor %.4g (judged: "
@@ -95,6 +97,21 @@ TEST_CASE("grain-liquid null fixture: nothing undeclared, nothing added", "[grai
     CHECK(o.d.added.empty());
     CHECK(o.d.verdict == verdict_explained);
     CHECK(o.d.base_model_sufficient);
+}
+
+TEST_CASE("grain-liquid fixture whose stage drifts, registered on fiducial markers",
+          "[grain_liquid][drift]") {
+    // The null's sample seen by a stage drifting 3 um right and 2 um down per frame (3 and 2
+    // px by the last of 11 frames), with two markers on the window declared: the pipeline
+    // measures the drift on them and takes it out, so the loop reads the null.
+    const Outcome o = diagnose_fixture("drift");
+    const auto dx = o.facts.at("experiment_drift_x_m").get<std::vector<double>>();
+    const auto dy = o.facts.at("experiment_drift_y_m").get<std::vector<double>>();
+    REQUIRE(dx.size() == 11);
+    CHECK(dx.back() == Approx(30e-6).epsilon(0.02));  // measured 29.97 um
+    CHECK(dy.back() == Approx(-20e-6).epsilon(0.02)); // measured -20.01 um
+    CHECK(o.d.added.empty());
+    CHECK(o.d.verdict == verdict_explained);
 }
 
 TEST_CASE("grain-liquid fixture with gravity and buoyancy", "[grain_liquid][gravity]") {
@@ -145,9 +162,10 @@ TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate
     // shear.plate_tilt = 0.18 rad: the right end of the plate meets the pack first. plate_tilt
     // is not a default candidate (it mimics a side wall): the library here is the default one
     // plus plate_tilt, side_wall included.
-    require_found(diagnose_fixture("plate_tilt", {"--grain_liquid.candidates=gravity_buoyancy,"
-                                                  "side_wall,hele_shaw,window_friction,plate_tilt"}),
-                  "plate_tilt", "angle", 0.18);
+    require_found(
+        diagnose_fixture("plate_tilt", {"--grain_liquid.candidates=gravity_buoyancy,"
+                                        "side_wall,hele_shaw,window_friction,plate_tilt"}),
+        "plate_tilt", "angle", 0.18);
 }
 
 TEST_CASE("a member workflow of another sample size is refused before any ensemble runs",

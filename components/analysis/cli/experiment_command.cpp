@@ -86,6 +86,15 @@ int run_experiment(int argc, char** argv) {
     sum.set("dic_subset_px", a.subset_px);
     sum.set("dic_step_px", a.step_px);
     sum.set("rev_px", a.rev_px);
+    if (!a.drift_x_m.empty()) { // registered on the declared fiducials
+        sum.set("drift_x_m", a.drift_x_m);
+        sum.set("drift_y_m", a.drift_y_m);
+        sum.set("drift_marker_spread_m", a.drift_spread_m);
+        std::printf("experiment %s: registered on %zu fiducials, drift at the last frame %.2f, "
+                    "%.2f um (x, y up)\n",
+                    dir.c_str(), d.fiducials.x_m.size(), a.drift_x_m.back() * 1e6,
+                    a.drift_y_m.back() * 1e6);
+    }
     nlohmann::json prof = nlohmann::json::object();
     for (size_t i = 0; i < a.profiles.size(); ++i)
         prof[a.profiles.labels[i]] = a.profiles.value[i];

@@ -2,9 +2,11 @@
 
 #include "common/error.hpp"
 #include "common/run_directory.hpp"
+#include "common/text.hpp"
 #include "dic/correlate.hpp"
 #include "dic/sequence.hpp"
 #include "dic/settings.hpp"
+#include "experiment/drift_registration.hpp"
 #include "normalize/normalize.hpp"
 #include "xip/xip.hpp"
 
@@ -84,7 +86,34 @@ void declare_experiment_options(Options& o, bool common) {
     o.real("plate.x_max", 0, "m", "push plate's right end, from the field of view's left edge");
     o.real("plate.y", 0, "m", "plate's top face at frame 0, above the field of view's bottom");
     o.real("plate.speed", 30e-6, "m/s", "push-plate speed", 0, 1, true);
+    o.text("fiducials.x", "",
+           "fiducial markers' centres in frame 0 (m, comma-separated), from the field of view's "
+           "left edge; empty: no markers, no registration");
+    o.text("fiducials.y", "",
+           "the same markers' centres in frame 0 (m, comma-separated), up from the field of "
+           "view's bottom edge; they must lie in the window-only rows");
+    o.real("fiducials.radius", 40e-6, "m", "fiducial markers' radius", 0, 1, true);
 }
+
+namespace {
+std::vector<double> metres(const Options& o, const std::string& key) {
+    std::vector<double> v;
+    for (const auto& t : split_list(o.get_text(key))) {
+        size_t used = 0;
+        double x = NAN;
+        try {
+            x = std::stod(t, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != t.size() || !std::isfinite(x))
+            throw InputError(key + ": '" + t + "' in '" + o.get_text(key) +
+                             "' is not a number (expected positions in m, comma-separated)");
+        v.push_back(x);
+    }
+    return v;
+}
+} // namespace
 
 ExperimentDeclaration experiment_declaration(const Options& o) {
     ExperimentDeclaration d;
@@ -103,6 +132,13 @@ ExperimentDeclaration experiment_declaration(const Options& o) {
     d.plate_x_max_m = o.get_real("plate.x_max");
     d.plate_y_m = o.get_real("plate.y");
     d.plate_speed_m_per_s = o.get_real("plate.speed");
+    d.fiducials.x_m = metres(o, "fiducials.x");
+    d.fiducials.y_m = metres(o, "fiducials.y");
+    d.fiducials.radius_m = o.get_real("fiducials.radius");
+    if (d.fiducials.x_m.size() != d.fiducials.y_m.size())
+        throw InputError("fiducials.x and fiducials.y: " + std::to_string(d.fiducials.x_m.size()) +
+                         " and " + std::to_string(d.fiducials.y_m.size()) +
+                         " positions; expected one y for each x");
     if (!(d.plate_x_max_m > d.plate_x_min_m))
         throw InputError("experiment: plate.x_max must exceed plate.x_min");
     return d;
@@ -143,6 +179,36 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
         T.push(normalize_intensity(raw.frames[k], dark, open_beam, ns, &rep), raw.info[k]);
         if (k == 0)
             ns.dose_reference = rep.dose_region_mean;
+    }
+    if (!d.fiducials.empty()) {
+        // Each marker, with its blur, must lie in the window-only rows, where nothing but the
+        // windows lies behind it, and its tracking window across x inside the image
+        // (drift_registration.hpp).
+        const double r_px = d.fiducials.radius_m / p;
+        const double reach_y = r_px + 2, reach_x = std::ceil(r_px) + 5;
+        std::vector<double> mx, my;
+        for (size_t i = 0; i < d.fiducials.x_m.size(); ++i) {
+            mx.push_back(d.fiducials.x_m[i] / p - 0.5);
+            my.push_back(H - 0.5 - d.fiducials.y_m[i] / p);
+            if (my.back() - reach_y < 0 || my.back() + reach_y > d.window_only_rows - 4 ||
+                mx.back() - reach_x < 0 || mx.back() + reach_x > W - 1)
+                throw InputError(
+                    "fiducials: marker " + std::to_string(i) + " at x " + mm(d.fiducials.x_m[i]) +
+                    ", y " + mm(d.fiducials.y_m[i]) + " (row " + std::to_string(my.back()) +
+                    ", column " + std::to_string(mx.back()) +
+                    ") is not inside the window-only rows (0 to " +
+                    std::to_string(d.window_only_rows - 1) +
+                    ") by its radius + 2 px, or its window of " +
+                    std::to_string(int(2 * reach_x + 1)) + " px across leaves the image");
+        }
+        const MarkerDrift md = track_markers(T, mx, my, r_px, d.window_only_rows);
+        for (size_t k = 0; k < T.size(); ++k) {
+            if (k > 0)
+                T.frames[k] = shifted_back(T.frames[k], md.dx_px[k], md.dy_px[k]);
+            a.drift_x_m.push_back(md.dx_px[k] * p);
+            a.drift_y_m.push_back(-md.dy_px[k] * p); // image rows run down
+            a.drift_spread_m.push_back(md.spread_px[k] * p);
+        }
     }
     for (size_t k = 0; k < raw.size(); ++k)
         a.plate_displacement_m.push_back(d.plate_speed_m_per_s * d.frame_interval_s * double(k));

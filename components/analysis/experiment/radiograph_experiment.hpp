@@ -17,6 +17,7 @@
 #include "dic/dic_field.hpp"
 #include "image/image.hpp"
 #include "profiles/displacement_profile.hpp"
+#include "synth/fiducials.hpp"
 
 #include <string>
 #include <vector>
@@ -36,12 +37,16 @@ struct ExperimentDeclaration {
     double plate_x_min_m = 0, plate_x_max_m = 0; // push plate's extent in x
     double plate_y_m = 0;                        // its top face at frame 0
     double plate_speed_m_per_s = 30e-6;
+    // Markers on the cell window, inside the window-only rows ([fiducials] x, y, radius): when
+    // there are any, the frames are registered on them (experiment/drift_registration.hpp).
+    FiducialMarkers fiducials;
 };
 
 // The keys of experiment.ini: [experiment] alloy, frame_interval, window_only_rows, stack, dark,
 // open_beam; [sample] width, height, thickness, mean_grain_size, solid_fraction, mu_liquid,
-// mu_solid; [plate] x_min, x_max, y, speed. With `common`, also [experiment] kind, description,
-// pixel_size and data (the keys `mush diagnose` declares for every kind of experiment).
+// mu_solid; [plate] x_min, x_max, y, speed; [fiducials] x, y, radius. With `common`, also
+// [experiment] kind, description, pixel_size and data (the keys `mush diagnose` declares for every
+// kind of experiment).
 void declare_experiment_options(Options& o, bool common);
 ExperimentDeclaration experiment_declaration(const Options& o);
 
@@ -63,13 +68,16 @@ struct ExperimentAnalysis {
     ProfileSet profiles;
     double g_S0 = 0, L_alloy0_m = 0; // XIP of frame 0 (Eqs. 2b, 4a)
     double dic_valid_fraction = 0;   // last frame
+    // The sample's drift that the fiducials measured, per frame (frame 0 first; empty without
+    // markers): x to the right, y up (m), and the markers' largest disagreement (m).
+    std::vector<double> drift_x_m, drift_y_m, drift_spread_m;
     int subset_px = 0, step_px = 0, rev_px = 0;
     double wall_s = 0;
 };
 
 // `raw` frames 0..n (counts), `dark` and `open_beam` (counts). `bins` profile points per line.
-// InputError when the stack has fewer than two frames, sizes differ or the plate is outside
-// the field of view.
+// InputError when the stack has fewer than two frames, sizes differ, the plate is outside
+// the field of view or a declared marker is not inside the window-only rows.
 ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
                                       const Image& open_beam, const ExperimentDeclaration& d,
                                       int bins = 8);

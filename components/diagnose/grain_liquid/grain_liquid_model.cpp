@@ -215,6 +215,11 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
               {"dic_subset_px", ea.subset_px},
               {"dic_step_px", ea.step_px},
               {"experiment_analysis_wall_s", t_exp},
+              // The stage's drift the fiducials measured and the pipeline took out (empty
+              // when the experiment declares no markers), per frame from frame 0.
+              {"experiment_drift_x_m", ea.drift_x_m},
+              {"experiment_drift_y_m", ea.drift_y_m},
+              {"experiment_drift_marker_spread_m", ea.drift_spread_m},
               {"seeds", setup_.seeds},
               {"observables_kept", kept_.size()},
               {"observables_total", n_all},

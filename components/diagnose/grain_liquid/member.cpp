@@ -6,6 +6,7 @@
 #include "common/run_directory.hpp"
 #include "common/text.hpp"
 #include "synth/detector.hpp"
+#include "synth/fiducials.hpp"
 #include "synth/geometry.hpp"
 #include "synth/grain_state.hpp"
 #include "synth/radiograph.hpp"
@@ -114,6 +115,14 @@ std::string observables_key(const Setup& s, const Frames& f, const Knobs& k, uin
       << num(s.detector.dark_counts) << num(s.detector.flat_amplitude) << " ss " << s.supersample
       // pipeline 4: eps_vol along Y from the plate's last position
       << " I0 " << num(s.sample.incident_counts) << " pipeline 4";
+    // Only when there are markers, so that the observables cached before markers existed
+    // keep their keys.
+    const analysis::FiducialMarkers& fm = f.decl.fiducials;
+    if (!fm.empty()) {
+        o << " fiducials r " << num(fm.radius_m) << " a " << num(fm.attenuation);
+        for (size_t i = 0; i < fm.x_m.size(); ++i)
+            o << " " << num(fm.x_m[i]) << " " << num(fm.y_m[i]);
+    }
     return o.str();
 }
 
@@ -261,7 +270,10 @@ Rendered render_run(const Setup& s, const Frames& f, const fs::path& run, const 
             gk.origin_y_m = cy - 0.5 * gk.height * gk.pixel_size_m;
         }
         const Image ls = analysis::solid_path_length(g, gk, sm);
-        r.raw.push(analysis::expose(analysis::transmitted_intensity(ls, sm), det, fr),
+        Image intensity = analysis::transmitted_intensity(ls, sm);
+        // Markers on the window move with the cell when the stage drifts (`geo` is frame 0's).
+        analysis::apply_fiducials(intensity, gk, geo, f.decl.fiducials);
+        r.raw.push(analysis::expose(intensity, det, fr),
                    analysis::FrameInfo{f.decl.frame_interval_s * fr, file.filename().string()});
     }
     // The 16-bit detector: counts are integers in [0, 65535], as in the experiment's TIFFs.

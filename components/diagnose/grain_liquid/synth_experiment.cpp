@@ -149,6 +149,19 @@ int synth_experiment_command(const std::vector<std::string>& args) {
         << "x_min = " << num(f.decl.plate_x_min_m) << "\nx_max = " << num(f.decl.plate_x_max_m)
         << "\ny = " << num(f.decl.plate_y_m) << "\nspeed = " << num(f.decl.plate_speed_m_per_s)
         << "\n";
+    const analysis::FiducialMarkers& fm = f.decl.fiducials;
+    if (!fm.empty()) {
+        // Where the markers stand in frame 0, as a user reads them off the first radiograph.
+        auto list = [](const std::vector<double>& v) {
+            std::string t;
+            for (double x : v)
+                t += (t.empty() ? "" : ", ") + num(x);
+            return t;
+        };
+        ini << "\n[fiducials]\n# markers on the cell window, in frame 0's field of view\nx = "
+            << list(fm.x_m) << "\ny = " << list(fm.y_m) << "\nradius = " << num(fm.radius_m)
+            << "\n";
+    }
     write_file_atomic(out / "experiment.ini", ini.str());
     std::printf("synth-experiment: %d frames of %d x %d px from %s (%s, %.1f s)\nwrote %s/ "
                 "(experiment.ini, radiographs.tif, dark.tif, open_beam.tif)\n",
