@@ -78,7 +78,7 @@ TEST_CASE("a marker drifting towards the sample is tracked in its cut window, th
             T.push(normalize_intensity(im, sc.dark(), sc.open(), ns));
         return T;
     };
-    // 0.8 px down per frame: from row 9.5 to 13.5, the windows cut at row 20 from frame 1 on
+    // 0.8 px down per frame: from row 9.5 to 13.5, the later frames' windows cut at row 20
     // (3 rows short of the pack's; the marker's edge, 6 px below its centre, stays above).
     const MarkerDrift md =
         track_markers(normalised(sc.raw(0, -0.8 * sc.d.pixel_size_m)), x, y, 4.0, 24);
@@ -87,8 +87,9 @@ TEST_CASE("a marker drifting towards the sample is tracked in its cut window, th
         CHECK(md.dy_px[k] == Approx(0.8 * k).margin(0.03));
         CHECK(std::abs(md.dx_px[k]) < 0.03);
     }
-    // 1.5 px per frame: by frame 3 the marker's edge comes within the blur of the pack's rows.
-    CHECK_THROWS_WITH(track_markers(normalised(sc.raw(0, -1.5 * sc.d.pixel_size_m)), x, y, 4.0, 24),
+    // 1.6 px per frame: at frame 3 (row 14.3) the marker's edge comes within the blur of the
+    // pack's rows (frame 2, at row 12.7, is still clear).
+    CHECK_THROWS_WITH(track_markers(normalised(sc.raw(0, -1.6 * sc.d.pixel_size_m)), x, y, 4.0, 24),
                       Catch::Contains("the drift takes it within") && Catch::Contains("frame 3"));
 }
 
@@ -125,11 +126,11 @@ TEST_CASE("a marker outside the window-only rows or where none absorbs is refuse
     ExperimentDeclaration low = sc.d;
     low.fiducials.y_m[1] = 100 * sc.d.pixel_size_m; // in the pack
     CHECK_THROWS_WITH(analyse_experiment(raw, sc.dark(), sc.open(), low, 8),
-                      Catch::Contains("fiducials: marker 1") &&
+                      Catch::Contains("entry 2 of fiducials.x") &&
                           Catch::Contains("window-only rows"));
     ExperimentDeclaration wrong = sc.d;
     wrong.fiducials.x_m[0] = 60.5 * sc.d.pixel_size_m; // nothing there
     CHECK_THROWS_AS(analyse_experiment(raw, sc.dark(), sc.open(), wrong, 8), mush::InputError);
     CHECK_THROWS_WITH(analyse_experiment(raw, sc.dark(), sc.open(), wrong, 8),
-                      Catch::Contains("no marker absorbs"));
+                      Catch::Contains("is not found in frame 0"));
 }

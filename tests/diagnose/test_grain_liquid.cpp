@@ -101,15 +101,17 @@ TEST_CASE("grain-liquid null fixture: nothing undeclared, nothing added", "[grai
 
 TEST_CASE("grain-liquid fixture whose stage drifts, registered on fiducial markers",
           "[grain_liquid][drift]") {
-    // The null's sample seen by a stage drifting 3 um right and 2 um down per frame (3 and 2
-    // px by the last of 11 frames), with two markers on the window declared: the pipeline
-    // measures the drift on them and takes it out, so the loop reads the null.
+    // The null's sample seen by a stage drifting 10 um right and 6 um down per frame (10 and
+    // 6 px by the last of 11 frames), with two markers on the window declared: the pipeline
+    // measures the drift on them and takes it out, so the loop reads the null. (With the
+    // markers left out the same radiographs end "no known effect explains the residual",
+    // error 1.55 x the floor: docs/diagnose.md.)
     const Outcome o = diagnose_fixture("drift");
     const auto dx = o.facts.at("experiment_drift_x_m").get<std::vector<double>>();
     const auto dy = o.facts.at("experiment_drift_y_m").get<std::vector<double>>();
     REQUIRE(dx.size() == 11);
-    CHECK(dx.back() == Approx(30e-6).epsilon(0.02));  // measured 29.97 um
-    CHECK(dy.back() == Approx(-20e-6).epsilon(0.02)); // measured -20.01 um
+    CHECK(dx.back() == Approx(100e-6).epsilon(0.02)); // measured 100.01 um
+    CHECK(dy.back() == Approx(-60e-6).epsilon(0.02)); // measured -60.01 um
     CHECK(o.d.added.empty());
     CHECK(o.d.verdict == verdict_explained);
 }

@@ -11,9 +11,15 @@ namespace mush::analysis {
 
 namespace {
 
-// Centroid of 1 - T / background over the window [i0, i1] x [j0, j1] (inclusive); the background
-// is the median of the window's border. Returns false when nothing absorbs.
-bool centroid(const Image& im, int i0, int i1, int j0, int j1, double& x, double& y) {
+// Centroid of the absorption 1 - T / background over the window [i0, i1] x [j0, j1]
+// (inclusive); the background is the median of the window's border, its noise the border's MAD.
+// Each pixel weighs by how much it absorbs above a threshold of 5 noise sigmas (at least 0.05),
+// so the weight grows smoothly from zero at the marker's blurred edge and the background's
+// noise adds nothing. Returns false unless at least a quarter of a marker of radius `r_px`
+// absorbs and the centroid lies within `r_px` of the guess the window is centred on (else it is
+// not the marker, or the marker moved more than its radius since the last frame).
+bool centroid(const Image& im, int i0, int i1, int j0, int j1, double r_px, double guess_x,
+              double guess_y, double& x, double& y) {
     std::vector<float> border;
     for (int i = i0; i <= i1; ++i) {
         border.push_back(im.at(i, j0));
@@ -23,27 +29,38 @@ bool centroid(const Image& im, int i0, int i1, int j0, int j1, double& x, double
         border.push_back(im.at(i0, j));
         border.push_back(im.at(i1, j));
     }
-    std::nth_element(border.begin(), border.begin() + long(border.size() / 2), border.end());
-    const double bg = border[border.size() / 2];
+    border.erase(
+        std::remove_if(border.begin(), border.end(), [](float v) { return !std::isfinite(v); }),
+        border.end());
+    if (border.size() < 8)
+        return false;
+    auto median = [](std::vector<float>& v) {
+        std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+        return double(v[v.size() / 2]);
+    };
+    const double bg = median(border);
     if (!(bg > 0))
         return false;
+    for (float& v : border)
+        v = std::fabs(v - float(bg));
+    const double threshold = std::max(0.05, 5 * 1.4826 * median(border) / bg);
     double sw = 0, sx = 0, sy = 0;
+    int absorbing = 0;
     for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) {
-            // Only what absorbs clearly more than the background's noise: a weight on every
-            // pixel would pull the centroid to the window's centre.
-            const double w = 1.0 - im.at(i, j) / bg;
-            if (w > 0.05) {
+            const double w = 1.0 - im.at(i, j) / bg - threshold;
+            if (w > 0) {
                 sw += w;
                 sx += w * i;
                 sy += w * j;
+                ++absorbing;
             }
         }
-    if (!(sw > 0))
+    if (!(sw > 0) || absorbing < 0.25 * M_PI * r_px * r_px)
         return false;
     x = sx / sw;
     y = sy / sw;
-    return true;
+    return std::hypot(x - guess_x, y - guess_y) <= r_px;
 }
 
 } // namespace
@@ -72,12 +89,17 @@ MarkerDrift track_markers(const ImageStack& frames, const std::vector<double>& x
         std::vector<double> sx(m), sy(m);
         for (size_t i = 0; i < m; ++i) {
             double cx = k == 0 ? x_px[i] : x[i], cy = k == 0 ? y_px[i] : y[i];
+            // The clean rows are the cell's: a marker that has risen by s px has the sample's
+            // edge s px higher too.
+            const int rows_i =
+                rows +
+                (k == 0 || clean_rows <= 0 ? 0 : int(std::floor(std::min(0.0, y[i] - y0[i]))));
             // Twice: the second window is centred on the first estimate. The window is cut to
             // the clean rows; the marker itself, with its blur, must stay inside them.
             for (int pass = 0; pass < 2; ++pass) {
                 const int ic = int(std::lround(cx)), jc = int(std::lround(cy));
                 const int i0 = ic - half, i1 = ic + half;
-                const int j0 = std::max(0, jc - half), j1 = std::min(rows - 1, jc + half);
+                const int j0 = std::max(0, jc - half), j1 = std::min(rows_i - 1, jc + half);
                 if (i0 < 0 || i1 >= im.width || cy - marker_reach < j0 || cy + marker_reach > j1)
                     throw InputError(
                         "fiducials: marker " + std::to_string(i) + " (declared at " +
@@ -85,14 +107,17 @@ MarkerDrift track_markers(const ImageStack& frames, const std::vector<double>& x
                         std::to_string(cx) + ", " + std::to_string(cy) + ") px in frame " +
                         std::to_string(k) + ": the drift takes it within " +
                         std::to_string(marker_reach) + " px of the last row it may use (" +
-                        std::to_string(rows - 1) +
+                        std::to_string(rows_i - 1) +
                         ", 3 short of what lies below) or of the image; declare markers further "
                         "inside, or more window-only rows");
-                if (!centroid(im, i0, i1, j0, j1, cx, cy))
-                    throw InputError("fiducials: no marker absorbs near (" +
-                                     std::to_string(x_px[i]) + ", " + std::to_string(y_px[i]) +
-                                     ") px in frame " + std::to_string(k) +
-                                     " (declared position or radius wrong?)");
+                if (!centroid(im, i0, i1, j0, j1, radius_px, cx, cy, cx, cy))
+                    throw InputError(
+                        "fiducials: marker " + std::to_string(i + 1) + " (declared at " +
+                        std::to_string(x_px[i]) + ", " + std::to_string(y_px[i]) +
+                        " px) is not found in frame " + std::to_string(k) +
+                        (k == 0 ? ": declared position or radius wrong?"
+                                : ": it moved more than its radius since the last frame, or "
+                                  "something else absorbs beside it"));
             }
             x[i] = cx;
             y[i] = cy;

@@ -166,9 +166,12 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
 
     ExperimentAnalysis a;
     // Normalisation: dark, open beam, and every frame's dose scaled to frame 0's in the
-    // window-only rows (a decaying or drifting beam current cancels there).
+    // window-only rows (a decaying or drifting beam current cancels there). With fiducials the
+    // dose comes after the registration: in registered frames the window-only rows are the
+    // cell's, which a drifting sample's edge does not enter.
+    const bool registering = !d.fiducials.empty();
     NormalizationSettings ns;
-    if (d.window_only_rows > 0)
+    if (d.window_only_rows > 0 && !registering)
         ns.dose_region = Region{0, 0, W, d.window_only_rows};
     ImageStack T;
     T.pixel_size_m = p;
@@ -180,35 +183,55 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
         if (k == 0)
             ns.dose_reference = rep.dose_region_mean;
     }
-    if (!d.fiducials.empty()) {
+    // Rows at the top that the analysis leaves out: the window-only rows, and with an upward
+    // drift as many more as it moved (a sample edge fixed to the detector rather than the cell
+    // would show there after the registration).
+    int excluded_rows = d.window_only_rows;
+    if (registering) {
+        if (d.window_only_rows <= 0)
+            throw InputError("fiducials: markers are declared but experiment.window_only_rows is " +
+                             std::to_string(d.window_only_rows) +
+                             "; they must lie in window-only rows at the top (> 0)");
         // Each marker, with its blur, must lie in the window-only rows, where nothing but the
-        // windows lies behind it, and its tracking window across x inside the image
-        // (drift_registration.hpp).
+        // windows lies behind it, 3 rows clear of the sample's blurred edge, and its tracking
+        // window across x inside the image (drift_registration.hpp).
         const double r_px = d.fiducials.radius_m / p;
-        const double reach_y = r_px + 2, reach_x = std::ceil(r_px) + 5;
+        const double reach_y = r_px + 2, half_x = std::ceil(r_px) + 5;
         std::vector<double> mx, my;
         for (size_t i = 0; i < d.fiducials.x_m.size(); ++i) {
             mx.push_back(d.fiducials.x_m[i] / p - 0.5);
             my.push_back(H - 0.5 - d.fiducials.y_m[i] / p);
-            if (my.back() - reach_y < 0 || my.back() + reach_y > d.window_only_rows - 4 ||
-                mx.back() - reach_x < 0 || mx.back() + reach_x > W - 1)
+            const std::string which =
+                "fiducials: entry " + std::to_string(i + 1) + " of fiducials.x / fiducials.y (x " +
+                mm(d.fiducials.x_m[i]) + ", y " + mm(d.fiducials.y_m[i]) + ": column " +
+                std::to_string(mx.back()) + ", row " + std::to_string(my.back()) + ")";
+            if (my.back() - reach_y < 0 || my.back() + reach_y > d.window_only_rows - 4)
+                throw InputError(which + ": the marker's radius + 2 px must lie within rows 0 to " +
+                                 std::to_string(d.window_only_rows - 4) +
+                                 " (the window-only rows, 3 short of the sample)");
+            if (mx.back() - half_x < 0 || mx.back() + half_x > W - 1)
                 throw InputError(
-                    "fiducials: marker " + std::to_string(i) + " at x " + mm(d.fiducials.x_m[i]) +
-                    ", y " + mm(d.fiducials.y_m[i]) + " (row " + std::to_string(my.back()) +
-                    ", column " + std::to_string(mx.back()) +
-                    ") is not inside the window-only rows (0 to " +
-                    std::to_string(d.window_only_rows - 1) +
-                    ") by its radius + 2 px, or its window of " +
-                    std::to_string(int(2 * reach_x + 1)) + " px across leaves the image");
+                    which + ": its tracking window of " + std::to_string(int(2 * half_x + 1)) +
+                    " px across leaves the image (columns 0 to " + std::to_string(W - 1) + ")");
         }
         const MarkerDrift md = track_markers(T, mx, my, r_px, d.window_only_rows);
+        const Region dose{0, 0, W, d.window_only_rows};
+        double reference = NAN, up_px = 0;
         for (size_t k = 0; k < T.size(); ++k) {
             if (k > 0)
                 T.frames[k] = shifted_back(T.frames[k], md.dx_px[k], md.dy_px[k]);
+            const double mean = region_mean(T.frames[k], dose);
+            if (k == 0)
+                reference = mean;
+            const float scale = static_cast<float>(reference / mean);
+            for (float& v : T.frames[k].pixels)
+                v *= scale;
+            up_px = std::max(up_px, -md.dy_px[k]);
             a.drift_x_m.push_back(md.dx_px[k] * p);
             a.drift_y_m.push_back(-md.dy_px[k] * p); // image rows run down
             a.drift_spread_m.push_back(md.spread_px[k] * p);
         }
+        excluded_rows += int(std::ceil(up_px));
     }
     for (size_t k = 0; k < raw.size(); ++k)
         a.plate_displacement_m.push_back(d.plate_speed_m_per_s * d.frame_interval_s * double(k));
@@ -219,7 +242,7 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
     xs.mu_liquid_per_m = d.mu_liquid_per_m;
     xs.mu_solid_per_m = d.mu_solid_per_m;
     xs.pixel_size_m = p;
-    xs.exclude_top_rows = d.window_only_rows;
+    xs.exclude_top_rows = excluded_rows;
     const XipReference ref = xip_reference(T.frames[0], xs);
     a.g_S0 = ref.g_S;
     a.L_alloy0_m = ref.L_alloy;
@@ -243,7 +266,7 @@ ExperimentAnalysis analyse_experiment(const ImageStack& raw, const Image& dark,
     // Profiles of the last frame.
     const DicField& f = a.dic.back();
     const double up = a.plate_displacement_m.back();
-    const double top_row = d.window_only_rows + 0.5 * ds.subset; // highest usable DIC row
+    const double top_row = excluded_rows + 0.5 * ds.subset;      // highest usable DIC row
     const double height_above_m = (plate_row - top_row) * p;     // H above the plate
     if (!(height_above_m > 2 * d.mean_grain_size_m))
         throw InputError("experiment: less than two grains of field of view above the plate");

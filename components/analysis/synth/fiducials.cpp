@@ -18,10 +18,10 @@ void apply_fiducials(Image& intensity, const ImagingGeometry& geo, const Imaging
                          std::to_string(m.y_m.size()) + " y positions with radius " +
                          std::to_string(m.radius_m) +
                          " m: expected as many of each and a radius > 0");
-    if (intensity.width != geo.width || intensity.height != geo.height)
-        throw InputError("fiducials: an image of " + std::to_string(intensity.width) + " x " +
-                         std::to_string(intensity.height) + " px for a field of view of " +
-                         std::to_string(geo.width) + " x " + std::to_string(geo.height));
+    if (intensity.width != geo.width || intensity.height != geo.height) // the caller's mistake
+        throw RuntimeFailure("fiducials: an image of " + std::to_string(intensity.width) + " x " +
+                             std::to_string(intensity.height) + " px for a field of view of " +
+                             std::to_string(geo.width) + " x " + std::to_string(geo.height));
     // The markers as disks in the scene (m), where frame 0's field of view put them.
     GrainState disks;
     for (size_t i = 0; i < m.x_m.size(); ++i) {

@@ -97,6 +97,13 @@ std::vector<EffectDefinition> make_effects(const std::vector<std::string>& names
     };
     std::vector<EffectDefinition> out;
     for (const auto& n : names) {
+        // The pipeline registers the frames on declared markers, members included: a trial
+        // drift would be taken out again, its signature zero.
+        if (n == "sample_drift" && !declared.fiducials.empty())
+            throw InputError("grain_liquid.candidates: 'sample_drift' cannot be fitted when the "
+                             "experiment declares [fiducials]: the frames are registered on "
+                             "them and the drift is measured (summary.json "
+                             "experiment_drift_x_m, experiment_drift_y_m); leave it out");
         bool found = false;
         std::string known;
         for (const auto& e : all) {

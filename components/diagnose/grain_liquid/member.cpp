@@ -119,7 +119,7 @@ std::string observables_key(const Setup& s, const Frames& f, const Knobs& k, uin
     // keep their keys.
     const analysis::FiducialMarkers& fm = f.decl.fiducials;
     if (!fm.empty()) {
-        o << " fiducials r " << num(fm.radius_m) << " a " << num(fm.attenuation);
+        o << " fiducials 1 r " << num(fm.radius_m) << " a " << num(fm.attenuation);
         for (size_t i = 0; i < fm.x_m.size(); ++i)
             o << " " << num(fm.x_m[i]) << " " << num(fm.y_m[i]);
     }
