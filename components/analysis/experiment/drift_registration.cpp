@@ -72,8 +72,8 @@ MarkerDrift track_markers(const ImageStack& frames, const std::vector<double>& x
                          std::to_string(y_px.size()) + " y positions, radius " +
                          std::to_string(radius_px) +
                          " px: expected at least one marker, as many of each, a radius > 0");
-    // The window holds the marker, its blur and a border of background (3 px) wherever it has
-    // moved since the last frame (up to 2 px per frame is tracked).
+    // The window holds the marker, its blur and a border of background (3 px) after a move of
+    // up to 2 px since the last frame; the centroid accepts a move of up to the radius.
     const int half = int(std::ceil(radius_px)) + 5;
     // The marker's absorption reaches its radius plus the blur (2 sigma of 1 px).
     const double marker_reach = radius_px + 2;
@@ -102,7 +102,7 @@ MarkerDrift track_markers(const ImageStack& frames, const std::vector<double>& x
                 const int j0 = std::max(0, jc - half), j1 = std::min(rows_i - 1, jc + half);
                 if (i0 < 0 || i1 >= im.width || cy - marker_reach < j0 || cy + marker_reach > j1)
                     throw InputError(
-                        "fiducials: marker " + std::to_string(i) + " (declared at " +
+                        "fiducials: marker " + std::to_string(i + 1) + " (declared at " +
                         std::to_string(x_px[i]) + ", " + std::to_string(y_px[i]) + " px) is at (" +
                         std::to_string(cx) + ", " + std::to_string(cy) + ") px in frame " +
                         std::to_string(k) + ": the drift takes it within " +
