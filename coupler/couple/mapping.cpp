@@ -353,6 +353,16 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
             if (nx_ * vx + ny_ * vy < 0.5 * speed)
                 continue; // mostly sliding along itself: nothing behind it is left empty
             const double margin = 0.5 * dx / len; // the wall band's reach past its ends
+            // What the wall has swept lies behind it along its motion, not along its normal: a
+            // node behind it is in the zone when the line through it along the velocity meets
+            // the segment (t in [0, 1] plus the margin). For a plate tilted against its motion
+            // (0.1 rad) the normal's line through the lower end left the node under the end
+            // liquid, its mass drawn out through the receding end's bounce-back until it ran
+            // away (0.5 rho0 at 4.4 d). t = (r + s v) . e / len^2 with s = -(r . n) / (v . n),
+            // = r . (e - a n) / len^2 with a = (v . e) / (v . n): a is 0 for a wall moving
+            // along its normal, where the two lines are one (and the numbers are those of r . e).
+            const double a = (vx * ex + vy * ey) / (nx_ * vx + ny_ * vy);
+            const double sx = ex - a * nx_, sy = ey - a * ny_;
             for_each_index(static_cast<int64_t>(g_.ny), nn > kParallelNodes, [&](int64_t row) {
                 const auto j = static_cast<size_t>(row);
                 // On a row both conditions below are linear in x: the nodes that can meet them
@@ -371,7 +381,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                         x_hi = -1e300;
                     }
                 };
-                keep(ex / (len * len), ryj * ey / (len * len), -margin, 1 + margin);
+                keep(sx / (len * len), ryj * sy / (len * len), -margin, 1 + margin);
                 keep(nx_, ryj * ny_, -1e300, -0.5 * dx);
                 if (!(x_lo <= x_hi))
                     return;
@@ -384,7 +394,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
                 const size_t i_hi = std::min(g_.nx, static_cast<size_t>(std::ceil(f_hi)) + 1);
                 for (size_t i = i_lo; i < i_hi; ++i) {
                     const double rx = node_x_[i] - x0, ry = node_y_[j] - y0;
-                    const double t = (rx * ex + ry * ey) / (len * len);
+                    const double t = (rx * sx + ry * sy) / (len * len);
                     if (t < -margin || t > 1 + margin || rx * nx_ + ry * ny_ > -0.5 * dx)
                         continue;
                     const size_t n = j * g_.nx + i;

@@ -5,10 +5,27 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 #include <omp.h>
 
 using namespace mush::coupler;
 using namespace mush::exchange;
+
+namespace {
+
+// A DEM state of one wall and one tiny body at (x, y) m, away from what a test looks at.
+Message one_wall_state(double x, double y) {
+    const std::map<std::string, size_t> dims{
+        {"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 1}, {"n_membrane", 0}};
+    Message s = filled_message(dem_state(), dims, 3);
+    s.put("bodies/position", std::vector<double>{x, y}, {1, 2});
+    s.put("circles/body", std::vector<int64_t>{0}, {1});
+    s.put("circles/offset", std::vector<double>{0, 0}, {1, 2});
+    s.put("circles/radius", std::vector<double>{1e-6}, {1});
+    return s;
+}
+
+} // namespace
 
 TEST_CASE("circle-rectangle area is exact against fine quadrature and limits") {
     // Whole disc, half disc, quarter disc.
@@ -286,15 +303,9 @@ TEST_CASE("a tilted wall is a closed staircase: no D2Q9 link crosses it") {
     // must stay apart: every link between two liquid nodes lies on one side of the segment.
     const LatticeGeometry g{60, 44, 1e-4, 0.0, 0.0};
     Mapping map(g, MappingOptions{0.8, false, true});
-    std::map<std::string, size_t> dims{
-        {"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 1}, {"n_membrane", 0}};
     const int cx[8] = {1, 0, -1, 0, 1, -1, -1, 1}, cy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
     for (double tilt : {0.05, 0.12, 0.3, -0.2, 0.7}) {
-        Message s = filled_message(dem_state(), dims, 3);
-        s.put("bodies/position", std::vector<double>{5.8e-3, 4.2e-3}, {1, 2});
-        s.put("circles/body", std::vector<int64_t>{0}, {1});
-        s.put("circles/offset", std::vector<double>{0, 0}, {1, 2});
-        s.put("circles/radius", std::vector<double>{1e-6}, {1});
+        Message s = one_wall_state(5.8e-3, 4.2e-3);
         const double x0 = 0.43e-3, y0 = 1.37e-3, L = 5.0e-3;
         const double x1 = x0 + L, y1 = y0 + L * std::tan(tilt) * (tilt > 0.5 ? 0.5 : 1.0);
         s.put("walls/endpoints", std::vector<double>{x0, y0, x1, y1}, {1, 4});
@@ -378,44 +389,55 @@ TEST_CASE("solid zone: vertices on node rows and beyond the lattice, as point_in
 
 TEST_CASE("the wake behind a moving wall is every node behind it within its ends' reach") {
     // The nodes the push plate has swept become solid zone: behind its face by more than half a
-    // spacing and within half a spacing (along the wall) of its ends. Checked node by node
-    // against that definition, for walls along and off the axes, moving along their normal.
+    // spacing, where the line through the node along the wall's velocity meets the wall within
+    // half a spacing of its ends. Checked node by node against that definition, for walls along
+    // and off the axes, moving along their normal and at an angle to it (a tilted push plate
+    // moving straight up: there the swept zone's sides are along the motion, and a zone cut
+    // along the normal left liquid under the plate's lower end, which ran away).
     const LatticeGeometry g{50, 40, 1e-4, -0.2e-3, 0.1e-3};
     Mapping map(g, MappingOptions{0.8, false, true});
-    std::map<std::string, size_t> dims{
-        {"n_bodies", 1}, {"n_circles", 1}, {"n_walls", 1}, {"n_membrane", 0}};
-    for (double angle : {0.0, 0.2, -0.35, 1.2, M_PI / 2, 2.5, M_PI}) {
-        Message s = filled_message(dem_state(), dims, 3);
-        s.put("bodies/position", std::vector<double>{4.0e-3, 3.5e-3}, {1, 2});
-        s.put("circles/body", std::vector<int64_t>{0}, {1});
-        s.put("circles/offset", std::vector<double>{0, 0}, {1, 2});
-        s.put("circles/radius", std::vector<double>{1e-6}, {1});
-        const double L = 2.2e-3, x0 = 1.6e-3, y0 = 1.9e-3;
-        const double ex = L * std::cos(angle), ey = L * std::sin(angle);
-        const double nx = -ey / L, ny = ex / L, speed = 3e-5; // moving along +normal
-        s.put("walls/endpoints", std::vector<double>{x0, y0, x0 + ex, y0 + ey}, {1, 4});
-        s.put("walls/velocity", std::vector<double>{speed * nx, speed * ny}, {1, 2});
-        Message in(lbm_input());
-        map.to_lattice(s, in);
-        const auto& kind = in.u8("node_kind");
-        size_t mismatches = 0, wake = 0;
-        const double margin = 0.5 * g.dx / L;
-        for (size_t j = 0; j < g.ny; ++j)
-            for (size_t i = 0; i < g.nx; ++i) {
-                const uint8_t k = kind[j * g.nx + i];
-                if (k == static_cast<uint8_t>(NodeKind::MovingWall))
-                    continue; // the wall's own band, drawn over its wake
-                const double rx = g.node_x(i) - x0, ry = g.node_y(j) - y0;
-                const double t = (rx * ex + ry * ey) / (L * L);
-                const bool behind =
-                    t >= -margin && t <= 1 + margin && rx * nx + ry * ny <= -0.5 * g.dx;
-                wake += behind;
-                mismatches += behind != (k == static_cast<uint8_t>(NodeKind::SolidZone));
-            }
-        INFO("wall at " << angle << " rad: " << wake << " wake nodes");
-        CHECK(mismatches == 0);
-        CHECK(wake > 50);
-    }
+    for (double angle : {0.0, 0.2, -0.35, 1.2, M_PI / 2, 2.5, M_PI})
+        for (double off_normal : {0.0, 0.18, -0.4}) {
+            Message s = one_wall_state(4.0e-3, 3.5e-3);
+            const double L = 2.2e-3, x0 = 1.6e-3, y0 = 1.9e-3;
+            const double ex = L * std::cos(angle), ey = L * std::sin(angle);
+            const double nx = -ey / L, ny = ex / L, speed = 3e-5;
+            // The velocity's direction: the normal turned towards the wall by off_normal.
+            const double ux = std::cos(off_normal) * nx + std::sin(off_normal) * ex / L,
+                         uy = std::cos(off_normal) * ny + std::sin(off_normal) * ey / L;
+            s.put("walls/endpoints", std::vector<double>{x0, y0, x0 + ex, y0 + ey}, {1, 4});
+            s.put("walls/velocity", std::vector<double>{speed * ux, speed * uy}, {1, 2});
+            Message in(lbm_input());
+            map.to_lattice(s, in);
+            const auto& kind = in.u8("node_kind");
+            size_t mismatches = 0, wake = 0, off_the_normal_cut = 0;
+            const double margin = 0.5 * g.dx / L;
+            for (size_t j = 0; j < g.ny; ++j)
+                for (size_t i = 0; i < g.nx; ++i) {
+                    const uint8_t k = kind[j * g.nx + i];
+                    if (k == static_cast<uint8_t>(NodeKind::MovingWall))
+                        continue; // the wall's own band, drawn over its wake
+                    const double rx = g.node_x(i) - x0, ry = g.node_y(j) - y0;
+                    const double depth = rx * nx + ry * ny;
+                    // Where the line through the node along the velocity meets the wall's line.
+                    const double along = -depth / (ux * nx + uy * ny);
+                    const double t = ((rx + along * ux) * ex + (ry + along * uy) * ey) / (L * L);
+                    const bool behind = t >= -margin && t <= 1 + margin && depth <= -0.5 * g.dx;
+                    const double t_normal = (rx * ex + ry * ey) / (L * L);
+                    off_the_normal_cut +=
+                        behind !=
+                        (t_normal >= -margin && t_normal <= 1 + margin && depth <= -0.5 * g.dx);
+                    wake += behind;
+                    mismatches += behind != (k == static_cast<uint8_t>(NodeKind::SolidZone));
+                }
+            INFO("wall at " << angle << " rad moving " << off_normal
+                            << " rad off its normal: " << wake << " wake nodes, "
+                            << off_the_normal_cut << " of them (or not) only along the motion");
+            CHECK(mismatches == 0);
+            CHECK(wake > 50);
+            if (off_normal != 0.0)
+                CHECK(off_the_normal_cut > 10); // the old cut along the normal fails here
+        }
 }
 
 TEST_CASE("mapping a paper-size state gives bitwise the same answer on 1 and 2 threads") {
