@@ -5,6 +5,7 @@
 add_library(mush_diagnose
   diagnose/attribution.cpp
   diagnose/command.cpp
+  diagnose/drop_test.cpp
   diagnose/experiment.cpp
   diagnose/experiment_kinds.cpp
   diagnose/fit.cpp

@@ -430,3 +430,155 @@ TEST_CASE("a candidate that a refit cannot test is not refitted: too few observa
             if (a.effects.size() == 2)
                 CHECK_FALSE(a.significant);
 }
+
+namespace {
+
+// The grain-liquid model's shape on pure noise: an ensemble mean of 3 members against one
+// more draw, per observable; its noise estimated per pool from the members' spread, x sqrt(1 +
+// 1/N): five means of their own (2 degrees of freedom each) and a 2-row and four 8-row profiles
+// of deviations from their own mean (centred: 2 (n - 1) degrees of freedom). One base parameter
+// (an offset of the means, as the base friction moves every profile) and three candidates with
+// fixed signatures that load on every observable (centred in the profiles).
+class EnsembleNoiseModel final : public Model {
+  public:
+    static constexpr int members = 3;
+    static std::vector<int> pool_rows() { return {1, 1, 1, 1, 1, 2, 8, 8, 8, 8}; }
+    static bool centred(size_t pool) { return pool_rows()[pool] > 1; }
+
+    EnsembleNoiseModel(std::mt19937& rng, const std::vector<std::vector<double>>& signatures)
+        : signatures_(signatures) {
+        std::normal_distribution<double> draw(0.0, 1.0);
+        const auto rows = pool_rows();
+        for (size_t p = 0; p < rows.size(); ++p) {
+            const int n = rows[p];
+            // rows x (experiment, members...), each centred over the rows where the pool is.
+            std::vector<std::vector<double>> x(size_t(n), std::vector<double>(members + 1));
+            for (auto& row : x)
+                for (double& v : row)
+                    v = draw(rng);
+            if (centred(p))
+                for (int c = 0; c <= members; ++c) {
+                    double mean = 0;
+                    for (const auto& row : x)
+                        mean += row[size_t(c)] / n;
+                    for (auto& row : x)
+                        row[size_t(c)] -= mean;
+                }
+            double ss = 0;
+            std::vector<double> means;
+            for (const auto& row : x) {
+                double mean = 0;
+                for (int c = 1; c <= members; ++c)
+                    mean += row[size_t(c)] / members;
+                for (int c = 1; c <= members; ++c)
+                    ss += (row[size_t(c)] - mean) * (row[size_t(c)] - mean);
+                means.push_back(mean);
+            }
+            const double dof = double((members - 1) * (centred(p) ? n - 1 : n));
+            const double sigma = std::sqrt(ss / dof) * std::sqrt(1 + 1.0 / members);
+            for (int i = 0; i < n; ++i) {
+                obs_.values.push_back(x[size_t(i)][0]);
+                mean_.push_back(means[size_t(i)]);
+                obs_.noise.push_back(sigma);
+                obs_.scale.push_back(sigma);
+                obs_.noise_pool.push_back(int(p));
+                obs_.noise_dof.push_back(dof);
+                obs_.noise_centred.push_back(centred(p));
+                obs_.coordinate.push_back(double(obs_.size()));
+                obs_.group.push_back("pool " + std::to_string(p));
+                obs_.labels.push_back("row " + std::to_string(obs_.size()));
+                offset_.push_back(centred(p) ? 0.0 : 1.0);
+            }
+        }
+        obs_.error_metric = "RMS of (measured - model) / noise";
+        obs_.noise_source = "3-member spread";
+    }
+    // Signatures centred where the pools are.
+    static std::vector<std::vector<double>> draw_signatures(std::mt19937& rng, int count) {
+        std::normal_distribution<double> draw(0.0, 1.0);
+        std::vector<std::vector<double>> out;
+        const auto rows = pool_rows();
+        for (int k = 0; k < count; ++k) {
+            std::vector<double> s;
+            for (size_t p = 0; p < rows.size(); ++p) {
+                std::vector<double> v(size_t(rows[p]));
+                double mean = 0;
+                for (double& x : v)
+                    mean += (x = draw(rng)) / rows[p];
+                for (double x : v)
+                    s.push_back(centred(p) ? x - mean : x);
+            }
+            out.push_back(s);
+        }
+        return out;
+    }
+    std::string name() const override { return "ensemble noise"; }
+    const Observables& measured() const override { return obs_; }
+    std::vector<ParameterSpec> base_parameters() const override {
+        return {{"offset", "1", 0.0, 1e-2, ""}};
+    }
+    std::vector<EffectSpec> candidate_effects() const override {
+        std::vector<EffectSpec> e;
+        for (size_t k = 0; k < signatures_.size(); ++k)
+            e.push_back({"signature_" + std::to_string(k), "a s_k", {{"a", "1", 0.0, 1e-2, ""}}});
+        return e;
+    }
+    std::vector<double> predict(const Configuration& c) const override {
+        std::vector<double> y = mean_;
+        for (size_t i = 0; i < y.size(); ++i) {
+            y[i] += c.base[0] * offset_[i];
+            for (size_t k = 0; k < signatures_.size(); ++k)
+                y[i] += c.effects[k][0] * signatures_[k][i];
+        }
+        return y;
+    }
+
+  private:
+    std::vector<std::vector<double>> signatures_;
+    std::vector<double> mean_, offset_;
+    Observables obs_;
+};
+
+} // namespace
+
+TEST_CASE("with a noise floor estimated from 3 members a candidate fitted to noise keeps the "
+          "tests' level",
+          "[diagnose]") {
+    // Taken as exact, the 3-member floor makes a pool whose spread came out small weigh far too
+    // much, and a candidate that loads on it explains a large share of the chi2: on a null
+    // experiment (truth seed 22) a side wall was added that way (docs/diagnose.md). The tests
+    // now draw their statistics' distributions from the estimate's uncertainty (drop_test.hpp).
+    std::mt19937 rng(20261225);
+    const auto signatures = EnsembleNoiseModel::draw_signatures(rng, 3);
+    AttributionSettings s;
+    s.alpha = 0.01;
+    s.max_combination = 1;
+    s.null_draws = 2000; // p resolves 5e-4, alpha is 0.01
+    const int trials = 1500;
+    int significant_exact = 0, significant_tested = 0;
+    for (int t = 0; t < trials; ++t) {
+        const EnsembleNoiseModel model(rng, signatures);
+        const FitResult base = fit_model(model, model.base_configuration(), {});
+        const auto cands = attribute(model, base, {}, s);
+        bool any_exact = false, any_tested = false;
+        for (const auto& a : cands) {
+            // The tests as they were, the noise taken as exact.
+            const int dof_after = int(model.measured().size()) - 1 - a.parameters;
+            const double F =
+                (a.delta_chi2 / a.parameters) / ((base.chi2 - a.delta_chi2) / dof_after);
+            any_exact = any_exact || (gsl_cdf_chisq_Q(a.delta_chi2, a.parameters) < s.alpha &&
+                                      gsl_cdf_fdist_Q(F, a.parameters, dof_after) < s.alpha &&
+                                      a.explained_fraction >= s.min_explained_fraction);
+            any_tested = any_tested || a.significant;
+        }
+        significant_exact += any_exact;
+        significant_tested += any_tested;
+    }
+    const double exact = double(significant_exact) / trials;
+    const double tested = double(significant_tested) / trials;
+    INFO("a candidate significant at alpha 0.01 (3 candidates): noise taken as exact "
+         << exact << ", calibrated " << tested);
+    CHECK(exact > 0.08);
+    // At most the 3 candidates' alpha each (one binomial standard deviation at 3%: 0.0044).
+    CHECK(tested < 0.035);
+}

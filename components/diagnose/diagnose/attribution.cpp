@@ -1,5 +1,6 @@
 #include "diagnose/attribution.hpp"
 
+#include "diagnose/drop_test.hpp"
 #include "diagnose/residual.hpp"
 
 #include <algorithm>
@@ -136,6 +137,10 @@ std::vector<Attribution> attribute(const Model& model, const FitResult& current,
     double chi2_now = 0;
     for (double v : r)
         chi2_now += v * v;
+    // Where the noise floor is itself estimated the tests' distributions are drawn
+    // (drop_test.hpp): taken as exact, a 3-member floor let a side wall that picked up noise
+    // on a null experiment (truth seed 22) lower chi2 by 33.2 of 107.8 at p 8e-9.
+    const DropTests tests(m, s.null_draws);
 
     auto score = [&](const std::vector<int>& combo) {
         Attribution a;
@@ -164,32 +169,31 @@ std::vector<Attribution> attribute(const Model& model, const FitResult& current,
             lo.push_back(ps.lower - current.config.effects[k][j]);
             hi.push_back(ps.upper - current.config.effects[k][j]);
         }
-        std::vector<double> coef;
-        const double chi2_with = bounded_chi2(A, r, lo, hi, &coef);
-        a.delta_chi2 = std::max(0.0, chi2_now - chi2_with);
-        a.explained_fraction = chi2_now > 0 ? a.delta_chi2 / chi2_now : 0.0;
-        a.p_value = gsl_cdf_chisq_Q(a.delta_chi2, a.parameters);
-        const int dof_after = int(m.size()) - kf - a.parameters;
-        auto lack_of_fit = [&](double chi2_after) {
-            if (dof_after <= 0)
-                return 1.0;
-            if (chi2_after <= 0)
-                return 0.0;
-            const double F = (a.delta_chi2 / a.parameters) / (chi2_after / dof_after);
-            return gsl_cdf_fdist_Q(F, a.parameters, dof_after);
+        // Scores the candidate from the chi2 left with it on.
+        auto judge = [&](double chi2_with) {
+            a.delta_chi2 = std::max(0.0, chi2_now - chi2_with);
+            a.explained_fraction = chi2_now > 0 ? a.delta_chi2 / chi2_now : 0.0;
+            const DropTest t = tests(A, a.parameters, a.delta_chi2, chi2_with);
+            a.p_value = t.p_noise;
+            a.p_lack_of_fit = t.p_lack_of_fit;
+            a.significant = a.p_value < s.alpha && a.p_lack_of_fit < s.alpha &&
+                            a.explained_fraction >= s.min_explained_fraction;
         };
-        a.p_lack_of_fit = lack_of_fit(chi2_with);
-        a.significant = a.p_value < s.alpha && a.p_lack_of_fit < s.alpha &&
-                        a.explained_fraction >= s.min_explained_fraction;
-        for (int c = 0; c < a.parameters; ++c) {
-            const auto [k, j] = pairs[cols[c]];
-            a.amplitudes.push_back(current.config.effects[k][j] + coef[c]);
-        }
         // A refit needs more observables than free parameters (a step wedge of 3 steps and 2
         // sets has 6, and the base with two 2-parameter effects 6 too): such a candidate cannot
         // be tested by one and keeps the linear score, whose lack-of-fit test has no degrees of
         // freedom left either (p = 1: not significant).
-        if (s.refit && m.size() > current.values.size() + size_t(a.parameters)) {
+        const bool refit = s.refit && m.size() > current.values.size() + size_t(a.parameters);
+        std::vector<double> coef;
+        const double chi2_linear = bounded_chi2(A, r, lo, hi, &coef);
+        a.design = A;
+        if (!refit)
+            judge(chi2_linear);
+        for (int c = 0; c < a.parameters; ++c) {
+            const auto [k, j] = pairs[cols[c]];
+            a.amplitudes.push_back(current.config.effects[k][j] + coef[c]);
+        }
+        if (refit) {
             Configuration start = current.config;
             std::vector<int> on = active;
             for (int c = 0; c < a.parameters; ++c) {
@@ -203,12 +207,7 @@ std::vector<Attribution> attribute(const Model& model, const FitResult& current,
             if (from_off.chi2 < a.fit.chi2)
                 a.fit = std::move(from_off);
             a.refitted = true;
-            a.delta_chi2 = std::max(0.0, chi2_now - a.fit.chi2);
-            a.explained_fraction = chi2_now > 0 ? a.delta_chi2 / chi2_now : 0.0;
-            a.p_value = gsl_cdf_chisq_Q(a.delta_chi2, a.parameters);
-            a.p_lack_of_fit = lack_of_fit(a.fit.chi2);
-            a.significant = a.p_value < s.alpha && a.p_lack_of_fit < s.alpha &&
-                            a.explained_fraction >= s.min_explained_fraction;
+            judge(a.fit.chi2);
             a.amplitudes.clear();
             for (int c = 0; c < a.parameters; ++c) {
                 const auto [k, j] = pairs[cols[c]];

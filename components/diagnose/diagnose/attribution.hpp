@@ -13,7 +13,9 @@
 // share of it and beats the noise floor; the F test F = (delta chi2 / k) / (chi2 after / dof
 // after), p_lack_of_fit = gsl_cdf_fdist_Q(F, k, dof), asks that the candidate's improvement stand
 // out against the remaining residual too. A candidate is significant when both p-values are
-// below alpha and it explains at least min_explained_fraction of chi2.
+// below alpha and it explains at least min_explained_fraction of chi2. Where the noise floor is
+// itself estimated (Observables::noise_dof: an ensemble of a few members) both statistics'
+// distributions are drawn from that estimate's own uncertainty (drop_test.hpp).
 #include "diagnose/fit.hpp"
 
 #include <string>
@@ -30,6 +32,9 @@ struct AttributionSettings {
     // when an effect is large, where the signature at its off value is a poor guide). false: the
     // linear projection only (for models whose runs are expensive, e.g. coupled ensembles).
     bool refit = true;
+    // Draws of pure noise from which the tests take their distributions where the noise floor
+    // is itself estimated (drop_test.hpp); p-values resolve 1 / (1 + null_draws).
+    int null_draws = 20000;
 };
 
 struct Attribution {
@@ -44,6 +49,9 @@ struct Attribution {
     std::vector<double> amplitudes; // parameter values: refit, or off value + linear shift
     bool refitted = false;
     FitResult fit; // the refit with the candidate on (when refitted)
+    // The noise-weighted columns its tests were made at: the free parameters', then its own
+    // (drop_test.hpp), so that a later refit's drop is tested at the same design.
+    Eigen::MatrixXd design;
 };
 
 // Every single candidate not in `active`, then (max_combination >= 2) every pair, ..., each

@@ -20,6 +20,11 @@ void declare_loop_options(Options& o) {
            "score candidates by a nonlinear refit with each switched on (refit) or by the linear "
            "projection onto their signatures only (linear, for expensive models)",
            {"refit", "linear"});
+    o.integer("diagnose.null_draws", 20000, "1",
+              "draws of pure noise from which a candidate's tests take their distributions where "
+              "the noise floor is itself estimated (an ensemble's spread); 0: the chi-square and "
+              "F distributions, the noise taken as exact",
+              0, 10000000);
     o.integer("diagnose.max_effects", 4, "1", "at most this many effects are added", 0, 20);
     o.real("diagnose.explained_factor", 1.5, "1",
            "the residual counts as explained when the error is within this x the noise floor", 1);
@@ -28,8 +33,9 @@ void declare_loop_options(Options& o) {
            "least this probability (0: the error factor alone)",
            0, 1);
     o.flag("diagnose.stop_at_noise", true,
-           "add nothing to a residual whose chi2 is consistent with the noise floor (chi-square "
-           "test of the fit, at diagnose.alpha)");
+           "add nothing to a residual that the verdict's test calls noise (error within "
+           "diagnose.explained_factor of the floor, chi2 with the noise taken as exact at p >= "
+           "diagnose.explained_p)");
 }
 
 LoopSettings loop_settings(const Options& o) {
@@ -38,6 +44,7 @@ LoopSettings loop_settings(const Options& o) {
     s.attribution.min_explained_fraction = o.get_real("diagnose.min_explained_fraction");
     s.attribution.max_combination = int(o.get_integer("diagnose.max_combination"));
     s.attribution.refit = o.get_text("diagnose.attribution") == "refit";
+    s.attribution.null_draws = int(o.get_integer("diagnose.null_draws"));
     s.max_effects = int(o.get_integer("diagnose.max_effects"));
     s.explained_factor = o.get_real("diagnose.explained_factor");
     s.explained_p = o.get_real("diagnose.explained_p");

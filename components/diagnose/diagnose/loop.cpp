@@ -1,5 +1,7 @@
 #include "diagnose/loop.hpp"
 
+#include "diagnose/drop_test.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +34,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
 
     FitResult current = d.base_fit;
     ResidualSummary res = d.base;
+    const DropTests drop_tests(m, s.attribution.null_draws);
     const int n_candidates = int(model.candidate_effects().size());
     while (true) {
         LoopStep step;
@@ -95,8 +98,10 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             std::vector<int> on = d.added;
             on.push_back(cand->effects[0]);
             FitResult f = cand->refitted ? cand->fit : fit_model(model, start, on);
+            // Tested as the attribution tests it, at the candidate's design (drop_test.hpp).
             const double drop = current.chi2 - f.chi2;
-            const double p_drop = drop > 0 ? gsl_cdf_chisq_Q(drop, cand->parameters) : 1.0;
+            const double p_drop =
+                drop > 0 ? drop_tests(cand->design, cand->parameters, drop, f.chi2).p_noise : 1.0;
             if (p_drop < s.attribution.alpha) {
                 best = cand;
                 refit = std::move(f);

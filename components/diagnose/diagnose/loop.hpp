@@ -41,9 +41,10 @@ struct LoopSettings {
     // gives with p ~ 1e-5. A grain-size gradient (outside the library) was put down to a side
     // wall that explained 0.40 of chi2 and left 70.3 for 41 dof (p = 0.003) at 1.28 x the floor.
     double explained_p = 0.01;
-    // A residual whose chi2 a chi-square variable of its degrees of freedom exceeds with
-    // probability >= alpha is noise: nothing is added to it, however a candidate scores. (The
-    // chi2 with the noise as exact, the strict reading; the verdict's is chi2_calibrated.)
+    // A residual that the verdict's own test calls noise (error within explained_factor of the
+    // floor, a chi-square variable of its degrees of freedom exceeding its chi2 with probability
+    // >= explained_p) gets nothing added, however a candidate scores. (The chi2 with the noise
+    // as exact, the strict reading; the verdict's is chi2_calibrated.)
     bool stop_at_noise = true;
 };
 

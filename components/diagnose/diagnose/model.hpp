@@ -51,6 +51,9 @@ struct Observables {
     // a dof of 0: the noise is known (many replicates, a stated detector noise).
     std::vector<int> noise_pool;
     std::vector<double> noise_dof;
+    // Empty, or per observable: its pool's rows are deviations from their own mean, so their
+    // noise sums to zero over the pool (a profile's points less the profile's mean).
+    std::vector<bool> noise_centred;
     std::string noise_source; // how the noise floor was measured (for the report)
     std::string error_metric; // what the error numbers measure (for summary.json)
     size_t size() const { return values.size(); }

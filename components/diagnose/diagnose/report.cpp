@@ -264,12 +264,20 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
     o << "\nError metric: " << m.error_metric << ". Error after / before: "
       << num(d.base.error > 0 ? d.final.error / d.base.error : 0, "%.4f") << ".\n\n";
     o << "Noise floor: " << m.noise_source << "\n\n";
-    if (!m.noise_dof.empty())
+    const bool drawn = noise_is_estimated(m) && s.attribution.null_draws > 0;
+    if (drawn)
         o << "The noise floor is itself estimated (per pool of observables from a few degrees "
              "of freedom), so the verdict's test against it uses chi2 calibrated: per pool its "
              "F statistic mapped to the chi-square value of the same tail probability (the "
              "guard that adds nothing to a residual that is noise takes the noise as exact, "
-             "the strict reading).\n\n";
+             "the strict reading). The candidates' two tests take their statistics' "
+             "distributions from "
+          << s.attribution.null_draws
+          << " draws of pure noise weighted by such an estimate (per pool a standard normal "
+             "vector, less its mean where the pool's rows are deviations from it, over sqrt(u), "
+             "u a chi-square of the pool's degrees of freedom over them), fitted at each "
+             "candidate's design: their p-values are the share of draws at or beyond the "
+             "statistic.\n\n";
     if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
         o << "The final fit is refitted against the noise at its own configuration ("
           << model.noise_at_source() << ") and judged against the smaller of that and the "
@@ -284,8 +292,9 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
       << " (test against the noise floor), when F = (delta chi2 / k) / (chi2 after / dof after) "
          "also has p < alpha (test against the residual that is left, which no candidate may "
          "explain), and it explains at least "
-      << num(s.attribution.min_explained_fraction, "%.3g")
-      << " of chi2. Explained fraction = drop of chi2 / chi2 before, "
+      << num(s.attribution.min_explained_fraction, "%.3g") << " of chi2"
+      << (drawn ? " (the distributions drawn, above)" : "")
+      << ". Explained fraction = drop of chi2 / chi2 before, "
       << (s.attribution.refit
               ? "from a nonlinear refit of every free parameter with the candidate switched on "
                 "(model runs, started from its linearised amplitude and from off). "
@@ -295,8 +304,7 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
          "1. Verdict \"explained\" needs the error after within "
       << num(s.explained_factor, "%.3g")
       << " x the noise floor and its chi2 one that noise reaches with p >= "
-      << num(s.explained_p, "%.3g") << " (here p = " << num(d.final_p_noise, "%.3g")
-      << ").\n\n";
+      << num(s.explained_p, "%.3g") << " (here p = " << num(d.final_p_noise, "%.3g") << ").\n\n";
     o << "## Base fit\n\n" << md_parameters(d.base_fit) << "\n";
     for (size_t k = 0; k < d.steps.size(); ++k) {
         const auto& st = d.steps[k];

@@ -51,6 +51,15 @@ double calibrated_chi2(const Observables& m, const std::vector<double>& w) {
     return total;
 }
 
+bool noise_is_estimated(const Observables& m) {
+    if (m.noise_pool.size() != m.size() || m.noise_dof.size() != m.size())
+        return false;
+    for (double dof : m.noise_dof)
+        if (dof > 0)
+            return true;
+    return false;
+}
+
 ResidualSummary summarize_residual(const Observables& m, const std::vector<double>& model,
                                    int free_parameters) {
     ResidualSummary s;

@@ -30,6 +30,10 @@ ResidualSummary summarize_residual(const Observables& measured, const std::vecto
 // chi2_calibrated of a weighted residual (measured - model) / noise against m's noise pools.
 double calibrated_chi2(const Observables& m, const std::vector<double>& weighted);
 
+// Whether any of m's observables has a noise estimated from finitely many degrees of freedom
+// (then chi2_calibrated differs from chi2).
+bool noise_is_estimated(const Observables& m);
+
 // (measured - model) / noise: the vector the least-squares fits see.
 std::vector<double> weighted_residual(const Observables& measured,
                                       const std::vector<double>& model);

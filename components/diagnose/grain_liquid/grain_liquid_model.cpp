@@ -195,6 +195,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         obs_.noise_pool.push_back(
             int(std::distance(pool_rows.begin(), pool_rows.find(row_pool_[r]))));
         obs_.noise_dof.push_back((N - 1) * std::max(1, means ? n : n - 1));
+        obs_.noise_centred.push_back(!means);
     }
     obs_.unit = "1";
     obs_.coordinate_name = "position (x across, Y ahead of the plate)";

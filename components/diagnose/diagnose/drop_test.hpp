@@ -1,0 +1,54 @@
+#pragma once
+// The two tests of a chi2 drop: switching a candidate on (k parameters) lowered chi2 by delta and
+// left chi2_after with dof_after degrees of freedom.
+//   against the noise floor: under "the candidate is absent" delta is chi-square with k degrees
+//     of freedom, p_noise = P(chi2_k >= delta);
+//   against what is left: F = (delta / k) / (chi2_after / dof_after) is F(k, dof_after),
+//     p_lack_of_fit = P(F(k, dof_after) >= F).
+// Both distributions hold when the noise floor is the measurement's exact sigma. A floor that
+// is itself estimated (Observables::noise_dof: the spread of an ensemble of 3 members, 2
+// degrees of freedom per row) is not: the weighted residual of pure noise is, per pool, a
+// normal vector over the square root of that pool's chi2_nu / nu, and a candidate that loads
+// on a pool whose spread came out small picks up a large share of chi2. Then the two
+// distributions are drawn: per draw a residual that is, per pool, a standard normal vector
+// (less its mean where the pool is centred, Observables::noise_centred) over sqrt(u) with
+// u ~ chi2_nu / nu (pure noise weighted by an estimate of nu degrees of freedom), fitted on
+// the observed design's free columns alone and with the candidate's; a p-value is the share of
+// draws at or beyond the observed statistic, (1 + count) / (1 + draws). With the noise known
+// the draws would give the chi-square and F laws. The design is taken as the true one (its
+// columns carry the same estimate's draw); measured level in docs/diagnose.md, "Session 26".
+#include "diagnose/model.hpp"
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace mush::diagnose {
+
+struct DropTest {
+    double p_noise = 1;       // against the noise floor
+    double p_lack_of_fit = 1; // against the residual left
+};
+
+class DropTests {
+  public:
+    // The draws are made once, from a fixed seed (deterministic); none when the noise is known.
+    explicit DropTests(const Observables& m, int draws = 20000);
+    bool drawn() const { return draws_ > 0; }
+    int draws() const { return draws_; }
+
+    // `design`: the noise-weighted columns of the fit with the candidate on, the free
+    // parameters' first and the candidate's k last (n x (free + k)).
+    DropTest operator()(const Eigen::MatrixXd& design, int k, double delta,
+                        double chi2_after) const;
+
+  private:
+    int draws_ = 0;
+    std::vector<int> pool_; // per observable its pool index into the weights, -1 = known noise
+    int pools_ = 0;
+    std::vector<bool> centred_;     // per pool: Observables::noise_centred
+    std::vector<double> pool_rows_; // per pool: its observables
+    Eigen::MatrixXd z_;             // n x draws, standard normal
+    Eigen::MatrixXd scale_;         // pools x draws, 1 / sqrt(chi2_nu / nu)
+};
+
+} // namespace mush::diagnose
