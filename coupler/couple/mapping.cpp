@@ -332,7 +332,7 @@ void Mapping::to_lattice(const exchange::Message& s, exchange::Message& out) {
     const auto& wend = s.f64("walls/endpoints");
     const auto& wvel = s.f64("walls/velocity");
     size_t nw = s.dim("n_walls");
-    // Behind a wall that moves along its normal (the push plate entering from below) lies the
+    // Behind a wall that moves across itself (the push plate entering from below) lies the
     // space it came from, outside the sample: solid zone. Left liquid, the nodes just behind
     // the plate's end had their mass pulled out through the receding wall's bounce-back every
     // step faster than the pocket beside them could refill it (paper case D at scale 1 ran away

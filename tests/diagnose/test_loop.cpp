@@ -434,9 +434,10 @@ TEST_CASE("a candidate that a refit cannot test is not refitted: too few observa
 namespace {
 
 // The grain-liquid model's shape on pure noise: an ensemble mean of 3 members against one
-// more draw, per observable; its noise estimated per pool from the members' spread, x sqrt(1 +
-// 1/N): five means of their own (2 degrees of freedom each) and a 2-row and four 8-row profiles
-// of deviations from their own mean (centred: 2 (n - 1) degrees of freedom). One base parameter
+// more draw, per observable; its noise estimated per pool from the members' spread as that
+// model pools it (grain_liquid_model.cpp, noise_of), x sqrt(1 + 1/N): five means of their own
+// (2 degrees of freedom each) and a 2-row and four 8-row profiles of deviations from their own
+// mean (centred: 2 (n - 1) degrees of freedom). One base parameter
 // (an offset of the means, as the base friction moves every profile) and three candidates with
 // fixed signatures that load on every observable (centred in the profiles).
 class EnsembleNoiseModel final : public Model {
@@ -474,8 +475,11 @@ class EnsembleNoiseModel final : public Model {
                     ss += (row[size_t(c)] - mean) * (row[size_t(c)] - mean);
                 means.push_back(mean);
             }
+            // As the grain-liquid model pools it: the mean of the rows' variances (a
+            // deviation's own spread where the pool is centred), of (N - 1) (n - 1) degrees of
+            // freedom there.
             const double dof = double((members - 1) * (centred(p) ? n - 1 : n));
-            const double sigma = std::sqrt(ss / dof) * std::sqrt(1 + 1.0 / members);
+            const double sigma = std::sqrt(ss / ((members - 1) * n)) * std::sqrt(1 + 1.0 / members);
             for (int i = 0; i < n; ++i) {
                 obs_.values.push_back(x[size_t(i)][0]);
                 mean_.push_back(means[size_t(i)]);

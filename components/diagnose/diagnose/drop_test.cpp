@@ -1,5 +1,6 @@
 #include "diagnose/drop_test.hpp"
 
+#include "common/error.hpp"
 #include "diagnose/residual.hpp"
 
 #include <algorithm>
@@ -41,40 +42,65 @@ DropTests::DropTests(const Observables& m, int draws) {
         return;
     draws_ = draws;
     const Eigen::Index n = Eigen::Index(m.size());
+    // Pools: their degrees of freedom, whether centred, their rows; one value per pool.
     std::map<int, int> index;
     std::vector<double> nu;
-    pool_.assign(m.size(), -1);
+    std::vector<bool> centred;
+    std::vector<int> rows, pool(m.size(), -1);
     for (size_t i = 0; i < m.size(); ++i) {
         if (!(m.noise_dof[i] > 0))
             continue;
+        const bool c = m.noise_centred.size() == m.size() && m.noise_centred[i];
         const auto [it, added] = index.emplace(m.noise_pool[i], int(nu.size()));
         if (added) {
             nu.push_back(m.noise_dof[i]);
-            centred_.push_back(m.noise_centred.size() == m.size() && m.noise_centred[i]);
-            pool_rows_.push_back(0);
+            centred.push_back(c);
+            rows.push_back(0);
+        } else if (nu[size_t(it->second)] != m.noise_dof[i] || centred[size_t(it->second)] != c) {
+            throw RuntimeFailure("diagnose: observable '" + m.labels[i] + "' of noise pool " +
+                                 std::to_string(m.noise_pool[i]) +
+                                 " declares another noise_dof or centring than the pool's "
+                                 "first observable; a pool has one estimate");
         }
-        pool_[i] = it->second;
-        pool_rows_[size_t(it->second)] += 1;
+        pool[i] = it->second;
+        rows[size_t(it->second)] += 1;
     }
-    pools_ = int(nu.size());
+    const size_t pools = nu.size();
     std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937),
                                                           gsl_rng_free);
     gsl_rng_set(rng.get(), 20261225);
-    z_.resize(n, draws);
-    scale_.resize(pools_, draws);
+    w_.resize(n, draws);
+    std::vector<double> scale(pools), mean(pools);
     for (int d = 0; d < draws; ++d) {
         for (Eigen::Index i = 0; i < n; ++i)
-            z_(i, d) = gsl_ran_gaussian_ziggurat(rng.get(), 1.0);
-        for (int p = 0; p < pools_; ++p)
-            scale_(p, d) = std::sqrt(nu[size_t(p)] / gsl_ran_chisq(rng.get(), nu[size_t(p)]));
+            w_(i, d) = gsl_ran_gaussian_ziggurat(rng.get(), 1.0);
+        for (size_t p = 0; p < pools; ++p)
+            scale[p] = std::sqrt(nu[p] / gsl_ran_chisq(rng.get(), nu[p]));
+        // A centred pool's rows are deviations from their mean, each scaled by its own spread
+        // (a deviation's, what the noise pooled over such rows estimates): their draws less
+        // the mean, times sqrt(n / (n - 1)) to unit variance per row.
+        std::fill(mean.begin(), mean.end(), 0.0);
+        for (Eigen::Index i = 0; i < n; ++i)
+            if (pool[size_t(i)] >= 0 && centred[size_t(pool[size_t(i)])])
+                mean[size_t(pool[size_t(i)])] += w_(i, d) / rows[size_t(pool[size_t(i)])];
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const int p = pool[size_t(i)];
+            if (p < 0)
+                continue;
+            const double to_unit = centred[size_t(p)] && rows[size_t(p)] > 1
+                                       ? std::sqrt(rows[size_t(p)] / (rows[size_t(p)] - 1.0))
+                                       : 1.0;
+            w_(i, d) = (w_(i, d) - mean[size_t(p)]) * to_unit * scale[size_t(p)];
+        }
     }
+    w_norm2_ = w_.colwise().squaredNorm().transpose();
 }
 
 DropTest DropTests::operator()(const Eigen::MatrixXd& design, int k, double delta,
                                double chi2_after) const {
     DropTest t;
     const int dof_after = int(design.rows() - design.cols());
-    if (!drawn()) {
+    const auto laws = [&] {
         t.p_noise = gsl_cdf_chisq_Q(delta, k);
         if (dof_after > 0)
             t.p_lack_of_fit =
@@ -82,31 +108,30 @@ DropTest DropTests::operator()(const Eigen::MatrixXd& design, int k, double delt
                     ? 0.0
                     : gsl_cdf_fdist_Q((delta / k) / (chi2_after / dof_after), k, dof_after);
         return t;
-    }
+    };
+    if (!drawn())
+        return laws();
     // The design is the one observed, weighted by the estimated noise; what is drawn is the
     // residual that noise weighted so would leave: per pool a standard normal over sqrt(u).
     // (Drawing the design's weights too would count the estimate's uncertainty twice: the
     // observed columns carry it already.) The fits are projections onto the columns' spans.
-    const Eigen::Index n = design.rows(), c = design.cols(), kf = c - k;
+    const Eigen::Index kf = design.cols() - k;
     const Eigen::MatrixXd full_basis = column_basis(design);
     const Eigen::MatrixXd free_basis = column_basis(design.leftCols(kf));
+    // Columns that add nothing to the span at the design (a signature the free parameters
+    // already give, or zero at its linearisation point) leave every draw's drop at 0, and any
+    // drop a nonlinear refit finds would beat them all: there the laws, as with known noise.
+    if (full_basis.cols() <= free_basis.cols())
+        return laws();
+    const Eigen::VectorXd full = (full_basis.transpose() * w_).colwise().squaredNorm().transpose();
+    Eigen::VectorXd free = Eigen::VectorXd::Zero(draws_);
+    if (free_basis.cols() > 0)
+        free = (free_basis.transpose() * w_).colwise().squaredNorm().transpose();
     const double F =
         dof_after > 0 && chi2_after > 0 ? (delta / k) / (chi2_after / dof_after) : HUGE_VAL;
     long beyond_delta = 0, beyond_F = 0;
-    Eigen::VectorXd w(n), pool_mean(pools_);
     for (int d = 0; d < draws_; ++d) {
-        // A centred pool's noise is its rows' draws less their mean.
-        pool_mean.setZero();
-        for (Eigen::Index i = 0; i < n; ++i)
-            if (pool_[size_t(i)] >= 0 && centred_[size_t(pool_[size_t(i)])])
-                pool_mean(pool_[size_t(i)]) += z_(i, d) / pool_rows_[size_t(pool_[size_t(i)])];
-        for (Eigen::Index i = 0; i < n; ++i)
-            w(i) = pool_[size_t(i)] < 0
-                       ? z_(i, d)
-                       : (z_(i, d) - pool_mean(pool_[size_t(i)])) * scale_(pool_[size_t(i)], d);
-        const double full = (full_basis.transpose() * w).squaredNorm();
-        const double free = (free_basis.transpose() * w).squaredNorm();
-        const double drop = full - free, after = w.squaredNorm() - full;
+        const double drop = full(d) - free(d), after = w_norm2_(d) - full(d);
         beyond_delta += drop >= delta;
         if (dof_after > 0 && after > 0)
             beyond_F += (drop / k) / (after / dof_after) >= F;

@@ -11,11 +11,11 @@
 // normal vector over the square root of that pool's chi2_nu / nu, and a candidate that loads
 // on a pool whose spread came out small picks up a large share of chi2. Then the two
 // distributions are drawn: per draw a residual that is, per pool, a standard normal vector
-// (less its mean where the pool is centred, Observables::noise_centred) over sqrt(u) with
-// u ~ chi2_nu / nu (pure noise weighted by an estimate of nu degrees of freedom), fitted on
-// the observed design's free columns alone and with the candidate's; a p-value is the share of
-// draws at or beyond the observed statistic, (1 + count) / (1 + draws). With the noise known
-// the draws would give the chi-square and F laws. The design is taken as the true one (its
+// (less its mean, to unit variance per row, where the pool is centred: Observables::
+// noise_centred) over sqrt(u) with u ~ chi2_nu / nu (pure noise weighted by an estimate of nu
+// degrees of freedom), fitted on the observed design's free columns alone and with the
+// candidate's; a p-value is the share of draws at or beyond the observed statistic, (1 +
+// count) / (1 + draws). With the noise known the draws would give the chi-square and F laws. The design is taken as the true one (its
 // columns carry the same estimate's draw); measured level in docs/diagnose.md, "Session 26".
 #include "diagnose/model.hpp"
 
@@ -43,12 +43,8 @@ class DropTests {
 
   private:
     int draws_ = 0;
-    std::vector<int> pool_; // per observable its pool index into the weights, -1 = known noise
-    int pools_ = 0;
-    std::vector<bool> centred_;     // per pool: Observables::noise_centred
-    std::vector<double> pool_rows_; // per pool: its observables
-    Eigen::MatrixXd z_;             // n x draws, standard normal
-    Eigen::MatrixXd scale_;         // pools x draws, 1 / sqrt(chi2_nu / nu)
+    Eigen::MatrixXd w_;       // n x draws: pure noise, weighted as the estimate weights it
+    Eigen::VectorXd w_norm2_; // per draw its squared norm
 };
 
 } // namespace mush::diagnose

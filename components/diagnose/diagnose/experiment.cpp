@@ -23,8 +23,9 @@ void declare_loop_options(Options& o) {
     o.integer("diagnose.null_draws", 20000, "1",
               "draws of pure noise from which a candidate's tests take their distributions where "
               "the noise floor is itself estimated (an ensemble's spread); 0: the chi-square and "
-              "F distributions, the noise taken as exact",
-              0, 10000000);
+              "F distributions, the noise taken as exact (each draw holds one value per "
+              "observable: 200000 draws of 40 are 64 MB, twice)",
+              0, 200000);
     o.integer("diagnose.max_effects", 4, "1", "at most this many effects are added", 0, 20);
     o.real("diagnose.explained_factor", 1.5, "1",
            "the residual counts as explained when the error is within this x the noise floor", 1);

@@ -52,7 +52,8 @@ struct Observables {
     std::vector<int> noise_pool;
     std::vector<double> noise_dof;
     // Empty, or per observable: its pool's rows are deviations from their own mean, so their
-    // noise sums to zero over the pool (a profile's points less the profile's mean).
+    // noise sums to zero over the pool (a profile's points less the profile's mean), and each
+    // row's noise is a deviation's own spread (what pooling such rows' variances estimates).
     std::vector<bool> noise_centred;
     std::string noise_source; // how the noise floor was measured (for the report)
     std::string error_metric; // what the error numbers measure (for summary.json)

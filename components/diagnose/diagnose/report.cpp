@@ -265,19 +265,22 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
       << num(d.base.error > 0 ? d.final.error / d.base.error : 0, "%.4f") << ".\n\n";
     o << "Noise floor: " << m.noise_source << "\n\n";
     const bool drawn = noise_is_estimated(m) && s.attribution.null_draws > 0;
-    if (drawn)
+    if (!m.noise_dof.empty())
         o << "The noise floor is itself estimated (per pool of observables from a few degrees "
              "of freedom), so the verdict's test against it uses chi2 calibrated: per pool its "
              "F statistic mapped to the chi-square value of the same tail probability (the "
              "guard that adds nothing to a residual that is noise takes the noise as exact, "
-             "the strict reading). The candidates' two tests take their statistics' "
-             "distributions from "
+             "the strict reading).";
+    if (drawn)
+        o << " The candidates' two tests take their statistics' distributions from "
           << s.attribution.null_draws
           << " draws of pure noise weighted by such an estimate (per pool a standard normal "
              "vector, less its mean where the pool's rows are deviations from it, over sqrt(u), "
              "u a chi-square of the pool's degrees of freedom over them), fitted at each "
-             "candidate's design: their p-values are the share of draws at or beyond the "
-             "statistic.\n\n";
+             "candidate's design: a p-value is (1 + the draws at or beyond the statistic) / (1 + "
+             "the draws).";
+    if (!m.noise_dof.empty())
+        o << "\n\n";
     if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
         o << "The final fit is refitted against the noise at its own configuration ("
           << model.noise_at_source() << ") and judged against the smaller of that and the "

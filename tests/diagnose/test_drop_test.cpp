@@ -1,0 +1,84 @@
+// The drawn null distributions of a candidate's two tests (diagnose/drop_test.hpp) on designs
+// whose answer is known in closed form.
+#include "diagnose/drop_test.hpp"
+
+#include "common/error.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <gsl/gsl_cdf.h>
+
+using namespace mush::diagnose;
+
+namespace {
+
+// Observables of one pool of `rows` rows, its noise from `dof` degrees of freedom.
+Observables one_pool(int rows, double dof, bool centred) {
+    Observables m;
+    for (int i = 0; i < rows; ++i) {
+        m.labels.push_back("row " + std::to_string(i));
+        m.values.push_back(0.0);
+        m.noise.push_back(1.0);
+        m.scale.push_back(1.0);
+        m.noise_pool.push_back(0);
+        m.noise_dof.push_back(dof);
+        m.noise_centred.push_back(centred);
+    }
+    return m;
+}
+
+} // namespace
+
+TEST_CASE("with the noise known the tests are the chi-square and F laws", "[diagnose]") {
+    Observables m = one_pool(6, 0.0, false); // dof 0: known
+    Eigen::MatrixXd design = Eigen::MatrixXd::Random(6, 2);
+    const DropTests tests(m);
+    REQUIRE_FALSE(tests.drawn());
+    const DropTest t = tests(design, 1, 4.0, 8.0);
+    CHECK(t.p_noise == gsl_cdf_chisq_Q(4.0, 1));
+    CHECK(t.p_lack_of_fit == gsl_cdf_fdist_Q(4.0 / (8.0 / 4), 1, 4));
+}
+
+TEST_CASE("a well-known noise estimate draws the chi-square law", "[diagnose]") {
+    // 10^6 degrees of freedom: u is 1 to 0.1%, so a drop onto one column is chi-square of 1.
+    const Observables m = one_pool(8, 1e6, false);
+    Eigen::MatrixXd design(8, 2);
+    design.col(0).setOnes();
+    design.col(1) << 1, -2, 0.5, 3, -1, 0, 2, -0.5;
+    const DropTests tests(m, 20000);
+    REQUIRE(tests.drawn());
+    // One binomial standard deviation at p = 0.05 over 20000 draws: 0.0015.
+    CHECK(tests(design, 1, 3.841, 6.0).p_noise == Approx(0.05).margin(0.005));
+    CHECK(tests(design, 1, 6.635, 6.0).p_noise == Approx(0.01).margin(0.0025));
+}
+
+TEST_CASE("a centred pool's rows, each weighted by a deviation's own spread, drop by n / (n - 1) "
+          "x chi-square",
+          "[diagnose]") {
+    // Two rows that are each other's negative (a profile of 2 points less its mean), each
+    // scaled by a deviation's sd sigma sqrt(1/2): along (1, -1) / sqrt(2) the weighted noise has
+    // variance 2, so a drop of delta is chi-square of 1 at delta / 2.
+    const Observables m = one_pool(2, 1e6, true);
+    Eigen::MatrixXd design(2, 1);
+    design << 1, -1;
+    const DropTests tests(m, 20000);
+    const double p = tests(design, 1, 3.841, 0.0).p_noise;
+    INFO("p " << p << " against " << gsl_cdf_chisq_Q(3.841 / 2, 1));
+    CHECK(p == Approx(gsl_cdf_chisq_Q(3.841 / 2, 1)).margin(0.008)); // 0.166
+}
+
+TEST_CASE("a candidate whose columns the free ones span keeps the laws", "[diagnose]") {
+    // Its drawn drops are all 0, so any drop (a nonlinear refit's) would beat them all.
+    const Observables m = one_pool(8, 2.0, false);
+    Eigen::MatrixXd design(8, 2);
+    design.col(0) << 1, 2, 3, 4, 5, 6, 7, 8;
+    design.col(1) = 1e-3 * design.col(0);
+    const DropTests tests(m, 2000);
+    CHECK(tests(design, 1, 4.0, 8.0).p_noise == gsl_cdf_chisq_Q(4.0, 1));
+}
+
+TEST_CASE("a pool whose observables disagree on their estimate is refused", "[diagnose]") {
+    Observables m = one_pool(3, 2.0, false);
+    m.noise_dof[2] = 4.0;
+    REQUIRE_THROWS_WITH(DropTests(m, 100), Catch::Contains("row 2") && Catch::Contains("pool 0"));
+}
