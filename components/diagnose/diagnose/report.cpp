@@ -289,14 +289,17 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
           << "noise: floor " << num(d.final_at_base_noise.noise_floor) << ", chi2 "
           << num(d.final_at_base_noise.chi2) << ").\n\n";
     o << "Tests: a candidate is significant when switching it on lowers chi2 (noise-floor "
-         "weighted) by more than a chi-square variable with as many degrees of freedom k as its "
-         "parameters exceeds with probability alpha = "
-      << num(s.attribution.alpha, "%.3g")
+         "weighted) by more than "
+      << (drawn ? "the draws of pure noise above lower it by "
+                : "a chi-square variable with as many degrees of freedom k as its parameters "
+                  "exceeds ")
+      << "with probability alpha = " << num(s.attribution.alpha, "%.3g")
       << " (test against the noise floor), when F = (delta chi2 / k) / (chi2 after / dof after) "
-         "also has p < alpha (test against the residual that is left, which no candidate may "
-         "explain), and it explains at least "
+         "also has p < alpha"
+      << (drawn ? " among the draws' F" : "")
+      << " (test against the residual that is left, which no candidate may explain), and it "
+         "explains at least "
       << num(s.attribution.min_explained_fraction, "%.3g") << " of chi2"
-      << (drawn ? " (the distributions drawn, above)" : "")
       << ". Explained fraction = drop of chi2 / chi2 before, "
       << (s.attribution.refit
               ? "from a nonlinear refit of every free parameter with the candidate switched on "
