@@ -82,3 +82,27 @@ TEST_CASE("a pool whose observables disagree on their estimate is refused", "[di
     m.noise_dof[2] = 4.0;
     REQUIRE_THROWS_WITH(DropTests(m, 100), Catch::Contains("row 2") && Catch::Contains("pool 0"));
 }
+
+TEST_CASE("one row whose noise has 2 degrees of freedom drops by an F(1, 2) variable",
+          "[diagnose]") {
+    // w = z / sqrt(u), u ~ chi2_2 / 2: w^2 is F(1, 2), the row's own test (a t of 2 degrees of
+    // freedom squared). A drop of 18.51 is at its 5% point; the chi-square law would say 2e-5.
+    const Observables m = one_pool(1, 2.0, false);
+    Eigen::MatrixXd design(1, 1);
+    design << 1.0;
+    const DropTests tests(m, 20000);
+    CHECK(tests(design, 1, 18.51, 0.0).p_noise == Approx(0.05).margin(0.005));
+}
+
+TEST_CASE("in one pool the drawn lack-of-fit test is the F law", "[diagnose]") {
+    // u scales drop and remainder alike, so their ratio is F(k, dof after) whatever the
+    // estimate's degrees of freedom.
+    const Observables m = one_pool(12, 2.0, false);
+    Eigen::MatrixXd design(12, 2);
+    design.col(0).setOnes();
+    for (int i = 0; i < 12; ++i)
+        design(i, 1) = std::sin(0.7 * i);
+    const DropTests tests(m, 20000);
+    const double F = gsl_cdf_fdist_Qinv(0.05, 1, 10);
+    CHECK(tests(design, 1, F, 10.0).p_lack_of_fit == Approx(0.05).margin(0.005));
+}

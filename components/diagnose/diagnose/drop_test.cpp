@@ -123,10 +123,19 @@ DropTest DropTests::operator()(const Eigen::MatrixXd& design, int k, double delt
     // drop a nonlinear refit finds would beat them all: there the laws, as with known noise.
     if (full_basis.cols() <= free_basis.cols())
         return laws();
-    const Eigen::VectorXd full = (full_basis.transpose() * w_).colwise().squaredNorm().transpose();
-    Eigen::VectorXd free = Eigen::VectorXd::Zero(draws_);
-    if (free_basis.cols() > 0)
-        free = (free_basis.transpose() * w_).colwise().squaredNorm().transpose();
+    // Per draw its projections' squared norms, by dot products: a matrix product here would run
+    // on Eigen's threads, whose blocking may change the last bits with their number, and a
+    // count of draws beyond the statistic must not.
+    const auto projected = [&](const Eigen::MatrixXd& basis) {
+        Eigen::VectorXd out = Eigen::VectorXd::Zero(draws_);
+        for (int d = 0; d < draws_; ++d)
+            for (Eigen::Index j = 0; j < basis.cols(); ++j) {
+                const double c = basis.col(j).dot(w_.col(d));
+                out(d) += c * c;
+            }
+        return out;
+    };
+    const Eigen::VectorXd full = projected(full_basis), free = projected(free_basis);
     const double F =
         dof_after > 0 && chi2_after > 0 ? (delta / k) / (chi2_after / dof_after) : HUGE_VAL;
     long beyond_delta = 0, beyond_F = 0;

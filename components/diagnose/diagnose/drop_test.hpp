@@ -15,8 +15,9 @@
 // noise_centred) over sqrt(u) with u ~ chi2_nu / nu (pure noise weighted by an estimate of nu
 // degrees of freedom), fitted on the observed design's free columns alone and with the
 // candidate's; a p-value is the share of draws at or beyond the observed statistic, (1 +
-// count) / (1 + draws). With the noise known the draws would give the chi-square and F laws. The design is taken as the true one (its
-// columns carry the same estimate's draw); measured level in docs/diagnose.md, "Session 26".
+// count) / (1 + draws). With the noise known the draws would give the chi-square and F laws.
+// The design is taken as the true one (its columns carry the same estimate's draw); measured
+// level in docs/diagnose.md, "Session 26".
 #include "diagnose/model.hpp"
 
 #include <Eigen/Dense>
