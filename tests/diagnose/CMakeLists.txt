@@ -27,7 +27,7 @@ target_compile_definitions(test_diagnose_grain_liquid PRIVATE
 # or directly: test_diagnose_grain_liquid "[null],[side_wall],[outside_magnification]"
 option(MUSH_GRAIN_LIQUID_FIXTURES "ctest runs the grain-liquid fixtures (minutes)" OFF)
 if(MUSH_GRAIN_LIQUID_FIXTURES)
-  foreach(fixture member_size null drift side_wall outside_magnification outside_size_gradient
+  foreach(fixture member_size null null_seeds drift side_wall outside_magnification outside_size_gradient
                   outside_size_gradient_left gravity hele_shaw plate_tilt)
     add_test(NAME diagnose.grain_liquid.${fixture}
              COMMAND test_diagnose_grain_liquid "[${fixture}]")

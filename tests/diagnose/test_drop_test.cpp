@@ -106,3 +106,30 @@ TEST_CASE("in one pool the drawn lack-of-fit test is the F law", "[diagnose]") {
     const double F = gsl_cdf_fdist_Qinv(0.05, 1, 10);
     CHECK(tests(design, 1, F, 10.0).p_lack_of_fit == Approx(0.05).margin(0.005));
 }
+
+TEST_CASE("correlated draws: independent rows declared give the F law, fully correlated rows "
+          "the F law of one row",
+          "[diagnose]") {
+    // 6 rows of one pool, their noise estimated from 4 vectors (24 degrees of freedom).
+    Observables m = one_pool(6, 24.0, false);
+    const double c = gsl_cdf_fdist_Qinv(0.05, 6, 24) * 6; // chi2 with P(F(6, 24) >= c / 6) = 0.05
+    const Eigen::MatrixXd none(6, 0);
+    m.noise_correlation.assign(36, 0.0);
+    for (int i = 0; i < 6; ++i)
+        m.noise_correlation[size_t(i * 6 + i)] = 1.0;
+    {
+        const DropTests tests(m, 20000);
+        REQUIRE(tests.drawn());
+        CHECK(tests.p_residual(none, c) == Approx(0.05).margin(0.005));
+    }
+    // Rows that move as one: the residual is one normal repeated, the floor 4 vectors' worth,
+    // so chi2 / 6 is F(1, 4); the independent law would put that chi2 at p = 0.05.
+    m.noise_correlation.assign(36, 1.0);
+    const DropTests tests(m, 20000);
+    const double p_one_row = gsl_cdf_fdist_Q(c / 6, 1, 4);
+    CHECK(p_one_row > 0.15); // 0.188
+    CHECK(tests.p_residual(none, c) == Approx(p_one_row).margin(0.012));
+    // A matrix that is no correlation is refused.
+    m.noise_correlation[1] = 0.5; // not symmetric
+    CHECK_THROWS_AS(DropTests(m, 100), mush::RuntimeFailure);
+}

@@ -37,15 +37,21 @@ fs::path test_cache() {
     return MUSH_GRAIN_LIQUID_TEST_CACHE;
 }
 
-Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>& extra = {}) {
+// `truth_seed` >= 0: the truth file's assembly replaced by that generation seed's.
+Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>& extra = {},
+                         long truth_seed = -1) {
     const fs::path src = MUSH_GRAIN_LIQUID_TRUTH_DIR;
     const fs::path cache = test_cache();
-    const fs::path dir = cache / ("experiment_" + name);
+    const fs::path dir =
+        cache / ("experiment_" + name +
+                 (truth_seed >= 0 ? "_seed" + std::to_string(truth_seed) : std::string()));
     const std::string c = "--grain_liquid.cache=" + cache.string();
     const std::string w = "--grain_liquid.workflow=" + (src / "member_600.ini").string();
-    REQUIRE(grain_liquid::synth_experiment_command({"--truth",
-                                                    (src / ("truth_" + name + ".ini")).string(),
-                                                    "--out", dir.string(), c, w}) == 0);
+    std::vector<std::string> synth = {
+        "--truth", (src / ("truth_" + name + ".ini")).string(), "--out", dir.string(), c, w};
+    if (truth_seed >= 0)
+        synth.push_back("--truth.seed=" + std::to_string(truth_seed));
+    REQUIRE(grain_liquid::synth_experiment_command(synth) == 0);
     // The experiment directory declares no effect.
     REQUIRE(fs::exists(dir / "experiment.ini"));
     std::vector<std::string> overrides = {c, w};
@@ -97,6 +103,22 @@ TEST_CASE("grain-liquid null fixture: nothing undeclared, nothing added", "[grai
     CHECK(o.d.added.empty());
     CHECK(o.d.verdict == verdict_explained);
     CHECK(o.d.base_model_sufficient);
+}
+
+TEST_CASE("grain-liquid null fixtures on the assemblies a floor of 3 called unexplained",
+          "[grain_liquid][null_seeds]") {
+    // Against the spread of the 3 predicting assemblies alone these nulls read "no known
+    // effect explains the residual" (error 1.66 and 2.33 x the floor, calibrated p 0.012 and
+    // 0.004; 2 of 13 nulls on truth seeds 21-33, docs/diagnose.md "How many assemblies the
+    // noise floor needs"). With 5 more assemblies in the floor and the noise's
+    // correlation drawn: 1.024 and 1.026 x the floor, p 0.43 each, nothing added.
+    for (long seed : {22L, 30L}) {
+        INFO("truth seed " << seed);
+        const Outcome o = diagnose_fixture("null", {}, seed);
+        CHECK(o.facts.at("noise_seeds").size() == 5);
+        CHECK(o.d.added.empty());
+        CHECK(o.d.verdict == verdict_explained);
+    }
 }
 
 TEST_CASE("grain-liquid fixture whose stage drifts, registered on fiducial markers",

@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "diagnose/residual.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <gsl/gsl_cdf.h>
@@ -70,6 +71,11 @@ DropTests::DropTests(const Observables& m, int draws) {
                                                           gsl_rng_free);
     gsl_rng_set(rng.get(), 20261225);
     w_.resize(n, draws);
+    if (m.noise_correlation.size() == m.size() * m.size()) {
+        draw_correlated(m, pool, rows, centred, nu, rng.get());
+        w_norm2_ = w_.colwise().squaredNorm().transpose();
+        return;
+    }
     std::vector<double> scale(pools), mean(pools);
     for (int d = 0; d < draws; ++d) {
         for (Eigen::Index i = 0; i < n; ++i)
@@ -94,6 +100,84 @@ DropTests::DropTests(const Observables& m, int draws) {
         }
     }
     w_norm2_ = w_.colwise().squaredNorm().transpose();
+}
+
+void DropTests::draw_correlated(const Observables& m, const std::vector<int>& pool,
+                                const std::vector<int>& rows, const std::vector<bool>& centred,
+                                const std::vector<double>& nu, gsl_rng* rng) {
+    const Eigen::Index n = Eigen::Index(m.size());
+    const Eigen::MatrixXd R =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            m.noise_correlation.data(), n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j <= i; ++j)
+            if (!(std::abs(R(i, j) - R(j, i)) < 1e-9) || !(std::abs(R(i, i) - 1) < 1e-9))
+                throw RuntimeFailure("diagnose: the noise correlation of observable '" +
+                                     m.labels[size_t(i)] +
+                                     "' is not a correlation matrix's row (unit diagonal, "
+                                     "symmetric)");
+    // A square root of R: a centred pool's block is singular (its rows sum to zero), so the
+    // eigen-decomposition, eigenvalues below zero (round-off) cut.
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
+    if (eig.info() != Eigen::Success || eig.eigenvalues().minCoeff() < -1e-6)
+        throw RuntimeFailure("diagnose: the observables' noise correlation is not positive "
+                             "semi-definite (smallest eigenvalue " +
+                             std::to_string(eig.eigenvalues().minCoeff()) + ")");
+    const Eigen::MatrixXd L =
+        eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    // Per pool the number of noise vectors its estimate pooled: nu over its rows (less one
+    // where centred).
+    std::vector<int> vectors(nu.size());
+    int most = 0;
+    for (size_t p = 0; p < nu.size(); ++p) {
+        const int per = rows[p] - (centred[p] && rows[p] > 1 ? 1 : 0);
+        vectors[p] = int(std::lround(nu[p] / per));
+        if (vectors[p] < 1 || std::abs(vectors[p] * per - nu[p]) > 1e-9)
+            throw RuntimeFailure("diagnose: a noise pool of " + std::to_string(rows[p]) +
+                                 " rows declares " + std::to_string(nu[p]) +
+                                 " degrees of freedom, not a whole number of noise vectors");
+        most = std::max(most, vectors[p]);
+    }
+    // Per draw: the residual, one vector of correlated noise; the floor, per pool the mean
+    // square over its rows of `vectors` more (the assemblies' deviations, Helmert-rotated to
+    // independent vectors); the residual over the square root of its pool's floor.
+    Eigen::VectorXd z(n), e(n), u(Eigen::Index(nu.size()));
+    for (int d = 0; d < draws_; ++d) {
+        for (Eigen::Index i = 0; i < n; ++i)
+            z(i) = gsl_ran_gaussian_ziggurat(rng, 1.0);
+        e.noalias() = L * z;
+        u.setZero();
+        for (int k = 0; k < most; ++k) {
+            for (Eigen::Index i = 0; i < n; ++i)
+                z(i) = gsl_ran_gaussian_ziggurat(rng, 1.0);
+            const Eigen::VectorXd f = L * z;
+            for (Eigen::Index i = 0; i < n; ++i) {
+                const int p = pool[size_t(i)];
+                if (p >= 0 && k < vectors[size_t(p)])
+                    u(p) += f(i) * f(i) / (double(vectors[size_t(p)]) * rows[size_t(p)]);
+            }
+        }
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const int p = pool[size_t(i)];
+            w_(i, d) = p >= 0 ? e(i) / std::sqrt(u(p)) : e(i);
+        }
+    }
+}
+
+double DropTests::p_residual(const Eigen::MatrixXd& free_design, double chi2) const {
+    if (!drawn())
+        throw RuntimeFailure("diagnose: p_residual asked of tests with no draws");
+    const Eigen::MatrixXd basis = column_basis(free_design);
+    long beyond = 0;
+    for (int d = 0; d < draws_; ++d) {
+        double fitted = 0;
+        for (Eigen::Index j = 0; j < basis.cols(); ++j) {
+            const double c = basis.col(j).dot(w_.col(d));
+            fitted += c * c;
+        }
+        beyond += w_norm2_(d) - fitted >= chi2;
+    }
+    return double(1 + beyond) / double(1 + draws_);
 }
 
 DropTest DropTests::operator()(const Eigen::MatrixXd& design, int k, double delta,

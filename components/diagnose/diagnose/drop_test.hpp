@@ -18,9 +18,16 @@
 // count) / (1 + draws). With the noise known the draws would give the chi-square and F laws.
 // The design is taken as the true one (its columns carry the same estimate's draw); measured
 // level in docs/diagnose.md, "Session 26".
+// Where the observables declare their noise's correlation (Observables::noise_correlation: a
+// profile's neighbouring points and one assembly's profiles move together), the draws are of
+// correlated noise: per draw one vector L z (L L^T = R) for the residual and, per pool, the
+// mean square of noise_dof / rows such vectors for the floor's estimate, so the u of pools that
+// share assemblies move together as theirs do (docs/diagnose.md, "How many assemblies the
+// noise floor needs").
 #include "diagnose/model.hpp"
 
 #include <Eigen/Dense>
+#include <gsl/gsl_rng.h>
 #include <vector>
 
 namespace mush::diagnose {
@@ -41,8 +48,14 @@ class DropTests {
     // parameters' first and the candidate's k last (n x (free + k)).
     DropTest operator()(const Eigen::MatrixXd& design, int k, double delta,
                         double chi2_after) const;
+    // P(noise leaves a chi2 >= chi2 after a fit on `free_design`'s columns), from the draws
+    // (the verdict's test where the noise is estimated). Only where drawn().
+    double p_residual(const Eigen::MatrixXd& free_design, double chi2) const;
 
   private:
+    void draw_correlated(const Observables& m, const std::vector<int>& pool,
+                         const std::vector<int>& rows, const std::vector<bool>& centred,
+                         const std::vector<double>& nu, gsl_rng* rng);
     int draws_ = 0;
     Eigen::MatrixXd w_;       // n x draws: pure noise, weighted as the estimate weights it
     Eigen::VectorXd w_norm2_; // per draw its squared norm

@@ -28,13 +28,22 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
     const Observables& m = model.measured();
     d.base_fit = fit_model(model, model.base_configuration(), {});
     d.base = summarize_residual(m, d.base_fit.prediction, int(d.base_fit.values.size()));
+    // Where the noise floor is estimated, the verdict's p is drawn as the candidates' tests
+    // draw theirs (drop_test.hpp: with the noise's correlation where declared, which the
+    // calibrated chi2 leaves out): the share of pure-noise draws whose chi2 after the fit's
+    // free parameters is at least the observed one.
+    const DropTests drop_tests(m, s.attribution.null_draws);
+    const auto draw_p = [&](ResidualSummary& r, const FitResult& f) {
+        if (drop_tests.drawn() && r.dof > 0)
+            r.p_noise = drop_tests.p_residual(f.weighted_jacobian, r.chi2);
+    };
+    draw_p(d.base, d.base_fit);
     say(log, "base fit: error " + fmt("%.4g", d.base.error) + ", noise floor " +
                  fmt("%.4g", d.base.noise_floor) + ", chi2/dof " +
                  fmt("%.4g", d.base.reduced_chi2()));
 
     FitResult current = d.base_fit;
     ResidualSummary res = d.base;
-    const DropTests drop_tests(m, s.attribution.null_draws);
     const int n_candidates = int(model.candidate_effects().size());
     while (true) {
         LoopStep step;
@@ -127,6 +136,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         step.added_name = best->name;
         step.fit = refit;
         step.residual = summarize_residual(m, refit.prediction, int(refit.values.size()));
+        draw_p(step.residual, refit);
         say(log, "added " + best->name + ": error " + fmt("%.4g", step.residual.error) +
                      ", chi2/dof " + fmt("%.4g", step.residual.reduced_chi2()));
         d.added = active;
@@ -180,6 +190,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         // assembly put the floor at 8.4 x the base's and read "explained" for an error that had
         // not halved).
         d.final = summarize_residual(used, current.prediction, int(current.values.size()));
+        draw_p(d.final, current);
         d.final_at_base_noise = summarize_residual(m, current.prediction, int(current.values.size()));
         if (d.final.noise_floor != d.final_at_base_noise.noise_floor)
             say(log, "final fit against the noise at its configuration: floor " +

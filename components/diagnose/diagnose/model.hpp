@@ -55,6 +55,12 @@ struct Observables {
     // noise sums to zero over the pool (a profile's points less the profile's mean), and each
     // row's noise is a deviation's own spread (what pooling such rows' variances estimates).
     std::vector<bool> noise_centred;
+    // Empty, or the correlation (n x n, row-major, unit diagonal) of the noise of one draw of
+    // the observables: neighbouring points of a DIC profile, and the profiles of one assembly,
+    // move together. With it the tests' null draws are correlated noise and a floor estimated
+    // from correlated rows (drop_test.hpp); a pool's rows then estimate their noise from
+    // noise_dof / (rows, less one where centred) independent draws of such a vector.
+    std::vector<double> noise_correlation;
     std::string noise_source; // how the noise floor was measured (for the report)
     std::string error_metric; // what the error numbers measure (for summary.json)
     size_t size() const { return values.size(); }

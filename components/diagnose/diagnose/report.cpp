@@ -272,13 +272,26 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
              "guard that adds nothing to a residual that is noise takes the noise as exact, "
              "the strict reading).";
     if (drawn)
+        o << " Its p (the table's) is drawn as the candidates' tests below draw theirs: the "
+             "share of the draws whose chi2 after the fit's free parameters is at least the "
+             "observed one"
+          << (m.noise_correlation.empty()
+                  ? ""
+                  : ", the draws correlated as the model estimated its noise to be (its rows "
+                    "and pools are not independent)")
+          << ".";
+    if (drawn)
         o << " The candidates' two tests take their statistics' distributions from "
-          << s.attribution.null_draws
-          << " draws of pure noise weighted by such an estimate (per pool a standard normal "
-             "vector, less its mean where the pool's rows are deviations from it, over sqrt(u), "
-             "u a chi-square of the pool's degrees of freedom over them), fitted at each "
-             "candidate's design: a p-value is (1 + the draws at or beyond the statistic) / (1 + "
-             "the draws).";
+          << s.attribution.null_draws << " draws of pure noise weighted by such an estimate ("
+          << (m.noise_correlation.empty()
+                  ? "per pool a standard normal vector, less its mean where the pool's rows are "
+                    "deviations from it, over sqrt(u), u a chi-square of the pool's degrees of "
+                    "freedom over them"
+                  : "a vector of noise correlated as the model's estimate says, each pool's "
+                    "rows over the root mean square of as many more such vectors as its "
+                    "estimate pooled")
+          << "), fitted at each candidate's design: a p-value is (1 + the draws at or beyond "
+             "the statistic) / (1 + the draws).";
     if (!m.noise_dof.empty())
         o << "\n\n";
     if (d.final.noise_floor != d.final_at_base_noise.noise_floor)

@@ -6,6 +6,7 @@
 #include "common/run_directory.hpp"
 #include "tiff/tiff_io.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,17 +90,25 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
     for (int key : first_keys)
         for (long s : setup_.seeds)
             batch.push_back({signature_knobs(key), s, uint64_t(1000 + s)});
+    for (long s : setup_.noise_seeds)
+        batch.push_back({k0, s, uint64_t(1000 + s)});
     auto members = run_members(setup_, frames_, batch, &own_log_);
+    // The assemblies of the noise floor alone: the batch's last ones.
+    const std::vector<MemberResult> noise_members(
+        members.end() - std::ptrdiff_t(setup_.noise_seeds.size()), members.end());
     members.resize(jobs.size());
     const size_t n_all = ea.profiles.size();
-    for (const auto& m : members)
-        if (m.profiles.size() != n_all)
-            throw RuntimeFailure("grain_liquid: a member's profiles differ in size from the "
-                                 "experiment's");
+    const std::vector<MemberResult>* member_sets[] = {&members, &noise_members};
+    for (const auto* set : member_sets)
+        for (const auto& m : *set)
+            if (m.profiles.size() != n_all)
+                throw RuntimeFailure("grain_liquid: a member's profiles differ in size from the "
+                                     "experiment's");
     for (size_t i = 0; i < n_all; ++i) {
         bool ok = std::isfinite(ea.profiles.value[i]);
-        for (const auto& m : members)
-            ok = ok && std::isfinite(m.profiles.value[i]);
+        for (const auto* set : member_sets)
+            for (const auto& m : *set)
+                ok = ok && std::isfinite(m.profiles.value[i]);
         if (ok)
             kept_.push_back(i);
     }
@@ -108,6 +117,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
                          " profile points are defined in both experiment and model (DIC found "
                          "too few valid points: check pixel size, grain size, field of view)");
     const double N = double(members.size());
+    const double N_floor = N + double(noise_members.size());
     std::vector<double> mean(kept_.size(), 0.0);
     for (size_t q = 0; q < kept_.size(); ++q)
         for (const auto& m : members)
@@ -166,7 +176,18 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         }
     }
     row_is_mean_ = row_is_mean;
-    const std::vector<double> sigma = noise_of(base_.member_obs);
+    // The floor: the spread of every assembly at the base, the predicting ones and those run
+    // for the noise alone. Three assemblies alone gave it 2 degrees of freedom per row, and
+    // neighbouring rows of a profile, and the profiles of one assembly, move together: 13
+    // null experiments against 3 assemblies read 2 of 13 "unexplained" (docs/diagnose.md).
+    std::vector<std::vector<double>> floor_obs = base_.member_obs;
+    for (const auto& m : noise_members) {
+        floor_obs.push_back({});
+        for (size_t i : kept_)
+            floor_obs.back().push_back(m.profiles.value[i]);
+    }
+    const std::vector<double> sigma = noise_of(floor_obs, members.size());
+    base_noise_predicting_ = noise_of(base_.member_obs, members.size());
     std::vector<double> exp_kept;
     for (size_t i : kept_)
         exp_kept.push_back(ea.profiles.value[i]);
@@ -194,15 +215,22 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         const auto [n, means] = pool_rows[row_pool_[r]];
         obs_.noise_pool.push_back(
             int(std::distance(pool_rows.begin(), pool_rows.find(row_pool_[r]))));
-        obs_.noise_dof.push_back((N - 1) * std::max(1, means ? n : n - 1));
+        obs_.noise_dof.push_back((N_floor - 1) * std::max(1, means ? n : n - 1));
         obs_.noise_centred.push_back(!means);
     }
+    obs_.noise_correlation = noise_correlation_of(floor_obs);
     obs_.unit = "1";
     obs_.coordinate_name = "position (x across, Y ahead of the plate)";
     obs_.coordinate_unit = "m";
-    obs_.noise_source = "ensemble spread of " + std::to_string(members.size()) +
-                        " assemblies (generation seeds " + o.get_text("grain_liquid.seeds") +
-                        "), pooled per profile (the means: per quantity, each at least its own), x sqrt(1 + 1/N)";
+    obs_.noise_source =
+        "ensemble spread of " + std::to_string(floor_obs.size()) +
+        " assemblies at the base (generation seeds " + o.get_text("grain_liquid.seeds") +
+        (noise_members.empty()
+             ? std::string()
+             : ", and " + o.get_text("grain_liquid.noise_seeds") + " for the noise alone") +
+        "), pooled per profile (the means: per quantity, each at least its own), x sqrt(1 + 1/" +
+        std::to_string(members.size()) + "): the prediction is the mean of the first " +
+        std::to_string(members.size());
     obs_.error_metric = "RMS over the observables of (measured - model) / noise (profile means "
                         "and deviations of displacement / push-plate displacement and eps_vol)";
     facts_ = {{"experiment", fs::absolute(experiment_dir_).string()},
@@ -222,6 +250,7 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
               {"experiment_drift_y_m", ea.drift_y_m},
               {"experiment_drift_marker_spread_m", ea.drift_spread_m},
               {"seeds", setup_.seeds},
+              {"noise_seeds", setup_.noise_seeds},
               {"observables_kept", kept_.size()},
               {"observables_total", n_all},
               {"e_norm_base_percent", e_norm_against_experiment(base_.delta)},
@@ -232,12 +261,13 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
 
 // Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or over
 // the means of the profiles of one quantity (the four displacement / u_p profiles; eps_vol's
-// alone), times (1 + 1/N): the experiment is one more assembly, the model a mean of N. A
+// alone), times (1 + 1/N): the experiment is one more assembly, the model a mean of the N
+// `predicting` ones (the first N of member_obs; the rest ran for the noise alone). A
 // profile mean's noise is never below its own variance. Pooled over unlike quantities, the
 // noisiest set every mean's floor: at 5 d eps_vol's spread (0.4) made the displacement means'
 // floor 1.15 u_p, and how far the pack moves counted for nothing.
-std::vector<double>
-GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs) const {
+std::vector<double> GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs,
+                                               size_t predicting) const {
     const double N = double(member_obs.size());
     std::vector<double> kept_mean(kept_.size(), 0.0);
     for (const auto& mo : member_obs)
@@ -261,9 +291,76 @@ GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs) c
         const auto& g = pooled[row_pool_[r]];
         const double var = row_is_mean_[r] ? std::max(g.first / g.second, row_var[r])
                                            : g.first / g.second;
-        sigma[r] = std::max(std::sqrt(var) * std::sqrt(1 + 1 / N), 1e-6);
+        sigma[r] = std::max(std::sqrt(var) * std::sqrt(1 + 1 / double(predicting)), 1e-6);
     }
     return sigma;
+}
+
+// The correlation of the observables' noise, from the same assemblies as the floor: a DIC
+// profile's neighbouring points share grains (their deviations correlate 0.3-0.7 at one row,
+// docs/diagnose.md), and one assembly's profile means move together (0.5-0.8). Per pool of
+// deviations, whose rows are points in order along the profile, a correlation that depends on
+// the lag alone (the assemblies' lag products pooled over the profile: positive
+// semi-definite), centred as the rows are; the means of one quantity, their sample
+// correlation where the assemblies are enough to estimate it (2 more than the means),
+// else none. Pools are taken as independent of each other.
+std::vector<double>
+GrainLiquidModel::noise_correlation_of(const std::vector<std::vector<double>>& member_obs) const {
+    const size_t N = member_obs.size(), n = rows_.size();
+    std::vector<double> kept_mean(kept_.size(), 0.0);
+    for (const auto& mo : member_obs)
+        for (size_t q = 0; q < kept_.size(); ++q)
+            kept_mean[q] += mo[q] / double(N);
+    const std::vector<double> tmean = transform(kept_mean);
+    std::vector<std::vector<double>> dev;
+    for (const auto& mo : member_obs) {
+        dev.push_back(transform(mo));
+        for (size_t r = 0; r < n; ++r)
+            dev.back()[r] -= tmean[r];
+    }
+    std::vector<double> R(n * n, 0.0);
+    for (size_t r = 0; r < n; ++r)
+        R[r * n + r] = 1.0;
+    std::map<std::string, std::vector<size_t>> pools;
+    for (size_t r = 0; r < n; ++r)
+        pools[row_pool_[r]].push_back(r);
+    const double K = double(N) - 1;
+    for (const auto& [name, idx] : pools) {
+        const size_t np = idx.size();
+        if (np < 2)
+            continue;
+        Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(np), Eigen::Index(np));
+        if (row_is_mean_[idx.front()]) {
+            if (double(N) - 1 < double(np) + 2)
+                continue;
+            for (const auto& d : dev)
+                for (size_t a = 0; a < np; ++a)
+                    for (size_t b = 0; b < np; ++b)
+                        C(Eigen::Index(a), Eigen::Index(b)) += d[idx[a]] * d[idx[b]] / K;
+        } else {
+            std::vector<double> gamma(np, 0.0);
+            for (const auto& d : dev)
+                for (size_t k = 0; k < np; ++k)
+                    for (size_t j = 0; j + k < np; ++j)
+                        gamma[k] += d[idx[j]] * d[idx[j + k]] / (K * double(np));
+            for (size_t a = 0; a < np; ++a)
+                for (size_t b = 0; b < np; ++b)
+                    C(Eigen::Index(a), Eigen::Index(b)) = gamma[a > b ? a - b : b - a];
+            const Eigen::MatrixXd P =
+                Eigen::MatrixXd::Identity(Eigen::Index(np), Eigen::Index(np)) -
+                Eigen::MatrixXd::Constant(Eigen::Index(np), Eigen::Index(np), 1.0 / double(np));
+            C = P * C * P;
+        }
+        const Eigen::VectorXd sd = C.diagonal().cwiseMax(0.0).cwiseSqrt();
+        if (!(sd.minCoeff() > 0))
+            continue;
+        for (size_t a = 0; a < np; ++a)
+            for (size_t b = 0; b < np; ++b)
+                R[idx[a] * n + idx[b]] = a == b ? 1.0
+                                                : C(Eigen::Index(a), Eigen::Index(b)) /
+                                                      (sd(Eigen::Index(a)) * sd(Eigen::Index(b)));
+    }
+    return R;
 }
 
 std::vector<double> GrainLiquidModel::noise_at(const Configuration& c) const {
@@ -274,10 +371,22 @@ std::vector<double> GrainLiquidModel::noise_at(const Configuration& c) const {
     if (k == k0)
         return obs_.noise;
     // The ensemble of the real model at c (write_artifacts' verification ensemble: cached).
-    return noise_of(run_ensemble(knobs(c)).member_obs);
+    const auto& at = run_ensemble(knobs(c)).member_obs;
+    std::vector<double> sigma = noise_of(at, at.size());
+    // Its predicting assemblies alone: the base floor scaled by how their spread changed
+    // (the same assemblies at both configurations, so the ratio is far steadier than either).
+    if (!setup_.noise_seeds.empty())
+        for (size_t r = 0; r < sigma.size(); ++r)
+            sigma[r] *= obs_.noise[r] / base_noise_predicting_[r];
+    return sigma;
 }
 
 std::string GrainLiquidModel::noise_at_source() const {
+    if (!setup_.noise_seeds.empty())
+        return "the base floor scaled per row by the spread of the " +
+               std::to_string(setup_.seeds.size()) +
+               " predicting assemblies run at the final configuration (the real model, not the "
+               "linearised one) over their spread at the base, pooled as the base noise";
     return "ensemble spread of the " + std::to_string(setup_.seeds.size()) +
            " assemblies run at the final configuration (the real model, not the linearised "
            "one), pooled as the base noise";
@@ -309,7 +418,11 @@ std::string GrainLiquidModel::name() const {
     const auto liquid = ini_lookup(setup_.workflow_text, "components", "lbm").value_or("mush-lbm");
     const auto grains = ini_lookup(setup_.workflow_text, "components", "dem").value_or("mush-dem");
     return "grain-liquid: coupled ensemble (" + liquid + " + " + grains + ") of " +
-           std::to_string(setup_.seeds.size()) + " assemblies, imaged by XIP + DIC";
+           std::to_string(setup_.seeds.size()) + " assemblies" +
+           (setup_.noise_seeds.empty() ? std::string()
+                                       : " (and " + std::to_string(setup_.noise_seeds.size()) +
+                                             " more at the base for the noise floor)") +
+           ", imaged by XIP + DIC";
 }
 
 std::vector<ParameterSpec> GrainLiquidModel::base_parameters() const {
@@ -573,8 +686,10 @@ std::string GrainLiquidModel::report_section() const {
       << "Experiment: `" << facts_.value("experiment", "") << "`, " << frames_.frames
       << " frames of " << frames_.width_px << " x " << frames_.height_px << " px ("
       << num(frames_.decl.pixel_size_m * 1e6) << " um), plate travel "
-      << num(facts_.value("plate_displacement_last_m", 0.0) * 1e6) << " um. Ensemble: "
-      << setup_.seeds.size() << " assemblies, workflow `" << setup_.workflow.string()
+      << num(facts_.value("plate_displacement_last_m", 0.0) * 1e6)
+      << " um. Ensemble: " << setup_.seeds.size() << " assemblies predict (their mean), "
+      << setup_.seeds.size() + setup_.noise_seeds.size()
+      << " at the base give the noise floor (their spread), workflow `" << setup_.workflow.string()
       << "`; every member is rendered with the detector and analysed by the same XIP + DIC "
          "pipeline as the experiment.\n\n"
       << "e_norm (Eq. 11) of the base ensemble against the experiment: **"
@@ -582,7 +697,8 @@ std::string GrainLiquidModel::report_section() const {
       << "The prediction is linearised: base ensemble plus each signature ensemble (its "
          "parameter at its step) scaled; `verification.json` holds one ensemble of the real "
          "model at the final configuration.\n\n"
-      << "| signature | chi2 of (step - base) / noise | run s (sum over members) |\n|---|---|---|\n";
+      << "| signature | chi2 of (step - base) / noise | run s (sum over members) "
+         "|\n|---|---|---|\n";
     const auto d = describe();
     for (const auto& [name, s] : d["signatures"].items())
         o << "| " << name << " | " << num(s.value("signature_chi2_at_step", 0.0)) << " | "

@@ -78,8 +78,13 @@ class GrainLiquidModel final : public Model {
     std::vector<bool> row_is_mean_;
     // Refuses a member workflow whose sample differs from the declared one by more than 25%.
     void check_sample_size(const std::filesystem::path& member_run) const;
-    // Per-row noise (1 sigma) from member observables (kept profile points), pooled per profile.
-    std::vector<double> noise_of(const std::vector<std::vector<double>>& member_obs) const;
+    // Per-row noise (1 sigma) from member observables (kept profile points), pooled per profile,
+    // for a prediction that is the mean of the first `predicting` of them.
+    std::vector<double> noise_of(const std::vector<std::vector<double>>& member_obs,
+                                 size_t predicting) const;
+    // Observables::noise_correlation from the same member observables.
+    std::vector<double>
+    noise_correlation_of(const std::vector<std::vector<double>>& member_obs) const;
 
     Setup setup_;
     Frames frames_;
@@ -89,6 +94,8 @@ class GrainLiquidModel final : public Model {
     std::vector<size_t> kept_; // indices into the full profile set
     std::vector<double> experiment_delta_;
     Ensemble base_;
+    // The base floor from the predicting assemblies alone (noise_at's reference).
+    std::vector<double> base_noise_predicting_;
     mutable std::map<int, Ensemble> units_;
     mutable std::mutex mutex_;
     nlohmann::json facts_;

@@ -4,6 +4,7 @@
 #include "common/ini_text.hpp"
 #include "common/text.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,26 @@ namespace mush::diagnose::grain_liquid {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A comma-separated list of generation seeds (non-negative integers).
+std::vector<long> seed_list(const Options& o, const std::string& key) {
+    std::vector<long> out;
+    for (const auto& t : split_list(o.get_text(key))) {
+        size_t used = 0;
+        long v = -1;
+        try {
+            v = std::stol(t, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != t.size() || v < 0)
+            throw InputError(key + ": '" + t + "' in '" + o.get_text(key) +
+                             "' is not a generation seed (a non-negative integer)");
+        out.push_back(v);
+    }
+    return out;
+}
+
 } // namespace
 
 fs::path default_bin_dir() {
@@ -27,6 +48,9 @@ void declare_setup_options(Options& o) {
            "[lbm] rho0, viscosity, thickness and [dem] thickness are the liquid and cell");
     o.text("grain_liquid.seeds", "11,12,13",
            "generation seeds of the ensemble (one assembly each; at least 3)");
+    o.text("grain_liquid.noise_seeds", "14,15,16,17,18",
+           "generation seeds of the assemblies run at the base configuration only, for the "
+           "noise floor with `seeds` (empty: the floor is the spread of `seeds` alone)");
     o.integer("grain_liquid.jobs", 2, "1",
               "ensemble members run at once (a batch's last member, alone in its round, joins the "
               "round before)",
@@ -68,11 +92,20 @@ Setup make_setup(const Options& o) {
     std::stringstream ss;
     ss << in.rdbuf();
     s.workflow_text = ss.str();
-    for (const auto& t : split_list(o.get_text("grain_liquid.seeds")))
-        s.seeds.push_back(std::stol(t));
+    s.seeds = seed_list(o, "grain_liquid.seeds");
     if (s.seeds.size() < 3)
         throw InputError("grain_liquid.seeds: an ensemble needs at least 3 seeds, got '" +
                          o.get_text("grain_liquid.seeds") + "'");
+    s.noise_seeds = seed_list(o, "grain_liquid.noise_seeds");
+    for (long n : s.noise_seeds)
+        if (std::count(s.seeds.begin(), s.seeds.end(), n) +
+                std::count(s.noise_seeds.begin(), s.noise_seeds.end(), n) >
+            1)
+            throw InputError("grain_liquid.noise_seeds: seed " + std::to_string(n) +
+                             " appears twice in grain_liquid.seeds and noise_seeds ('" +
+                             o.get_text("grain_liquid.seeds") + "', '" +
+                             o.get_text("grain_liquid.noise_seeds") +
+                             "'); every assembly of the noise floor must be another one");
     s.jobs = int(o.get_integer("grain_liquid.jobs"));
     s.cache = fs::absolute(o.get_text("grain_liquid.cache"));
     s.bin_dir = o.get_text("grain_liquid.bin_dir").empty()

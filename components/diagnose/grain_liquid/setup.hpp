@@ -18,6 +18,10 @@ struct Setup {
     std::filesystem::path workflow; // base `mush run` workflow (stages generate, shear)
     std::string workflow_text;
     std::vector<long> seeds;        // ensemble: one generated assembly per seed
+    // Assemblies run at the base configuration only, for the noise floor (with `seeds`): the
+    // floor is the spread of every assembly, the prediction and the signatures the mean over
+    // `seeds` alone (docs/diagnose.md, "How many assemblies the noise floor needs").
+    std::vector<long> noise_seeds;
     int jobs = 2;                   // members run at once (child processes)
     std::filesystem::path cache;    // run cache (by fingerprint)
     std::filesystem::path bin_dir;  // where `mush` is
