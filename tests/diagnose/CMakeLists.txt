@@ -39,5 +39,5 @@ if(MUSH_GRAIN_LIQUID_FIXTURES)
   mush_mark_known_short(diagnose.grain_liquid.hele_shaw
     "Hele-Shaw friction of a 200 um gap moves the displacement fields less than the noise floor")
   mush_mark_known_short(diagnose.grain_liquid.plate_tilt
-    "tilt found (0.160 +- 0.024 rad of 0.18) but its error before is 1.36 x the floor: 0.62 after")
+    "tilt first-ranked and significant, but its error before is 1.12 x the 8-assembly floor: the noise guard adds nothing")
 endif()
