@@ -114,9 +114,9 @@ TEST_CASE("correlated draws: independent rows declared give the F law, fully cor
     Observables m = one_pool(6, 24.0, false);
     const double c = gsl_cdf_fdist_Qinv(0.05, 6, 24) * 6; // chi2 with P(F(6, 24) >= c / 6) = 0.05
     const Eigen::MatrixXd none(6, 0);
-    m.noise_correlation.assign(36, 0.0);
+    m.noise_covariance.assign(36, 0.0);
     for (int i = 0; i < 6; ++i)
-        m.noise_correlation[size_t(i * 6 + i)] = 1.0;
+        m.noise_covariance[size_t(i * 6 + i)] = 1.0;
     {
         const DropTests tests(m, 20000);
         REQUIRE(tests.drawn());
@@ -124,12 +124,50 @@ TEST_CASE("correlated draws: independent rows declared give the F law, fully cor
     }
     // Rows that move as one: the residual is one normal repeated, the floor 4 vectors' worth,
     // so chi2 / 6 is F(1, 4); the independent law would put that chi2 at p = 0.05.
-    m.noise_correlation.assign(36, 1.0);
+    m.noise_covariance.assign(36, 1.0);
     const DropTests tests(m, 20000);
     const double p_one_row = gsl_cdf_fdist_Q(c / 6, 1, 4);
     CHECK(p_one_row > 0.15); // 0.188
     CHECK(tests.p_residual(none, c) == Approx(p_one_row).margin(0.012));
     // A matrix that is no correlation is refused.
-    m.noise_correlation[1] = 0.5; // not symmetric
+    m.noise_covariance[1] = 0.5; // not symmetric
     CHECK_THROWS_AS(DropTests(m, 100), mush::RuntimeFailure);
+}
+
+TEST_CASE("correlated draws of a centred pool declared independent are the centred draws",
+          "[diagnose]") {
+    // The centred 2-row pool above with its covariance declared: rows that are each other's
+    // negative, each of variance 1 in the pooled floor's unit. Its drop along (1, -1) is
+    // 2 x chi-square of 1, as without the covariance.
+    // (1000 degrees of freedom: the floor's estimate is drawn vector by vector, 1000 of them.)
+    Observables m = one_pool(2, 1000, true);
+    m.noise_covariance = {1.0, -1.0, -1.0, 1.0};
+    Eigen::MatrixXd design(2, 1);
+    design << 1, -1;
+    const DropTests tests(m, 20000);
+    CHECK(tests(design, 1, 3.841, 0.0).p_noise ==
+          Approx(gsl_cdf_chisq_Q(3.841 / 2, 1)).margin(0.008)); // 0.166
+    // A covariance of another size is refused.
+    m.noise_covariance = {1.0};
+    CHECK_THROWS_AS(DropTests(m, 100), mush::RuntimeFailure);
+}
+
+TEST_CASE("the verdict's drawn p after a fit on one column is the F law of what is left",
+          "[diagnose]") {
+    // 8 independent rows over an estimate of 16 degrees of freedom, one free column: what the
+    // fit leaves is chi-square of 7 over u, so chi2 / 7 is F(7, 16).
+    Observables m = one_pool(8, 16.0, false);
+    m.noise_covariance.assign(64, 0.0);
+    for (int i = 0; i < 8; ++i)
+        m.noise_covariance[size_t(i * 8 + i)] = 1.0;
+    Eigen::MatrixXd design(8, 1);
+    design.col(0) << 1, 2, -1, 0.5, 3, -2, 1, 0;
+    const DropTests tests(m, 20000);
+    const double c = 7 * gsl_cdf_fdist_Qinv(0.05, 7, 16);
+    CHECK(tests.p_residual(design, c) == Approx(0.05).margin(0.005));
+    // Sharing the residual with the floor's estimate (a prediction that averages some of the
+    // floor's assemblies) thins the tail: the residual and u grow together.
+    m.noise_residual_share = 0.5;
+    const DropTests shared(m, 20000);
+    CHECK(shared.p_residual(design, c) < 0.05);
 }

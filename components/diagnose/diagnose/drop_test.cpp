@@ -71,7 +71,11 @@ DropTests::DropTests(const Observables& m, int draws) {
                                                           gsl_rng_free);
     gsl_rng_set(rng.get(), 20261225);
     w_.resize(n, draws);
-    if (m.noise_correlation.size() == m.size() * m.size()) {
+    if (!m.noise_covariance.empty()) {
+        if (m.noise_covariance.size() != m.size() * m.size())
+            throw RuntimeFailure("diagnose: the noise covariance has " +
+                                 std::to_string(m.noise_covariance.size()) + " entries for " +
+                                 std::to_string(m.size()) + " observables (n x n expected)");
         draw_correlated(m, pool, rows, centred, nu, rng.get());
         w_norm2_ = w_.colwise().squaredNorm().transpose();
         return;
@@ -108,19 +112,24 @@ void DropTests::draw_correlated(const Observables& m, const std::vector<int>& po
     const Eigen::Index n = Eigen::Index(m.size());
     const Eigen::MatrixXd R =
         Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-            m.noise_correlation.data(), n, n);
+            m.noise_covariance.data(), n, n);
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j <= i; ++j)
-            if (!(std::abs(R(i, j) - R(j, i)) < 1e-9) || !(std::abs(R(i, i) - 1) < 1e-9))
-                throw RuntimeFailure("diagnose: the noise correlation of observable '" +
+            if (!(std::abs(R(i, j) - R(j, i)) < 1e-9) || !(R(i, i) > 0))
+                throw RuntimeFailure("diagnose: the noise covariance of observable '" +
                                      m.labels[size_t(i)] +
-                                     "' is not a correlation matrix's row (unit diagonal, "
+                                     "' is not a covariance matrix's row (positive diagonal, "
                                      "symmetric)");
+    const double share = m.noise_residual_share;
+    if (!(share >= 0 && share < 1))
+        throw RuntimeFailure("diagnose: noise_residual_share " + std::to_string(share) +
+                             " is not a share of the residual's variance in [0, 1)");
     // A square root of R: a centred pool's block is singular (its rows sum to zero), so the
     // eigen-decomposition, eigenvalues below zero (round-off) cut.
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
-    if (eig.info() != Eigen::Success || eig.eigenvalues().minCoeff() < -1e-6)
-        throw RuntimeFailure("diagnose: the observables' noise correlation is not positive "
+    if (eig.info() != Eigen::Success ||
+        eig.eigenvalues().minCoeff() < -1e-6 * eig.eigenvalues().cwiseAbs().maxCoeff())
+        throw RuntimeFailure("diagnose: the observables' noise covariance is not positive "
                              "semi-definite (smallest eigenvalue " +
                              std::to_string(eig.eigenvalues().minCoeff()) + ")");
     const Eigen::MatrixXd L =
@@ -138,10 +147,12 @@ void DropTests::draw_correlated(const Observables& m, const std::vector<int>& po
                                  " degrees of freedom, not a whole number of noise vectors");
         most = std::max(most, vectors[p]);
     }
-    // Per draw: the residual, one vector of correlated noise; the floor, per pool the mean
-    // square over its rows of `vectors` more (the assemblies' deviations, Helmert-rotated to
-    // independent vectors); the residual over the square root of its pool's floor.
-    Eigen::VectorXd z(n), e(n), u(Eigen::Index(nu.size()));
+    // Per draw: the floor, per pool the mean square over its rows of `vectors` vectors of
+    // correlated noise (the assemblies' deviations, Helmert-rotated to independent vectors);
+    // the residual, one more such vector, less the share of it that lies along the floor's
+    // first one (the predicting assemblies' mean less the floor's, noise_residual_share); the
+    // residual over the square root of its pool's floor.
+    Eigen::VectorXd z(n), e(n), first(n), u(Eigen::Index(nu.size()));
     for (int d = 0; d < draws_; ++d) {
         for (Eigen::Index i = 0; i < n; ++i)
             z(i) = gsl_ran_gaussian_ziggurat(rng, 1.0);
@@ -151,6 +162,8 @@ void DropTests::draw_correlated(const Observables& m, const std::vector<int>& po
             for (Eigen::Index i = 0; i < n; ++i)
                 z(i) = gsl_ran_gaussian_ziggurat(rng, 1.0);
             const Eigen::VectorXd f = L * z;
+            if (k == 0)
+                first = f;
             for (Eigen::Index i = 0; i < n; ++i) {
                 const int p = pool[size_t(i)];
                 if (p >= 0 && k < vectors[size_t(p)])
@@ -159,7 +172,8 @@ void DropTests::draw_correlated(const Observables& m, const std::vector<int>& po
         }
         for (Eigen::Index i = 0; i < n; ++i) {
             const int p = pool[size_t(i)];
-            w_(i, d) = p >= 0 ? e(i) / std::sqrt(u(p)) : e(i);
+            const double r = std::sqrt(1 - share) * e(i) - std::sqrt(share) * first(i);
+            w_(i, d) = p >= 0 ? r / std::sqrt(u(p)) : e(i);
         }
     }
 }

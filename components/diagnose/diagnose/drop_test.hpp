@@ -18,11 +18,13 @@
 // count) / (1 + draws). With the noise known the draws would give the chi-square and F laws.
 // The design is taken as the true one (its columns carry the same estimate's draw); measured
 // level in docs/diagnose.md, "Session 26".
-// Where the observables declare their noise's correlation (Observables::noise_correlation: a
+// Where the observables declare their noise's covariance (Observables::noise_covariance: a
 // profile's neighbouring points and one assembly's profiles move together), the draws are of
-// correlated noise: per draw one vector L z (L L^T = R) for the residual and, per pool, the
-// mean square of noise_dof / rows such vectors for the floor's estimate, so the u of pools that
-// share assemblies move together as theirs do (docs/diagnose.md, "How many assemblies the
+// correlated noise: per draw, for the floor's estimate, per pool the mean square of noise_dof /
+// rows (less one where centred) vectors L z (L L^T = the covariance), all pools from the same
+// vectors (the same assemblies); for the residual one more such vector, less the share that
+// lies along the floor's first vector where the prediction averages some of the floor's own
+// assemblies (Observables::noise_residual_share) (docs/diagnose.md, "How many assemblies the
 // noise floor needs").
 #include "diagnose/model.hpp"
 

@@ -78,18 +78,25 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
         // 1.36 x a 3-member floor, calibrated p 0.13) is one: plate_tilt explained 0.65 of
         // chi2 at p 4e-12 (lack of fit 3e-10), and the calibrated guard added nothing.
         // It is the verdict's own test (error within explained_factor of the floor, p of at
-        // least explained_p) on that strict chi2, so a residual it calls noise is one the
-        // verdict calls explained (the calibrated p is never below the exact one). At alpha it
+        // least explained_p) on that strict chi2, and on the verdict's own p where that is
+        // drawn (a Monte-Carlo p need not stay above the exact one), so a residual it calls
+        // noise is one the verdict calls explained. At alpha it
         // had stopped on residuals the verdict then called unexplained (p between alpha and
         // explained_p): "consistent with the noise floor" and "no known effect explains the
         // residual" in one report.
-        const double p_noise = res.dof > 0 ? gsl_cdf_chisq_Q(res.chi2, res.dof) : 0.0;
+        const double p_noise = res.dof > 0 ? std::min(gsl_cdf_chisq_Q(res.chi2, res.dof),
+                                                      drop_tests.drawn() ? res.p_noise : 1.0)
+                                           : 0.0;
         if (s.stop_at_noise && p_noise >= s.explained_p &&
             res.error <= s.explained_factor * res.noise_floor) {
-            d.stop_reason = "the residual is consistent with the noise floor (chi2 " +
-                            fmt("%.4g", res.chi2) + " for " + std::to_string(res.dof) +
-                            " degrees of freedom, p = " + fmt("%.3g", p_noise) +
-                            " with the noise taken as exact): nothing is added";
+            d.stop_reason =
+                "the residual is consistent with the noise floor (chi2 " + fmt("%.4g", res.chi2) +
+                " for " + std::to_string(res.dof) +
+                " degrees of freedom, p = " + fmt("%.3g", p_noise) +
+                (drop_tests.drawn() ? ", the smaller of the chi-square law's with the noise taken "
+                                      "as exact and the drawn one"
+                                    : " with the noise taken as exact") +
+                "): nothing is added";
             d.steps.push_back(std::move(step));
             break;
         }

@@ -55,12 +55,19 @@ struct Observables {
     // noise sums to zero over the pool (a profile's points less the profile's mean), and each
     // row's noise is a deviation's own spread (what pooling such rows' variances estimates).
     std::vector<bool> noise_centred;
-    // Empty, or the correlation (n x n, row-major, unit diagonal) of the noise of one draw of
-    // the observables: neighbouring points of a DIC profile, and the profiles of one assembly,
-    // move together. With it the tests' null draws are correlated noise and a floor estimated
-    // from correlated rows (drop_test.hpp); a pool's rows then estimate their noise from
-    // noise_dof / (rows, less one where centred) independent draws of such a vector.
-    std::vector<double> noise_correlation;
+    // Empty, or the covariance (n x n, row-major) of one draw of the noise, each row in units
+    // of the noise its pool's estimate estimates (so a pool's mean diagonal is 1: a centred
+    // profile's ends scatter more than its middle, and the pooled floor weighs them alike):
+    // neighbouring points of a DIC profile, and the profiles of one assembly, move together.
+    // With it the tests' null draws are correlated noise over a floor estimated from
+    // noise_dof / (rows, less one where centred) independent draws of such a vector
+    // (drop_test.hpp).
+    std::vector<double> noise_covariance;
+    // The share of the residual's noise variance that lies along one of the floor's own noise
+    // vectors: an ensemble model whose prediction is the mean of P of the N assemblies its floor
+    // pools has residual = (experiment - mean of N) - (mean of P - mean of N), the second term
+    // one of the floor's N - 1 contrasts: (1/P - 1/N) / (1 + 1/P). 0: independent.
+    double noise_residual_share = 0;
     std::string noise_source; // how the noise floor was measured (for the report)
     std::string error_metric; // what the error numbers measure (for summary.json)
     size_t size() const { return values.size(); }

@@ -275,21 +275,22 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
         o << " Its p (the table's) is drawn as the candidates' tests below draw theirs: the "
              "share of the draws whose chi2 after the fit's free parameters is at least the "
              "observed one"
-          << (m.noise_correlation.empty()
+          << (m.noise_covariance.empty()
                   ? ""
-                  : ", the draws correlated as the model estimated its noise to be (its rows "
-                    "and pools are not independent)")
+                  : ", the draws correlated as the model estimated its noise to be (a pool's "
+                    "rows are not independent, and the prediction shares assemblies with the "
+                    "floor)")
           << ".";
     if (drawn)
         o << " The candidates' two tests take their statistics' distributions from "
           << s.attribution.null_draws << " draws of pure noise weighted by such an estimate ("
-          << (m.noise_correlation.empty()
+          << (m.noise_covariance.empty()
                   ? "per pool a standard normal vector, less its mean where the pool's rows are "
                     "deviations from it, over sqrt(u), u a chi-square of the pool's degrees of "
                     "freedom over them"
                   : "a vector of noise correlated as the model's estimate says, each pool's "
                     "rows over the root mean square of as many more such vectors as its "
-                    "estimate pooled")
+                    "estimate pooled, less the part it shares with them")
           << "), fitted at each candidate's design: a p-value is (1 + the draws at or beyond "
              "the statistic) / (1 + the draws).";
     if (!m.noise_dof.empty())

@@ -218,7 +218,9 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
         obs_.noise_dof.push_back((N_floor - 1) * std::max(1, means ? n : n - 1));
         obs_.noise_centred.push_back(!means);
     }
-    obs_.noise_correlation = noise_correlation_of(floor_obs);
+    obs_.noise_covariance = noise_covariance_of(floor_obs);
+    // The residual's noise shares the predicting assemblies' mean with the floor's estimate.
+    obs_.noise_residual_share = (1 / N - 1 / N_floor) / (1 + 1 / N);
     obs_.unit = "1";
     obs_.coordinate_name = "position (x across, Y ahead of the plate)";
     obs_.coordinate_unit = "m";
@@ -296,16 +298,18 @@ std::vector<double> GrainLiquidModel::noise_of(const std::vector<std::vector<dou
     return sigma;
 }
 
-// The correlation of the observables' noise, from the same assemblies as the floor: a DIC
-// profile's neighbouring points share grains (their deviations correlate 0.3-0.7 at one row,
-// docs/diagnose.md), and one assembly's profile means move together (0.5-0.8). Per pool of
-// deviations, whose rows are points in order along the profile, a correlation that depends on
-// the lag alone (the assemblies' lag products pooled over the profile: positive
-// semi-definite), centred as the rows are; the means of one quantity, their sample
-// correlation where the assemblies are enough to estimate it (2 more than the means),
-// else none. Pools are taken as independent of each other.
+// The covariance of the observables' noise (Observables::noise_covariance), from the same
+// assemblies as the floor: a DIC profile's neighbouring points share grains (their deviations
+// correlate 0.3-0.7 at one bin, docs/diagnose.md), and one assembly's profile means move
+// together (0.5-0.8). Per pool of deviations a covariance that depends on the distance alone,
+// in bins along the profile (the assemblies' products at each distance pooled over the
+// profile, a gap counted as the missing bins it is: the principal part of a positive
+// semi-definite Toeplitz matrix), centred as the rows are and scaled to a mean variance of 1
+// (the pooled floor's unit: a centred profile's ends scatter more than its middle); the means
+// of one quantity, their sample correlation where the assemblies are enough to estimate it
+// (2 more than the means), else none. Pools are taken as independent of each other.
 std::vector<double>
-GrainLiquidModel::noise_correlation_of(const std::vector<std::vector<double>>& member_obs) const {
+GrainLiquidModel::noise_covariance_of(const std::vector<std::vector<double>>& member_obs) const {
     const size_t N = member_obs.size(), n = rows_.size();
     std::vector<double> kept_mean(kept_.size(), 0.0);
     for (const auto& mo : member_obs)
@@ -318,47 +322,68 @@ GrainLiquidModel::noise_correlation_of(const std::vector<std::vector<double>>& m
         for (size_t r = 0; r < n; ++r)
             dev.back()[r] -= tmean[r];
     }
-    std::vector<double> R(n * n, 0.0);
-    for (size_t r = 0; r < n; ++r)
-        R[r * n + r] = 1.0;
     std::map<std::string, std::vector<size_t>> pools;
     for (size_t r = 0; r < n; ++r)
         pools[row_pool_[r]].push_back(r);
     const double K = double(N) - 1;
+    std::vector<double> R(n * n, 0.0);
     for (const auto& [name, idx] : pools) {
-        const size_t np = idx.size();
-        if (np < 2)
-            continue;
-        Eigen::MatrixXd C = Eigen::MatrixXd::Zero(Eigen::Index(np), Eigen::Index(np));
-        if (row_is_mean_[idx.front()]) {
-            if (double(N) - 1 < double(np) + 2)
-                continue;
+        const auto np = Eigen::Index(idx.size());
+        const bool centred = !row_is_mean_[idx.front()];
+        // Without an estimate: independent rows, centred where the rows are.
+        Eigen::MatrixXd C = Eigen::MatrixXd::Identity(np, np);
+        if (centred && np > 1)
+            C = (C - Eigen::MatrixXd::Constant(np, np, 1.0 / double(np))) *
+                (double(np) / double(np - 1));
+        if (!centred && np > 1 && K >= double(np) + 2) {
+            Eigen::MatrixXd S = Eigen::MatrixXd::Zero(np, np);
             for (const auto& d : dev)
-                for (size_t a = 0; a < np; ++a)
-                    for (size_t b = 0; b < np; ++b)
-                        C(Eigen::Index(a), Eigen::Index(b)) += d[idx[a]] * d[idx[b]] / K;
-        } else {
-            std::vector<double> gamma(np, 0.0);
+                for (Eigen::Index a = 0; a < np; ++a)
+                    for (Eigen::Index b = 0; b < np; ++b)
+                        S(a, b) += d[idx[size_t(a)]] * d[idx[size_t(b)]] / K;
+            const Eigen::VectorXd sd = S.diagonal().cwiseSqrt();
+            if (sd.minCoeff() > 0)
+                C = sd.cwiseInverse().asDiagonal() * S * sd.cwiseInverse().asDiagonal();
+        } else if (centred && np > 2) {
+            // Distances in bins: the coordinate steps over the smallest one.
+            double bin = HUGE_VAL;
+            for (Eigen::Index a = 1; a < np; ++a) {
+                const double step =
+                    std::abs(obs_.coordinate[idx[size_t(a)]] - obs_.coordinate[idx[size_t(a - 1)]]);
+                if (step > 0)
+                    bin = std::min(bin, step);
+            }
+            std::vector<size_t> lag(size_t(np * np), 0);
+            size_t most = 0;
+            for (Eigen::Index a = 0; a < np; ++a)
+                for (Eigen::Index b = 0; b < np; ++b) {
+                    const double dist =
+                        std::abs(obs_.coordinate[idx[size_t(a)]] - obs_.coordinate[idx[size_t(b)]]);
+                    const size_t l = std::isfinite(bin) ? size_t(std::lround(dist / bin))
+                                                        : size_t(std::abs(a - b));
+                    lag[size_t(a * np + b)] = l;
+                    most = std::max(most, l);
+                }
+            std::vector<double> gamma(most + 1, 0.0);
             for (const auto& d : dev)
-                for (size_t k = 0; k < np; ++k)
-                    for (size_t j = 0; j + k < np; ++j)
-                        gamma[k] += d[idx[j]] * d[idx[j + k]] / (K * double(np));
-            for (size_t a = 0; a < np; ++a)
-                for (size_t b = 0; b < np; ++b)
-                    C(Eigen::Index(a), Eigen::Index(b)) = gamma[a > b ? a - b : b - a];
-            const Eigen::MatrixXd P =
-                Eigen::MatrixXd::Identity(Eigen::Index(np), Eigen::Index(np)) -
-                Eigen::MatrixXd::Constant(Eigen::Index(np), Eigen::Index(np), 1.0 / double(np));
-            C = P * C * P;
+                for (Eigen::Index a = 0; a < np; ++a)
+                    for (Eigen::Index b = a; b < np; ++b)
+                        gamma[lag[size_t(a * np + b)]] +=
+                            d[idx[size_t(a)]] * d[idx[size_t(b)]] / (K * double(np));
+            Eigen::MatrixXd T(np, np);
+            for (Eigen::Index a = 0; a < np; ++a)
+                for (Eigen::Index b = 0; b < np; ++b)
+                    T(a, b) = gamma[lag[size_t(a * np + b)]];
+            const Eigen::MatrixXd P = Eigen::MatrixXd::Identity(np, np) -
+                                      Eigen::MatrixXd::Constant(np, np, 1.0 / double(np));
+            const Eigen::MatrixXd M = P * T * P;
+            const double mean_var = M.diagonal().mean();
+            if (mean_var > 0)
+                C = M / mean_var;
         }
-        const Eigen::VectorXd sd = C.diagonal().cwiseMax(0.0).cwiseSqrt();
-        if (!(sd.minCoeff() > 0))
-            continue;
-        for (size_t a = 0; a < np; ++a)
-            for (size_t b = 0; b < np; ++b)
-                R[idx[a] * n + idx[b]] = a == b ? 1.0
-                                                : C(Eigen::Index(a), Eigen::Index(b)) /
-                                                      (sd(Eigen::Index(a)) * sd(Eigen::Index(b)));
+        for (Eigen::Index a = 0; a < np; ++a)
+            for (Eigen::Index b = 0; b < np; ++b)
+                R[idx[size_t(a)] * n + idx[size_t(b)]] = C(a, b);
     }
     return R;
 }

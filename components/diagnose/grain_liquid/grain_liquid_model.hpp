@@ -82,9 +82,9 @@ class GrainLiquidModel final : public Model {
     // for a prediction that is the mean of the first `predicting` of them.
     std::vector<double> noise_of(const std::vector<std::vector<double>>& member_obs,
                                  size_t predicting) const;
-    // Observables::noise_correlation from the same member observables.
+    // Observables::noise_covariance from the same member observables.
     std::vector<double>
-    noise_correlation_of(const std::vector<std::vector<double>>& member_obs) const;
+    noise_covariance_of(const std::vector<std::vector<double>>& member_obs) const;
 
     Setup setup_;
     Frames frames_;
