@@ -9,6 +9,7 @@
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_multifit.h>
 #include <limits>
+#include <optional>
 
 namespace mush::diagnose {
 namespace {
@@ -119,7 +120,8 @@ double bounded_chi2(const Eigen::MatrixXd& A, const std::vector<double>& r,
 } // namespace
 
 std::vector<Attribution> attribute(const Model& model, const FitResult& current,
-                                   const std::vector<int>& active, const AttributionSettings& s) {
+                                   const std::vector<int>& active, const AttributionSettings& s,
+                                   const DropTests* given_tests) {
     const auto effects = model.candidate_effects();
     const Observables& m = model.measured();
     std::vector<int> inactive;
@@ -140,7 +142,10 @@ std::vector<Attribution> attribute(const Model& model, const FitResult& current,
     // Where the noise floor is itself estimated the tests' distributions are drawn
     // (drop_test.hpp): taken as exact, a 3-member floor let a side wall that picked up noise
     // on a null experiment (truth seed 22) lower chi2 by 33.2 of 107.8 at p 8e-9.
-    const DropTests tests(m, s.null_draws);
+    std::optional<DropTests> own_tests;
+    if (!given_tests)
+        own_tests.emplace(m, s.null_draws);
+    const DropTests& tests = given_tests ? *given_tests : *own_tests;
 
     auto score = [&](const std::vector<int>& combo) {
         Attribution a;

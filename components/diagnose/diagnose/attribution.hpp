@@ -16,6 +16,7 @@
 // below alpha and it explains at least min_explained_fraction of chi2. Where the noise floor is
 // itself estimated (Observables::noise_dof: an ensemble of a few members) both statistics'
 // distributions are drawn from that estimate's own uncertainty (drop_test.hpp).
+#include "diagnose/drop_test.hpp"
 #include "diagnose/fit.hpp"
 
 #include <string>
@@ -56,7 +57,10 @@ struct Attribution {
 
 // Every single candidate not in `active`, then (max_combination >= 2) every pair, ..., each
 // ranked list sorted by explained fraction (largest first). Singles come first in the result.
+// `tests`: the measurement's drawn tests when the caller holds them (the loop does, for every
+// step; the draws depend on the measurement alone); null: made here from s.null_draws.
 std::vector<Attribution> attribute(const Model& model, const FitResult& current,
-                                   const std::vector<int>& active, const AttributionSettings& s);
+                                   const std::vector<int>& active, const AttributionSettings& s,
+                                   const DropTests* tests = nullptr);
 
 } // namespace mush::diagnose

@@ -52,7 +52,7 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             d.steps.push_back(std::move(step));
             break;
         }
-        step.candidates = attribute(model, current, d.added, s.attribution);
+        step.candidates = attribute(model, current, d.added, s.attribution, &drop_tests);
         std::vector<const Attribution*> significant;
         for (const auto& a : step.candidates)
             if (a.effects.size() == 1 && a.significant)
