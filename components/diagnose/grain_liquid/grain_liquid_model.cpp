@@ -261,6 +261,25 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
               {"cache", setup_.cache.string()}};
 }
 
+// Each member's observables, transformed to rows, less the rows of the members' mean: what both
+// the floor (noise_of) and its correlation (noise_covariance_of) are estimated from.
+std::vector<std::vector<double>>
+GrainLiquidModel::deviations_of(const std::vector<std::vector<double>>& member_obs) const {
+    const double N = double(member_obs.size());
+    std::vector<double> kept_mean(kept_.size(), 0.0);
+    for (const auto& mo : member_obs)
+        for (size_t q = 0; q < kept_.size(); ++q)
+            kept_mean[q] += mo[q] / N;
+    const std::vector<double> tmean = transform(kept_mean);
+    std::vector<std::vector<double>> dev;
+    for (const auto& mo : member_obs) {
+        dev.push_back(transform(mo));
+        for (size_t r = 0; r < rows_.size(); ++r)
+            dev.back()[r] -= tmean[r];
+    }
+    return dev;
+}
+
 // Noise: ensemble variance of each row, pooled over the rows of a profile (deviations) or over
 // the means of the profiles of one quantity (the four displacement / u_p profiles; eps_vol's
 // alone), times (1 + 1/N): the experiment is one more assembly, the model a mean of the N
@@ -271,19 +290,12 @@ GrainLiquidModel::GrainLiquidModel(const Options& o) : setup_(make_setup(o)) {
 std::vector<double> GrainLiquidModel::noise_of(const std::vector<std::vector<double>>& member_obs,
                                                size_t predicting) const {
     const double N = double(member_obs.size());
-    std::vector<double> kept_mean(kept_.size(), 0.0);
-    for (const auto& mo : member_obs)
-        for (size_t q = 0; q < kept_.size(); ++q)
-            kept_mean[q] += mo[q] / N;
-    std::vector<std::vector<double>> tm;
-    for (const auto& mo : member_obs)
-        tm.push_back(transform(mo));
-    const std::vector<double> tmean = transform(kept_mean);
+    const std::vector<std::vector<double>> dev = deviations_of(member_obs);
     std::map<std::string, std::pair<double, int>> pooled;
     std::vector<double> row_var(rows_.size(), 0.0);
     for (size_t r = 0; r < rows_.size(); ++r) {
-        for (const auto& t : tm)
-            row_var[r] += std::pow(t[r] - tmean[r], 2) / (N - 1);
+        for (const auto& d : dev)
+            row_var[r] += std::pow(d[r], 2) / (N - 1);
         auto& g = pooled[row_pool_[r]];
         g.first += row_var[r];
         g.second += 1;
@@ -311,17 +323,7 @@ std::vector<double> GrainLiquidModel::noise_of(const std::vector<std::vector<dou
 std::vector<double>
 GrainLiquidModel::noise_covariance_of(const std::vector<std::vector<double>>& member_obs) const {
     const size_t N = member_obs.size(), n = rows_.size();
-    std::vector<double> kept_mean(kept_.size(), 0.0);
-    for (const auto& mo : member_obs)
-        for (size_t q = 0; q < kept_.size(); ++q)
-            kept_mean[q] += mo[q] / double(N);
-    const std::vector<double> tmean = transform(kept_mean);
-    std::vector<std::vector<double>> dev;
-    for (const auto& mo : member_obs) {
-        dev.push_back(transform(mo));
-        for (size_t r = 0; r < n; ++r)
-            dev.back()[r] -= tmean[r];
-    }
+    const std::vector<std::vector<double>> dev = deviations_of(member_obs);
     std::map<std::string, std::vector<size_t>> pools;
     for (size_t r = 0; r < n; ++r)
         pools[row_pool_[r]].push_back(r);

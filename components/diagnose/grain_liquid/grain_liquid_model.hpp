@@ -78,6 +78,9 @@ class GrainLiquidModel final : public Model {
     std::vector<bool> row_is_mean_;
     // Refuses a member workflow whose sample differs from the declared one by more than 25%.
     void check_sample_size(const std::filesystem::path& member_run) const;
+    // The members' transformed observables less the transform of their mean, per row.
+    std::vector<std::vector<double>>
+    deviations_of(const std::vector<std::vector<double>>& member_obs) const;
     // Per-row noise (1 sigma) from member observables (kept profile points), pooled per profile,
     // for a prediction that is the mean of the first `predicting` of them.
     std::vector<double> noise_of(const std::vector<std::vector<double>>& member_obs,
