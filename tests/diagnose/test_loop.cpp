@@ -1,6 +1,7 @@
 // The loop on a synthetic problem whose truth is known: a straight line (base model, free
 // intercept and slope) plus, or not, an effect, measured with Gaussian noise of known sigma.
 #include "diagnose/loop.hpp"
+#include "diagnose/report.hpp"
 
 #include <catch2/catch.hpp>
 #include <gsl/gsl_cdf.h>
@@ -21,6 +22,9 @@ struct Truth {
     // The scatter grows with the curvature: sigma (1 + noise_growth c), as an ensemble's spread
     // grows with an effect that makes assemblies differ more.
     double noise_growth = 0;
+    // Where set, the curvature of x >= 0.5 (continuous at 0.5: each half alone is a line plus
+    // its own curvature).
+    double curvature_right = NAN;
 };
 
 class LineModel final : public Model {
@@ -33,7 +37,9 @@ class LineModel final : public Model {
         for (int i = 0; i < n; ++i) {
             const double x = (i + 0.5) / n;
             x_.push_back(x);
-            double y = t.a + t.b * x + t.curvature * x * x + t.step * (x > 0.6) +
+            const double c =
+                std::isnan(t.curvature_right) || x < 0.5 ? t.curvature : t.curvature_right;
+            double y = t.a + t.b * x + c * x * x + (t.curvature - c) * 0.25 + t.step * (x > 0.6) +
                        t.oscillation * std::sin(6 * M_PI * x) +
                        t.bump * std::exp(-std::pow((x - 0.3) / 0.02, 2));
             obs_.values.push_back(y + noise(rng));
@@ -71,13 +77,23 @@ class LineModel final : public Model {
     }
 
     std::vector<double> noise_at(const Configuration& c) const override {
-        return std::vector<double>(x_.size(),
-                                   sigma_ * (1 + noise_growth_ * std::max(0.0, c.effects[0][0])));
+        std::vector<double> n(x_.size(),
+                              sigma_ * (1 + noise_growth_ * std::max(0.0, c.effects[0][0])));
+        // The half the fitted curvature does not follow scatters less: a fit weighted by it
+        // goes there, and the noise at that fit favours the other half.
+        if (std::isfinite(alternating_above))
+            for (size_t i = 0; i < x_.size(); ++i)
+                if ((c.effects[0][0] < alternating_above) == (x_[i] >= 0.5))
+                    n[i] *= 0.2;
+        return n;
     }
     std::string noise_at_source() const override { return "sigma (1 + growth c)"; }
     // A one-sided curvature (c >= 0, as gravity or a wall's presence): below its bound the
     // model is not defined.
     double curvature_lower = -std::numeric_limits<double>::infinity();
+    // Where set: at a curvature below it the right half's noise is a fifth, at or above it the
+    // left half's.
+    double alternating_above = NAN;
 
   private:
     double curvature_upper_, sigma_, noise_growth_;
@@ -272,6 +288,28 @@ TEST_CASE("the final fit is refitted against the noise at its own configuration 
     CHECK(g.final.reduced_chi2() > 3);
     CHECK(g.verdict == verdict_unexplained);
     CHECK(g.partly_explained);
+    CHECK(d.noise_refit_settled);
+    CHECK(g.noise_refit_settled);
+}
+
+TEST_CASE("a refit against the noise at its configuration that does not settle is reported",
+          "[diagnose]") {
+    // The left half's curvature is 0.2, the right half's 0.4, and the noise at a fitted
+    // curvature below 0.3 is a fifth on the right, at or above it on the left: each pass's
+    // fit goes to the half the noise favours, and the noise there favours the other. (The
+    // false side wall on the null of truth seed 38 with the noise guard off did this:
+    // docs/diagnose.md, session 28.)
+    Truth t;
+    t.curvature = 0.2;
+    t.curvature_right = 0.4;
+    LineModel m(t, 0.002, 5);
+    m.alternating_above = 0.3;
+    const Diagnosis d = run_loop(m, LoopSettings{});
+    INFO("added " << d.added.size() << ", stop: " << d.stop_reason);
+    REQUIRE_FALSE(d.added.empty());
+    CHECK(d.steps.front().added_name == "curvature");
+    CHECK_FALSE(d.noise_refit_settled);
+    CHECK(summary_json(m, d, LoopSettings{}).at("noise_refit_settled") == false);
 }
 
 // The noise test when the noise floor is itself an estimate: an experiment that is one more

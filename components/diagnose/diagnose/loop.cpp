@@ -187,11 +187,15 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
                          (moved ? ", moved" : ", settled"));
             current = refit;
             used = at;
+            d.noise_refit_settled = !moved;
             if (!moved || pass == 2)
                 break;
             at.noise = smaller_noise(model.noise_at(current.config));
         }
         d.final_fit = current;
+        if (!d.noise_refit_settled)
+            say(log, "the refit against the noise at the fitted configuration did not settle in "
+                     "3 passes: the last pass's fit is kept");
         // Judged against the same smaller noise: an effect whose ensemble scatters more cannot
         // make a residual look like noise (with 3 members a side wall's ensemble on one
         // assembly put the floor at 8.4 x the base's and read "explained" for an error that had

@@ -73,6 +73,10 @@ struct Diagnosis {
     std::string verdict;
     bool partly_explained = false;
     bool base_model_sufficient = false; // "explained" with nothing added
+    // false when the refit against the noise at the fitted configuration still moved on its
+    // last pass (the fit and the noise it is weighted by did not agree: it may alternate
+    // between two configurations); the final fit is then the last pass's
+    bool noise_refit_settled = true;
     std::string stop_reason;
 };
 

@@ -153,6 +153,7 @@ nlohmann::json summary_json(const Model& model, const Diagnosis& d, const LoopSe
     j["model"] = model.name();
     j["verdict"] = d.verdict;
     j["partly_explained"] = d.partly_explained;
+    j["noise_refit_settled"] = d.noise_refit_settled;
     j["final_p_noise"] = d.final_p_noise;
     j["base_model_sufficient"] = d.base_model_sufficient;
     j["error_after_over_noise_floor"] =
@@ -249,6 +250,10 @@ void write_report(RunDirectory& rd, const Model& model, const Diagnosis& d, cons
           << num(d.final.chi2) << " for " << d.final.dof << " degrees of freedom; "
           << num(d.final.chi2_calibrated) << " with the noise's own uncertainty, p = "
           << num(d.final_p_noise, "%.3g") << ") and no candidate explains it.";
+    if (!d.noise_refit_settled)
+        o << " The refit against the noise at the fitted configuration still moved on its "
+             "third pass (the fit and the noise it is weighted by do not agree): the figures "
+             "after are its last pass's.";
     o << "\n\n";
     o << "| | error | noise floor | chi2 / dof | chi2 calibrated (p) |\n|---|---|---|---|---|\n";
     auto calibrated = [&](const ResidualSummary& r) {
