@@ -321,6 +321,56 @@ TEST_CASE("Zou-He pressure edges drive Poiseuille flow with the right flux") {
     CHECK(G == Approx(dp / L).epsilon(0.05));
 }
 
+TEST_CASE("an outflow edge beside a periodic axis: the flow does not depend on where the "
+          "period starts") {
+    // Periodic in x (or y), driven from a Zou-He pressure edge to an outflow edge across it,
+    // past a block of wall nodes. The same block half a period along gives the same flow,
+    // shifted, only if the outflow's corner ghosts are the outlet values of their periodic
+    // images: node (0, ny - 1) of a north outlet pulls f8 from the corner ghost (-1, ny).
+    // (Filled from the nearest corner node instead, until session 28, the two flows differed
+    // by 6e-3 of the largest speed.)
+    const size_t n_along = 24, n_across = 16;
+    for (bool along_x : {true, false}) {
+        const size_t nx = along_x ? n_along : n_across, ny = along_x ? n_across : n_along;
+        SolverParameters p = small(nx, ny);
+        if (along_x)
+            p.edges = {Edge::Periodic, Edge::Periodic, Edge::ZouHePressure, Edge::Outflow};
+        else
+            p.edges = {Edge::ZouHePressure, Edge::Outflow, Edge::Periodic, Edge::Periodic};
+        const double dp = 1e-3 * Solver(small(8, 8)).units().pressure_scale();
+        p.edge_value = {along_x ? 0.0 : dp, 0, along_x ? dp : 0.0, 0};
+        // u at (along, across) in the frame of the flow: along the periodic axis, across it
+        auto run = [&](size_t start) {
+            Solver s(p);
+            std::vector<NodeKind> kind(nx * ny, NodeKind::Liquid);
+            for (size_t a = 0; a < 4; ++a)
+                for (size_t c = 5; c < 8; ++c) {
+                    const size_t al = (start + n_along - 2 + a) % n_along;
+                    kind[along_x ? c * nx + al : al * nx + c] = NodeKind::FixedWall;
+                }
+            s.set_node_kind(kind);
+            s.run(300);
+            return s.velocity();
+        };
+        const auto u0 = run(0), u1 = run(n_along / 2);
+        double largest = 0, worst = 0;
+        for (size_t al = 0; al < n_along; ++al)
+            for (size_t c = 0; c < n_across; ++c) {
+                const size_t shifted = (al + n_along / 2) % n_along;
+                const size_t i = along_x ? c * nx + al : al * nx + c;
+                const size_t j = along_x ? c * nx + shifted : shifted * nx + c;
+                for (int k = 0; k < 2; ++k) {
+                    largest = std::max(largest, std::abs(u0[2 * i + k]));
+                    worst = std::max(worst, std::abs(u0[2 * i + k] - u1[2 * j + k]));
+                }
+            }
+        INFO((along_x ? "periodic x, outflow north" : "periodic y, outflow east")
+             << ": largest speed " << largest << " m/s, largest difference " << worst);
+        REQUIRE(largest > 0);
+        CHECK(worst <= 1e-12 * largest);
+    }
+}
+
 TEST_CASE("Zou-He velocity inlet delivers its mass flux") {
     const size_t nx = 40, ny = 12;
     SolverParameters p = small(nx, ny, 0.8);

@@ -533,18 +533,20 @@ void Solver::rebuild() {
 }
 
 void Solver::prepare() {
-    if (p_.edges[0] == Edge::Periodic)
+    const bool periodic_x = p_.edges[0] == Edge::Periodic,
+               periodic_y = p_.edges[2] == Edge::Periodic;
+    if (periodic_x)
         copy_periodic_x(lat_);
     if (p_.edges[0] == Edge::Outflow)
-        fill_outlet(lat_, Side::West, p_.incompressible);
+        fill_outlet(lat_, Side::West, p_.incompressible, periodic_y);
     if (p_.edges[1] == Edge::Outflow)
-        fill_outlet(lat_, Side::East, p_.incompressible);
-    if (p_.edges[2] == Edge::Periodic)
+        fill_outlet(lat_, Side::East, p_.incompressible, periodic_y);
+    if (periodic_y)
         copy_periodic_y(lat_);
     if (p_.edges[2] == Edge::Outflow)
-        fill_outlet(lat_, Side::South, p_.incompressible);
+        fill_outlet(lat_, Side::South, p_.incompressible, periodic_x);
     if (p_.edges[3] == Edge::Outflow)
-        fill_outlet(lat_, Side::North, p_.incompressible);
+        fill_outlet(lat_, Side::North, p_.incompressible, periodic_x);
     apply_wall_links(lat_, links_, force_x_.data(), force_y_.data(), true,
                      p_.wall_interpolation == WallInterpolation::CentralLinear);
     for (int e = 0; e < 2; ++e) {

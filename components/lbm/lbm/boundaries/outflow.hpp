@@ -30,24 +30,31 @@ inline void fill_outlet_node(Lattice& L, size_t ghost, size_t inner, bool incomp
         L.f[i][ghost] = heq0[i] + (h[i] - heq[i]);
 }
 
-inline void fill_outlet(Lattice& L, Side side, bool incompressible) {
+// `periodic_along`: the edge's own direction (y for West/East, x for South/North) is periodic,
+// so a corner ghost is the outlet value of the periodic image, not of the nearest corner node
+// (node (0, ny - 1) of a north outlet pulls f8 from the corner ghost (-1, ny), whose image is
+// (nx - 1, ny)).
+inline void fill_outlet(Lattice& L, Side side, bool incompressible, bool periodic_along = false) {
     const long nx = static_cast<long>(L.nx), ny = static_cast<long>(L.ny);
+    const auto along = [&](long c, long n) {
+        return periodic_along ? (c + n) % n : std::clamp(c, 0L, n - 1);
+    };
     switch (side) {
     case Side::West:
         for (long y = -1; y <= ny; ++y)
-            fill_outlet_node(L, L.at(-1, y), L.at(0, std::clamp(y, 0L, ny - 1)), incompressible);
+            fill_outlet_node(L, L.at(-1, y), L.at(0, along(y, ny)), incompressible);
         break;
     case Side::East:
         for (long y = -1; y <= ny; ++y)
-            fill_outlet_node(L, L.at(nx, y), L.at(nx - 1, std::clamp(y, 0L, ny - 1)), incompressible);
+            fill_outlet_node(L, L.at(nx, y), L.at(nx - 1, along(y, ny)), incompressible);
         break;
     case Side::South:
         for (long x = -1; x <= nx; ++x)
-            fill_outlet_node(L, L.at(x, -1), L.at(std::clamp(x, 0L, nx - 1), 0), incompressible);
+            fill_outlet_node(L, L.at(x, -1), L.at(along(x, nx), 0), incompressible);
         break;
     case Side::North:
         for (long x = -1; x <= nx; ++x)
-            fill_outlet_node(L, L.at(x, ny), L.at(std::clamp(x, 0L, nx - 1), ny - 1), incompressible);
+            fill_outlet_node(L, L.at(x, ny), L.at(along(x, nx), ny - 1), incompressible);
         break;
     }
 }
