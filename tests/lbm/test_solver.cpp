@@ -86,6 +86,15 @@ TEST_CASE("bad initial velocities and Zou-He edge values are refused") {
         p.edge_value = {probe.units().velocity_scale(), 0, 0, 0}; // lattice speed 1
     }
     CHECK_THROWS_WITH(Solver(p), Catch::Contains("speed of sound"));
+    // Two Zou-He edges that meet at a corner: neither condition could hold at its node.
+    p.edges = {Edge::ZouHePressure, Edge::Outflow, Edge::ZouHePressure, Edge::Wall};
+    p.edge_value = {0.0, 0, 0, 0};
+    CHECK_THROWS_WITH(Solver(p), Catch::Contains("lbm.edge_west and lbm.edge_south") &&
+                                     Catch::Contains("meet at a corner"));
+    p.edges = {Edge::Wall, Edge::ZouHeVelocity, Edge::Wall, Edge::ZouHePressure};
+    CHECK_THROWS_WITH(Solver(p), Catch::Contains("lbm.edge_east and lbm.edge_north"));
+    p.edges = {Edge::ZouHePressure, Edge::ZouHeVelocity, Edge::Wall, Edge::Wall};
+    CHECK_NOTHROW(Solver(p));
 }
 
 TEST_CASE("pressure change is (rho - rho0) c_s^2 in Pa (Eq. 10)") {

@@ -95,6 +95,19 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
             throw InputError(std::string("LBM edges: Zou-He velocity edges are available on west "
                                          "and east only, not ") +
                              edge_name(e));
+    // Two Zou-He edges that meet would both write the corner ghost their corner node pulls
+    // from, so neither condition would hold at that node: refused rather than run wrong.
+    const auto zou_he = [&](int e) {
+        return p_.edges[e] == Edge::ZouHePressure || p_.edges[e] == Edge::ZouHeVelocity;
+    };
+    for (int a = 0; a < 2; ++a)
+        for (int b = 2; b < 4; ++b)
+            if (zou_he(a) && zou_he(b))
+                throw InputError(std::string("LBM edges: lbm.edge_") + edge_name(a) +
+                                 " and lbm.edge_" + edge_name(b) +
+                                 " are both Zou-He edges and meet at a corner, whose node both "
+                                 "would prescribe; make one of them a wall, an outflow or "
+                                 "periodic (Zou-He edges on opposite sides are fine)");
     if (p_.collision == CollisionModel::MRT)
         for (auto [name, s] : {std::pair{"lbm.mrt_s_e", p_.mrt_s_e}, {"lbm.mrt_s_eps", p_.mrt_s_eps}})
             if (!(s > 0 && s < 2))
