@@ -294,16 +294,18 @@ TEST_CASE("the final fit is refitted against the noise at its own configuration 
 
 TEST_CASE("a refit against the noise at its configuration that does not settle is reported",
           "[diagnose]") {
-    // The left half's curvature is 0.2, the right half's 0.4, and the noise at a fitted
-    // curvature below 0.3 is a fifth on the right, at or above it on the left: each pass's
-    // fit goes to the half the noise favours, and the noise there favours the other. (The
+    // The left half's curvature is 0.2, the right half's 0.4 (one curvature over both fits
+    // 0.477, over the left half weighted 0.431, over the right 0.492), and the noise at a
+    // fitted curvature below 0.46 is a fifth on the right, at or above it on the left: each
+    // pass's fit goes to the half the noise favours, and the noise there favours the other
+    // (0.477 -> 0.431 -> 0.492 -> 0.431). (The
     // false side wall on the null of truth seed 38 with the noise guard off did this:
     // docs/diagnose.md, session 28.)
     Truth t;
     t.curvature = 0.2;
     t.curvature_right = 0.4;
     LineModel m(t, 0.002, 5);
-    m.alternating_above = 0.3;
+    m.alternating_above = 0.46;
     const Diagnosis d = run_loop(m, LoopSettings{});
     INFO("added " << d.added.size() << ", stop: " << d.stop_reason);
     REQUIRE_FALSE(d.added.empty());

@@ -191,6 +191,9 @@ Diagnosis run_loop(const Model& model, const LoopSettings& s, Log* log) {
             if (!moved || pass == 2)
                 break;
             at.noise = smaller_noise(model.noise_at(current.config));
+            // the same noise as the pass just made: another pass would refit the same weights
+            if (at.noise == used.noise)
+                d.noise_refit_settled = true;
         }
         d.final_fit = current;
         if (!d.noise_refit_settled)
