@@ -6,7 +6,8 @@
 // The kernel must at least read and write the nine populations and read the PSM weight and solid
 // velocity and write the solid force at every node: 9*8 + 9*8 + 8 + 16 + 16 = 184 bytes per node
 // update (write-allocate traffic not counted, as STREAM does not count it). The roofline is
-// triad bandwidth / 184 B; the goal is 80% of it, the floor 50%.
+// triad bandwidth / 184 B; the goal is 80% of it, the floor 50%, for the forced loop (a body
+// force on every node). The unforced loop, which coupled runs take, is reported beside it.
 #include "common/run_directory.hpp"
 #include "lbm/solver.hpp"
 
@@ -66,35 +67,43 @@ int main(int argc, char** argv) {
 
     const int threads = omp_get_max_threads();
     using namespace mush::lbm;
-    SolverParameters p; // the paper's liquid (Table 4, B), 40 um lattice
-    p.nx = p.ny = nx;
-    p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
-    p.body_acceleration = {1e-2, 0.0};
-    p.warn = [](const std::string&) {};
-    Solver s(p);
     // Every node partially saturated: a random solid fraction in (0, 0.9], grains at rest.
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> u(1e-3, 0.9);
     std::vector<double> eps(nx * nx), us(2 * nx * nx, 0.0);
     for (double& e : eps)
         e = u(rng);
-    s.set_solid(eps, us);
-    s.run(5); // warm caches and pages
+    // Best seconds per step of the fused PSM sweep, with a body force (the forced loop: one
+    // more equilibrium per node, the floor's case) or without (the loop coupled runs take).
+    const auto seconds_per_step = [&](double body_acceleration) {
+        SolverParameters p; // the paper's liquid (Table 4, B), 40 um lattice
+        p.nx = p.ny = nx;
+        p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
+        p.body_acceleration = {body_acceleration, 0.0};
+        p.warn = [](const std::string&) {};
+        Solver s(p);
+        s.set_solid(eps, us);
+        s.run(5); // warm caches and pages
+        double best = 1e300;
+        for (int rep = 0; rep < 3; ++rep) {
+            const double t0 = mush::wall_seconds();
+            s.run(steps / 3);
+            best = std::min(best, (mush::wall_seconds() - t0) / double(steps / 3));
+        }
+        s.check_health();
+        return best;
+    };
 
-    // Interleave: triad, kernel, triad — the machine is shared, so take the best of each.
+    // Interleave: triad, kernels, triad — the machine is shared, so take the best of each.
     const size_t triad_n = 1u << 24; // 3 x 128 MiB, far beyond any cache
     double bw = triad_bandwidth(triad_n, 5);
-    double best_step = 1e300;
-    for (int rep = 0; rep < 3; ++rep) {
-        const double t0 = mush::wall_seconds();
-        s.run(steps / 3);
-        best_step = std::min(best_step, (mush::wall_seconds() - t0) / double(steps / 3));
-    }
+    const double best_step = seconds_per_step(1e-2);
+    const double best_step_unforced = seconds_per_step(0.0);
     bw = std::max(bw, triad_bandwidth(triad_n, 5));
-    s.check_health();
 
     const double nodes = double(nx) * double(nx);
     const double mlups = nodes / best_step / 1e6;
+    const double mlups_unforced = nodes / best_step_unforced / 1e6;
     const double bytes_per_update = 184.0;
     const double bytes_with_write_allocate = 184.0 + 9 * 8 + 2 * 8;
     const double roofline_mlups = bw / bytes_per_update / 1e6;
@@ -102,13 +111,17 @@ int main(int argc, char** argv) {
 
     std::printf("bench_lbm: %zu x %zu partially saturated nodes, TRT, %d threads\n", nx, nx,
                 threads);
-    std::printf("  kernel            %8.1f MLUPS (best of 3 x %ld steps)\n", mlups, steps / 3);
+    std::printf("  kernel            %8.1f MLUPS (best of 3 x %ld steps; with a body force)\n",
+                mlups, steps / 3);
     std::printf("  triad bandwidth   %8.2f GB/s (same run, best of 10)\n", bw / 1e9);
     std::printf("  bytes per update  %8.0f (minimum; %0.f with write-allocate)\n",
                 bytes_per_update, bytes_with_write_allocate);
     std::printf("  roofline          %8.1f MLUPS -> reached %.1f%% (floor 50%%, goal 80%%)\n",
                 roofline_mlups, 100 * fraction);
     std::printf("  kernel traffic    %8.2f GB/s\n", mlups * 1e6 * bytes_per_update / 1e9);
+    std::printf("  unforced kernel   %8.1f MLUPS -> %.1f%% of the roofline (the coupled runs' "
+                "loop: no body force, one equilibrium fewer per node)\n",
+                mlups_unforced, 100 * mlups_unforced / roofline_mlups);
     nlohmann::json j = {{"nx", nx},
                         {"threads", threads},
                         {"mlups", mlups},
@@ -117,6 +130,8 @@ int main(int argc, char** argv) {
                         {"bytes_per_node_update_with_write_allocate", bytes_with_write_allocate},
                         {"roofline_mlups", roofline_mlups},
                         {"roofline_fraction", fraction},
+                        {"mlups_unforced", mlups_unforced},
+                        {"roofline_fraction_unforced", mlups_unforced / roofline_mlups},
                         {"floor", 0.5},
                         {"goal", 0.8}};
     if (!json_path.empty())
