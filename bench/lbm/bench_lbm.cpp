@@ -7,7 +7,8 @@
 // velocity and write the solid force at every node: 9*8 + 9*8 + 8 + 16 + 16 = 184 bytes per node
 // update (write-allocate traffic not counted, as STREAM does not count it). The roofline is
 // triad bandwidth / 184 B; the goal is 80% of it, the floor 50%, for the forced loop (a body
-// force on every node). The unforced loop, which coupled runs take, is reported beside it.
+// force on every node). The unforced loop, which coupled runs take unless gravity acts on the
+// liquid or a Hele-Shaw gap is set, is reported beside it.
 #include "common/run_directory.hpp"
 #include "lbm/solver.hpp"
 
@@ -119,8 +120,8 @@ int main(int argc, char** argv) {
     std::printf("  roofline          %8.1f MLUPS -> reached %.1f%% (floor 50%%, goal 80%%)\n",
                 roofline_mlups, 100 * fraction);
     std::printf("  kernel traffic    %8.2f GB/s\n", mlups * 1e6 * bytes_per_update / 1e9);
-    std::printf("  unforced kernel   %8.1f MLUPS -> %.1f%% of the roofline (the coupled runs' "
-                "loop: no body force, one equilibrium fewer per node)\n",
+    std::printf("  unforced kernel   %8.1f MLUPS -> %.1f%% of the roofline (no body force, one "
+                "equilibrium fewer per node: most coupled runs' loop)\n",
                 mlups_unforced, 100 * mlups_unforced / roofline_mlups);
     nlohmann::json j = {{"nx", nx},
                         {"threads", threads},

@@ -312,6 +312,14 @@ TEST_CASE("a refit against the noise at its configuration that does not settle i
     CHECK(d.steps.front().added_name == "curvature");
     CHECK_FALSE(d.noise_refit_settled);
     CHECK(summary_json(m, d, LoopSettings{}).at("noise_refit_settled") == false);
+    // The right half's noise a fifth at any curvature: the first pass moves (0.477 -> 0.492)
+    // and the noise there is the one it was weighted by, so another pass would not move.
+    m.alternating_above = 10;
+    const Diagnosis once = run_loop(m, LoopSettings{});
+    REQUIRE_FALSE(once.added.empty());
+    CHECK(value_of(once.final_fit, "curvature.c") ==
+          Approx(value_of(d.steps.front().fit, "curvature.c") + 0.015).margin(0.01));
+    CHECK(once.noise_refit_settled);
 }
 
 // The noise test when the noise floor is itself an estimate: an experiment that is one more

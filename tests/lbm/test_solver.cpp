@@ -337,7 +337,8 @@ TEST_CASE("an outflow edge beside a periodic axis: the flow does not depend on w
     // shifted, only if the outflow's corner ghosts are the outlet values of their periodic
     // images: node (0, ny - 1) of a north outlet pulls f8 from the corner ghost (-1, ny).
     // (Filled from the nearest corner node instead, until session 28, the two flows differed
-    // by 6e-3 of the largest speed.)
+    // by 6e-3 of the largest speed with periodic x; periodic y was right before, its rows
+    // being copied after the west and east outlets, and is checked here as the control.)
     const size_t n_along = 24, n_across = 16;
     for (bool along_x : {true, false}) {
         const size_t nx = along_x ? n_along : n_across, ny = along_x ? n_across : n_along;

@@ -74,8 +74,9 @@ struct Diagnosis {
     bool partly_explained = false;
     bool base_model_sufficient = false; // "explained" with nothing added
     // false when the refit against the noise at the fitted configuration still moved on its
-    // last pass (the fit and the noise it is weighted by did not agree: it may alternate
-    // between two configurations); the final fit is then the last pass's
+    // last pass and the noise there was not the one that pass was weighted by (the fit and
+    // its noise did not agree: it may alternate between two configurations), or when the
+    // third pass still moved (its noise is not asked for); the final fit is the last pass's
     bool noise_refit_settled = true;
     std::string stop_reason;
 };
