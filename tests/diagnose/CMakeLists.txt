@@ -25,6 +25,12 @@ target_compile_definitions(test_diagnose_grain_liquid PRIVATE
 # CI budget, so ctest runs them only when asked:
 #   cmake --preset release -DMUSH_GRAIN_LIQUID_FIXTURES=ON && ctest --preset release -R grain_liquid
 # or directly: test_diagnose_grain_liquid "[null],[side_wall],[outside_magnification]"
+# Always on (the CI's grain-liquid test): the same loop at 200 grains and 1 d
+# (truth_ci_gravity.ini, truth_ci_null.ini), 106 s on a cold cache of its own on 2 cores.
+add_test(NAME diagnose.grain_liquid.ci COMMAND test_diagnose_grain_liquid "[ci]")
+set_tests_properties(diagnose.grain_liquid.ci PROPERTIES
+  LABELS "diagnose;grain_liquid" TIMEOUT 900
+  ENVIRONMENT "OMP_NUM_THREADS=2;MUSH_SOURCE_DIR=${CMAKE_SOURCE_DIR};MUSH_GRAIN_LIQUID_TEST_CACHE=${CMAKE_CURRENT_BINARY_DIR}/grain_liquid_ci_cache")
 option(MUSH_GRAIN_LIQUID_FIXTURES "ctest runs the grain-liquid fixtures (minutes)" OFF)
 if(MUSH_GRAIN_LIQUID_FIXTURES)
   foreach(fixture member_size null null_seeds drift side_wall outside_magnification outside_size_gradient

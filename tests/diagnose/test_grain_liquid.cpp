@@ -37,16 +37,17 @@ fs::path test_cache() {
     return MUSH_GRAIN_LIQUID_TEST_CACHE;
 }
 
-// `truth_seed` >= 0: the truth file's assembly replaced by that generation seed's.
+// `truth_seed` >= 0: the truth file's assembly replaced by that generation seed's. `member`:
+// the ensemble members' workflow in workflows/experiments/grain_liquid.
 Outcome diagnose_fixture(const std::string& name, const std::vector<std::string>& extra = {},
-                         long truth_seed = -1) {
+                         long truth_seed = -1, const std::string& member = "member_600.ini") {
     const fs::path src = MUSH_GRAIN_LIQUID_TRUTH_DIR;
     const fs::path cache = test_cache();
     const fs::path dir =
         cache / ("experiment_" + name +
                  (truth_seed >= 0 ? "_seed" + std::to_string(truth_seed) : std::string()));
     const std::string c = "--grain_liquid.cache=" + cache.string();
-    const std::string w = "--grain_liquid.workflow=" + (src / "member_600.ini").string();
+    const std::string w = "--grain_liquid.workflow=" + (src / member).string();
     std::vector<std::string> synth = {
         "--truth", (src / ("truth_" + name + ".ini")).string(), "--out", dir.string(), c, w};
     if (truth_seed >= 0)
@@ -190,6 +191,20 @@ TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate
         diagnose_fixture("plate_tilt", {"--grain_liquid.candidates=gravity_buoyancy,"
                                         "side_wall,hele_shaw,window_friction,plate_tilt"}),
         "plate_tilt", "angle", 0.18);
+}
+
+// The CI's fixtures (ctest diagnose.grain_liquid.ci, always on): the same loop at 200 grains and
+// 1 d, gravity and the null on one cache, two candidates (gravity_buoyancy, side_wall) to keep
+// the signature runs few. Measured (session 28): gravity 3.906 -> 1.179 x the floor, g 2.09 +-
+// 0.06 of 2.0, explained; 113 s on a cold cache on 2 cores.
+TEST_CASE("grain-liquid loop at the CI's size: gravity found, the null left alone",
+          "[grain_liquid][ci]") {
+    const std::vector<std::string> two = {"--grain_liquid.candidates=gravity_buoyancy,side_wall"};
+    require_found(diagnose_fixture("ci_gravity", two, -1, "member.ini"), "gravity_buoyancy", "g",
+                  2.0);
+    const Outcome null = diagnose_fixture("ci_null", two, -1, "member.ini");
+    CHECK(null.d.added.empty());
+    CHECK(null.d.verdict == verdict_explained);
 }
 
 TEST_CASE("a member workflow of another sample size is refused before any ensemble runs",
