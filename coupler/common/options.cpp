@@ -86,6 +86,8 @@ void Options::assign(Spec& s, const std::string& raw, const std::string& source)
                          expected);
     };
     std::string value = raw;
+    // "1" marks a dimensionless key in --help; in a message it would read as a number
+    const std::string unit = s.unit == "1" ? std::string() : s.unit;
     switch (s.kind) {
     case Kind::Real: {
         const char* begin = value.c_str();
@@ -93,7 +95,7 @@ void Options::assign(Spec& s, const std::string& raw, const std::string& source)
         errno = 0;
         double v = std::strtod(begin, &end);
         if (end == begin || *end != '\0' || errno == ERANGE)
-            fail("a number" + (s.unit.empty() ? std::string() : " in " + s.unit));
+            fail("a number" + (unit.empty() ? std::string() : " in " + unit));
         if (!std::isfinite(v))
             fail("a finite number");
         bool below = s.min_exclusive ? v <= s.min : v < s.min;
@@ -103,7 +105,7 @@ void Options::assign(Spec& s, const std::string& raw, const std::string& source)
                 range += (s.min_exclusive ? "> " : ">= ") + format_number(s.min);
             if (std::isfinite(s.max))
                 range += std::string(range.empty() ? "" : " and ") + "<= " + format_number(s.max);
-            fail("a value " + range + (s.unit.empty() ? "" : " " + s.unit));
+            fail("a value " + range + (unit.empty() ? "" : " " + unit));
         }
         break;
     }
@@ -113,7 +115,7 @@ void Options::assign(Spec& s, const std::string& raw, const std::string& source)
         errno = 0;
         long v = std::strtol(begin, &end, 10);
         if (end == begin || *end != '\0' || errno == ERANGE)
-            fail("an integer" + (s.unit.empty() ? std::string() : " in " + s.unit));
+            fail("an integer" + (unit.empty() ? std::string() : " in " + unit));
         if (static_cast<double>(v) < s.min || static_cast<double>(v) > s.max)
             fail("an integer in [" + format_number(s.min) + ", " + format_number(s.max) + "]");
         break;

@@ -71,6 +71,11 @@ TEST_CASE("bad values are refused with key, value, source and what is allowed") 
     CHECK(msg({"--lbm.dx=nan"}).find("finite") != std::string::npos);
     CHECK(msg({"--lbm.nx=1"}).find("[2, 100000]") != std::string::npos);
     CHECK(msg({"--lbm.nx=3.5"}).find("integer") != std::string::npos);
+    // a dimensionless key's unit "1" is not written after the number it would read as
+    CHECK(msg({"--lbm.nx=abc"}).find("expected an integer") != std::string::npos);
+    CHECK(msg({"--lbm.nx=abc"}).find("in 1") == std::string::npos);
+    CHECK(msg({"--lbm.dx=abc"}).find("a number in m") != std::string::npos);
+    CHECK(msg({"--lbm.dx=2"}).find("<= 1 m") != std::string::npos);
     CHECK(msg({"--lbm.collision=foo"}).find("bgk, trt, mrt") != std::string::npos);
     CHECK(msg({"--lbm.bogus=1"}).find("unknown option 'lbm.bogus'") != std::string::npos);
     CHECK(msg({"/nonexistent/file.ini"}).find("/nonexistent/file.ini") != std::string::npos);
