@@ -186,9 +186,13 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
         const double wall = wall_seconds() - t0;
         if (rc != 0) {
             rd.log().line("stage " + s.name + " failed with status " + std::to_string(rc));
-            throw RuntimeFailure("stage '" + s.name + "' (" +
-                                 fs::path(s.argv[0]).filename().string() + ") failed with status " +
-                                 std::to_string(rc) + "; see " + s.dir.string() + "/log.txt");
+            // A component that refused its input before opening its run directory has no log:
+            // its message (on stderr, above) is all there is.
+            const fs::path stage_log = s.dir / "log.txt";
+            throw RuntimeFailure(
+                "stage '" + s.name + "' (" + fs::path(s.argv[0]).filename().string() +
+                ") failed with status " + std::to_string(rc) +
+                (fs::exists(stage_log) ? "; see " + stage_log.string() : "; its message is above"));
         }
         if (!fs::exists(s.product))
             throw RuntimeFailure("stage '" + s.name + "' ended without writing " +
