@@ -196,7 +196,9 @@ TEST_CASE("grain-liquid fixture with a tilted push plate", "[grain_liquid][plate
 // The CI's fixtures (ctest diagnose.grain_liquid.ci, always on): the same loop at 200 grains and
 // 1 d, gravity and the null on one cache, two candidates (gravity_buoyancy, side_wall) to keep
 // the signature runs few. Measured (session 28): gravity 3.906 -> 1.179 x the floor, g 2.09 +-
-// 0.06 of 2.0, explained; 113 s on a cold cache on 2 cores.
+// 0.06 of 2.0, explained; the null 1.014, nothing added; both 106 s on a cold cache, 2 cores.
+// The cache is keyed by the runs' input, not by the build: after a change to the model's code,
+// clear build/.../tests/diagnose/grain_liquid_ci_cache (a fresh clone starts without one).
 TEST_CASE("grain-liquid loop at the CI's size: gravity found, the null left alone",
           "[grain_liquid][ci]") {
     const std::vector<std::string> two = {"--grain_liquid.candidates=gravity_buoyancy,side_wall"};
