@@ -1,5 +1,6 @@
 #include "common/error.hpp"
 #include "common/h5io.hpp"
+#include "common/plot.hpp"
 #include "common/run_directory.hpp"
 #include "common/xdmf.hpp"
 
@@ -107,4 +108,24 @@ TEST_CASE("HDF5 datasets carry units and read back with shape checks") {
     c.write(d / "x.xmf");
     CHECK(slurp(d / "x.xmf").find("2DCoRectMesh") != std::string::npos);
     fs::remove_all(d);
+}
+
+TEST_CASE("a log x axis within one decade gets a label on every tic, over decades 1, 2 and 5") {
+    // gnuplot labels decades only: p' from 4.9e-5 to 8.2e-5 N/m got no label at all.
+    const std::string one = mush::gnuplot_log_x_axis(4.9e-5, 8.2e-5);
+    CHECK(one.find("set logscale x\n") == 0);
+    for (const char* k : {"'5{/Symbol \\264}10^{-5}' 5.000e-05", "'6{/Symbol \\264}10^{-5}'",
+                          "'7{/Symbol \\264}10^{-5}'", "'8{/Symbol \\264}10^{-5}' 8.000e-05"})
+        CHECK(one.find(k) != std::string::npos);
+    CHECK(one.find("'4{/Symbol") == std::string::npos); // 4e-5 lies below 4.9e-5 / 1.05
+    CHECK(one.find("'9{/Symbol") == std::string::npos); // 9e-5 lies above 8.2e-5 x 1.05
+    CHECK(one.find("set xrange [") != std::string::npos);
+    const std::string two = mush::gnuplot_log_x_axis(1.5e-5, 2.4e-4);
+    for (const char* k : {"'2{/Symbol \\264}10^{-5}'", "'5{/Symbol \\264}10^{-5}'",
+                          "'1{/Symbol \\264}10^{-4}'", "'2{/Symbol \\264}10^{-4}'"})
+        CHECK(two.find(k) != std::string::npos);
+    CHECK(two.find("'3{/Symbol") == std::string::npos);
+    // Nothing positive to plot: the log scale alone, no range gnuplot would refuse.
+    CHECK(mush::gnuplot_log_x_axis(HUGE_VAL, 0) == "set logscale x\n");
+    CHECK(mush::gnuplot_log_x_axis(0, 1e-4) == "set logscale x\n");
 }

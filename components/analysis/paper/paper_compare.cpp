@@ -223,13 +223,20 @@ nlohmann::json compare_runs(const std::vector<AnalysedRun>& runs, RunDirectory& 
         fig["csl_lambda"] = nullptr;
         fig["csl_note"] = "fewer than 2 final states with p' > 0: no line fitted";
     }
+    double p_lo = HUGE_VAL, p_hi = 0;
+    for (const double v : p)
+        if (v > 0 && std::isfinite(v)) {
+            p_lo = std::min(p_lo, v);
+            p_hi = std::max(p_hi, v);
+        }
     std::string pts;
     for (size_t k = 0; k < runs.size(); ++k)
         pts += std::string(k ? ", " : "plot ") + "'final_states.dat' u (strcol(1) eq '" +
                runs[k].name + "' ? $2 : NaN):3 w p pt 7 ps 1.5 t '" + runs[k].name + "'";
     draw("compare_fig13ij_e_logp",
-         "set logscale x\nset format x '%g'\nset xlabel \"p' [N/m]\"\nset ylabel 'void "
-         "ratio e (final, black and blue circles)'\n" +
+         gnuplot_log_x_axis(p_lo, p_hi) +
+             "set xlabel \"p' [N/m]\"\nset ylabel 'void ratio e (final, black and blue "
+             "circles)'\n" +
              pts + line + "\n");
     fig["q_convention"] = runs[0].figures.value("q_convention", "");
     std::ostringstream md;

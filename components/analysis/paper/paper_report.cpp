@@ -39,6 +39,13 @@ std::string fmt(double v) {
     return o.str();
 }
 
+// A plate displacement in a plot title: 5.04, not the data files' 5.036800915.
+std::string title_d(double u_over_d) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", u_over_d);
+    return b;
+}
+
 std::string label_of(double u_over_d) {
     char b[32];
     std::snprintf(b, sizeof b, "u%05.2fd", u_over_d);
@@ -153,12 +160,20 @@ void series_plots(const PaperResult& r, RunDirectory& rd) {
     if (r.csl)
         csl = ", " + fmt(r.csl->gamma) + " - " + fmt(r.csl->lambda) +
               "*log(x) w l dt 2 lc rgb 'red' t 'late-part fit'";
+    double p_lo = HUGE_VAL, p_hi = 0;
+    for (const auto& x : r.dem)
+        for (const CircleReading* c : {&x.black, &x.blue})
+            if (c->p > 0 && std::isfinite(c->p)) {
+                p_lo = std::min(p_lo, c->p);
+                p_hi = std::max(p_hi, c->p);
+            }
     plot(rd, "fig13ij_e_logp",
-         "set logscale x\nset format x '%g'\nset xlabel \"p' [N/m]\"\nset ylabel 'void ratio "
-         "e'\nplot "
-         "'dem_series.dat' u 12:15 w lp pt 7 lc rgb 'black' t 'black circle', '' u 20:23 w lp "
-         "pt 7 lc rgb 'blue' t 'blue circle', '' every ::0::0 u 12:15 w p pt 9 ps 2 lc rgb "
-         "'black' t 'initial', '' every ::0::0 u 20:23 w p pt 9 ps 2 lc rgb 'blue' notitle" +
+         gnuplot_log_x_axis(p_lo, p_hi) +
+             "set key outside right top\nset xlabel \"p' [N/m]\"\nset ylabel 'void ratio "
+             "e'\nplot "
+             "'dem_series.dat' u 12:15 w lp pt 7 lc rgb 'black' t 'black circle', '' u 20:23 w lp "
+             "pt 7 lc rgb 'blue' t 'blue circle', '' every ::0::0 u 12:15 w p pt 9 ps 2 lc rgb "
+             "'black' t 'initial', '' every ::0::0 u 20:23 w p pt 9 ps 2 lc rgb 'blue' notitle" +
              csl + "\n");
 }
 
@@ -211,7 +226,7 @@ void grain_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t 
              "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset cblabel '|u| / "
              "d'\nset palette rgb 33,13,10\nset title 'grain displacement since u_y = 0, at "
              "u_y = " +
-                 fmt(r.dem[row].u_over_d) +
+                 title_d(r.dem[row].u_over_d) +
                  " d (arrows to scale)'\nplot "
                  "'grain_displacement_" +
                  tag + ".dat' u 1:2:($3*" + fmt(d * mm) + "):($4*" + fmt(d * mm) +
@@ -268,7 +283,7 @@ void grain_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t 
              "'{/Symbol e}_{xx} + {/Symbol e}_{yy} (det F - 1)'\nset palette defined (-1 'blue', 0 "
              "'white', 1 'red')\nset cbrange [-0.1:0.1]\nset title 'volumetric strain from "
              "triangulated grain centres, u_y = " +
-                 fmt(r.dem[row].u_over_d) + " d'\nplot 'grain_strain_" + tag +
+                 title_d(r.dem[row].u_over_d) + " d'\nplot 'grain_strain_" + tag +
                  ".dat' u 1:2:3 w p pt 7 ps 0.6 lc palette notitle\n",
              800, 800);
         // Coarse-grained: in cells of 2 d x 2 d (reference frame), the area change of the
@@ -307,7 +322,7 @@ void grain_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t 
                  "'area strain (2d x 2d cells)'\nset palette defined (-1 'blue', 0 'white', 1 "
                  "'red')\nset cbrange [-0.1:0.1]\nset title 'volumetric strain of grain-centre "
                  "triangles, 2 d cells, u_y = " +
-                     fmt(r.dem[row].u_over_d) + " d'\nplot 'grain_strain_cells_" + tag +
+                     title_d(r.dem[row].u_over_d) + " d'\nplot 'grain_strain_cells_" + tag +
                      ".dat' u 1:2:3 w image notitle\n",
                  800, 800);
         }
@@ -366,7 +381,7 @@ void grain_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t 
                  fmt(fmax) +
                  "]\nset title 'force chains, membrane, plate "
                  "and measurement circles (Fig. 13d) at u_y = " +
-                 fmt(row_.u_over_d) + " d'\n" + circ.str() + "plot 'fig1f_chains_" + tag +
+                 title_d(row_.u_over_d) + " d'\n" + circ.str() + "plot 'fig1f_chains_" + tag +
                  ".dat' u 1:2:3:4:5 w vectors nohead lw 2 lc palette notitle, 'membrane_" + tag +
                  ".dat' w lp pt 7 ps 0.4 lc rgb 'red' t 'membrane'\n",
              800, 800);
@@ -434,7 +449,7 @@ void liquid_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t
          "pressure change [Pa]'\nset palette defined (-1 'blue', 0 'white', 1 'red')\nset "
          "cbrange [" +
              fmt(-amax) + ":" + fmt(amax) +
-             "]\nset title 'liquid pressure change at u_y = " + fmt(r.liquid[k].u_over_d) +
+             "]\nset title 'liquid pressure change at u_y = " + title_d(r.liquid[k].u_over_d) +
              " d'\nplot 'liquid_" + tag + ".dat' u 1:2:3 w image notitle, 'liquid_membrane_" + tag +
              ".dat' w l lc rgb 'black' t 'membrane'\n",
          800, 800);
@@ -443,7 +458,7 @@ void liquid_maps(const PaperResult& r, RunDirectory& rd, h5::Handle& h5f, size_t
              "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset cblabel '|u_l| / "
              "v_{plate}'\nset palette rgb 33,13,10\nset cbrange [0:*]\nset title 'liquid speed / "
              "plate speed at u_y = " +
-                 fmt(r.liquid[k].u_over_d) + " d'\nplot 'liquid_" + tag +
+                 title_d(r.liquid[k].u_over_d) + " d'\nplot 'liquid_" + tag +
                  ".dat' u 1:2:4 w image notitle, 'liquid_membrane_" + tag +
                  ".dat' w l lc rgb 'black' t 'membrane'\n",
              800, 800);
