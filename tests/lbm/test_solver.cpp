@@ -402,6 +402,59 @@ TEST_CASE("Zou-He velocity inlet delivers its mass flux") {
     CHECK(flux_mid == Approx(flux_in).epsilon(1e-3));
 }
 
+TEST_CASE("Zou-He edges on the south and north are the west and east ones turned by 90 degrees") {
+    // A channel along x (velocity inlet west, pressure outlet east, walls south and north) turned
+    // a quarter turn either way: inlet south with +u, outlet north; inlet north with -u, outlet
+    // south. D2Q9 and the bounce-back walls turn with it, so the fields must be the same to
+    // round-off, node for node (a wrong population, sign or ghost slot shows at 1e-3 and more).
+    const size_t L = 40, W = 12;
+    SolverParameters a = small(L, W, 0.8);
+    a.edges = {Edge::ZouHeVelocity, Edge::ZouHePressure, Edge::Wall, Edge::Wall};
+    const double uin = 0.01 * Solver(a).units().velocity_scale();
+    const double dp_out = 0.02 * Solver(a).units().pressure_scale();
+    a.edge_value = {uin, dp_out, 0, 0};
+    Solver sa(a);
+    sa.run(3000);
+    sa.check_health();
+    const auto va = sa.velocity();
+    const auto pa = sa.pressure_change();
+    double largest = 0;
+    for (double v : va)
+        largest = std::max(largest, std::abs(v));
+    REQUIRE(largest > 0.5 * uin);
+    for (const bool north_inlet : {false, true}) {
+        SolverParameters b = small(W, L, 0.8);
+        b.edges =
+            north_inlet
+                ? std::array{Edge::Wall, Edge::Wall, Edge::ZouHePressure, Edge::ZouHeVelocity}
+                : std::array{Edge::Wall, Edge::Wall, Edge::ZouHeVelocity, Edge::ZouHePressure};
+        b.edge_value =
+            north_inlet ? std::array{0.0, 0.0, dp_out, -uin} : std::array{0.0, 0.0, uin, dp_out};
+        Solver sb(b);
+        sb.run(3000);
+        sb.check_health();
+        const auto vb = sb.velocity();
+        const auto pb = sb.pressure_change();
+        double worst_u = 0, worst_p = 0;
+        for (size_t y = 0; y < W; ++y)
+            for (size_t x = 0; x < L; ++x) {
+                const size_t i = y * L + x;
+                // +90 degrees: (x, y) -> (W-1-y, x), u -> (-uy, ux); -90: (y, L-1-x), (uy, -ux)
+                const size_t j = north_inlet ? (L - 1 - x) * W + y : x * W + (W - 1 - y);
+                const double ux = north_inlet ? va[2 * i + 1] : -va[2 * i + 1];
+                const double uy = north_inlet ? -va[2 * i] : va[2 * i];
+                worst_u =
+                    std::max({worst_u, std::abs(vb[2 * j] - ux), std::abs(vb[2 * j + 1] - uy)});
+                worst_p = std::max(worst_p, std::abs(pb[j] - pa[i]));
+            }
+        INFO((north_inlet ? "inlet north" : "inlet south")
+             << ": largest speed " << largest << " m/s, largest difference " << worst_u
+             << " m/s, pressure " << worst_p << " Pa");
+        CHECK(worst_u <= 1e-10 * largest);
+        CHECK(worst_p <= 1e-10 * dp_out);
+    }
+}
+
 TEST_CASE("a checkpoint refuses a restart with other physics, naming the option") {
     const size_t n = 16;
     SolverParameters p = small(n, n);

@@ -41,8 +41,8 @@ Options declare() {
         .real("lbm.dt", 6.66e-4, "s", "time step", 0, 1e6, true)
         .real("lbm.rho0", 2948, "kg/m^3", "liquid density rho_0 (Eq. 10)", 0, 1e6, true)
         .real("lbm.viscosity", 1.99e-3, "Pa s", "dynamic viscosity", 0, 1e6, true)
-        .real("lbm.thickness", 180e-6, "m", "out-of-plane thickness t (forces per node for it)",
-              0, 1e3, true)
+        .real("lbm.thickness", 180e-6, "m", "out-of-plane thickness t (forces per node for it)", 0,
+              1e3, true)
         .text("lbm.collision", "trt", "collision operator", {"bgk", "trt", "mrt"})
         .real("lbm.trt_magic", 3.0 / 16.0, "1",
               "TRT magic parameter Lambda (MRT: sets the flux moments' rate the same way)", 0, 10,
@@ -57,18 +57,23 @@ Options declare() {
               {"noble-torczynski", "eps"})
         .text("lbm.solid_operator", "original", "PSM solid collision operator",
               {"original", "superposition", "modified"})
-        .text("lbm.edge_west", "wall", "west edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
-        .text("lbm.edge_east", "wall", "east edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
-        .text("lbm.edge_south", "wall", "south edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
-        .text("lbm.edge_north", "wall", "north edge", {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_west", "wall", "west edge",
+              {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_east", "wall", "east edge",
+              {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_south", "wall", "south edge",
+              {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
+        .text("lbm.edge_north", "wall", "north edge",
+              {"wall", "periodic", "outflow", "zou-he-pressure", "zou-he-velocity"})
         .real("lbm.edge_west_value", 0, "Pa or m/s",
               "Zou-He west edge: pressure change (Pa) or normal velocity along +x (m/s)")
         .real("lbm.edge_east_value", 0, "Pa or m/s",
               "Zou-He east edge: pressure change (Pa) or normal velocity along +x (m/s)")
-        .real("lbm.edge_south_value", 0, "Pa",
-              "Zou-He south edge: pressure change (Pa; pressure edges only on south/north)")
-        .real("lbm.edge_north_value", 0, "Pa",
-              "Zou-He north edge: pressure change (Pa), e.g. 0 for a drained top")
+        .real("lbm.edge_south_value", 0, "Pa or m/s",
+              "Zou-He south edge: pressure change (Pa) or normal velocity along +y (m/s)")
+        .real("lbm.edge_north_value", 0, "Pa or m/s",
+              "Zou-He north edge: pressure change (Pa, e.g. 0 for a drained top) or normal "
+              "velocity along +y (m/s)")
         .real("lbm.body_ax", 0, "m/s^2", "body acceleration on the liquid, x")
         .real("lbm.body_ay", 0, "m/s^2", "body acceleration on the liquid, y")
         .real("lbm.hele_shaw_gap", 0, "m",

@@ -18,11 +18,11 @@ namespace mush::lbm {
 
 // What lies beyond one edge of the domain.
 enum class Edge {
-    Wall,     // fixed half-way bounce-back (the ghost layer is a wall at rest)
-    Periodic, // the opposite edge (both edges of an axis must say so)
-    Outflow,  // open outlet at rho0: equilibrium + extrapolated non-equilibrium (outflow.hpp)
-    ZouHePressure, // west/east only: prescribed pressure change (zou_he.hpp)
-    ZouHeVelocity, // west/east only: prescribed uniform normal velocity (zou_he.hpp)
+    Wall,          // fixed half-way bounce-back (the ghost layer is a wall at rest)
+    Periodic,      // the opposite edge (both edges of an axis must say so)
+    Outflow,       // open outlet at rho0: equilibrium + extrapolated non-equilibrium (outflow.hpp)
+    ZouHePressure, // prescribed pressure change (zou_he.hpp, zou_he_north_south.hpp)
+    ZouHeVelocity, // prescribed uniform normal velocity (zou_he.hpp, zou_he_north_south.hpp)
 };
 
 struct Lattice {

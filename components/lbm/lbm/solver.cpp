@@ -90,11 +90,6 @@ Solver::Solver(SolverParameters p) : p_(std::move(p)) {
             throw InputError(std::string("LBM edges: ") + edge_name(2 * axis) + " and " +
                              edge_name(2 * axis + 1) + " must both be periodic or neither");
     }
-    for (int e = 2; e < 4; ++e)
-        if (p_.edges[e] == Edge::ZouHeVelocity)
-            throw InputError(std::string("LBM edges: Zou-He velocity edges are available on west "
-                                         "and east only, not ") +
-                             edge_name(e));
     // Two Zou-He edges that meet would both write the corner ghost their corner node pulls
     // from, so neither condition would hold at that node: refused rather than run wrong.
     const auto zou_he = [&](int e) {
@@ -573,13 +568,15 @@ void Solver::prepare() {
                      [&](long y) { return carries_liquid(kind_[static_cast<size_t>(y) * p_.nx + x]); });
     }
     for (int e = 2; e < 4; ++e) {
-        if (p_.edges[e] != Edge::ZouHePressure)
+        const bool pressure = p_.edges[e] == Edge::ZouHePressure;
+        if (!pressure && p_.edges[e] != Edge::ZouHeVelocity)
             continue;
+        const double value = pressure ? 1.0 + p_.edge_value[e] / units_.pressure_scale()
+                                      : p_.edge_value[e] / units_.velocity_scale();
         const size_t y = e == 2 ? 0 : p_.ny - 1;
-        apply_zou_he_pressure_y(lat_, e == 3, 1.0 + p_.edge_value[e] / units_.pressure_scale(),
-                                [&](long x) {
-                                    return carries_liquid(kind_[y * p_.nx + static_cast<size_t>(x)]);
-                                });
+        apply_zou_he_y(lat_, e == 3, pressure, value, [&](long x) {
+            return carries_liquid(kind_[y * p_.nx + static_cast<size_t>(x)]);
+        });
     }
 }
 

@@ -53,8 +53,9 @@ struct SolverParameters {
     SolidOperator solid_operator = SolidOperator::Original;
     // What lies beyond the west, east, south, north edges.
     std::array<Edge, 4> edges = {Edge::Wall, Edge::Wall, Edge::Wall, Edge::Wall};
-    // For Zou-He edges: the pressure change dp (Pa, ZouHePressure) or the normal velocity along +x
-    // (m/s, ZouHeVelocity) on the west, east, south, north edges (south/north: pressure only).
+    // For Zou-He edges: the pressure change dp (Pa, ZouHePressure) or the normal velocity
+    // (m/s, ZouHeVelocity: along +x on the west and east edges, along +y on the south and north
+    // edges) on the west, east, south, north edges.
     std::array<double, 4> edge_value = {0, 0, 0, 0};
     std::array<double, 2> body_acceleration = {0, 0}; // m/s^2, acts on the liquid (Guo)
     // Hele-Shaw gap h (m) of the cell: through-thickness wall friction -12 mu u / h^2 on the

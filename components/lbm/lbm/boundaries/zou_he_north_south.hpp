@@ -1,22 +1,23 @@
 #pragma once
-// Zou & He (1997) pressure edges on the south or north side: the constant-pressure (drained)
-// boundary of a consolidation column, or the inlet/outlet of a flow through a pack along y.
-// As zou_he.hpp does for west/east: after the wall links are filled, the three populations an
-// edge node pulls from outside the domain are rebuilt from those it pulls from inside so that
-// the node sees the prescribed density with zero tangential velocity, and written into the ghost
-// slots it pulls from (each slot is pulled by exactly one edge node). Standard equilibrium.
+// Zou & He (1997) pressure and velocity edges on the south or north side: the constant-pressure
+// (drained) boundary of a consolidation column, or the inlet/outlet of a flow through a pack
+// along y. As zou_he.hpp does for west/east: after the wall links are filled, the three
+// populations an edge node pulls from outside the domain are rebuilt from those it pulls from
+// inside so that the node sees the prescribed density (pressure edge) or the prescribed normal
+// velocity (velocity edge), with zero tangential velocity, and written into the ghost slots it
+// pulls from (each slot is pulled by exactly one edge node). Standard equilibrium.
 #include "lbm/lattice.hpp"
 
 namespace mush::lbm {
 
-// side_north = false: south edge (y = 0), true: north edge (y = ny - 1). `density` is the lattice
-// density rho/rho0 to hold; liquid(x) says which edge nodes are liquid (others are skipped).
+// side_north = false: south edge (y = 0), true: north edge (y = ny - 1). `is_pressure`: value is
+// the lattice density rho/rho0 to hold; else the lattice normal velocity uy (along +y).
+// liquid(x) says which edge nodes are liquid (others are skipped).
 template <class IsLiquid>
-void apply_zou_he_pressure_y(Lattice& L, bool side_north, double density, IsLiquid liquid) {
+void apply_zou_he_y(Lattice& L, bool side_north, bool is_pressure, double value, IsLiquid liquid) {
     using d2q9::w;
     const long S = static_cast<long>(L.stride);
     const long ny = static_cast<long>(L.ny);
-    const double rho = density;
     for (long x = 0; x < static_cast<long>(L.nx); ++x) {
         if (!liquid(x))
             continue;
@@ -27,7 +28,15 @@ void apply_zou_he_pressure_y(Lattice& L, bool side_north, double density, IsLiqu
         if (!side_north) {
             // unknown: 2 (0,+1), 5 (+1,+1), 6 (-1,+1)
             const double f4 = pull(4, p + S), f7 = pull(7, p + 1 + S), f8 = pull(8, p - 1 + S);
-            const double uy = 1.0 - (f0 + f1 + f3 + 2.0 * (f4 + f7 + f8)) / rho;
+            const double known = f0 + f1 + f3 + 2.0 * (f4 + f7 + f8);
+            double rho, uy;
+            if (is_pressure) {
+                rho = value;
+                uy = 1.0 - known / rho;
+            } else {
+                uy = value;
+                rho = known / (1.0 - uy);
+            }
             const double f2 = f4 + 2.0 / 3.0 * rho * uy;
             const double f5 = f7 - 0.5 * (f1 - f3) + rho * uy / 6.0;
             const double f6 = f8 + 0.5 * (f1 - f3) + rho * uy / 6.0;
@@ -37,7 +46,15 @@ void apply_zou_he_pressure_y(Lattice& L, bool side_north, double density, IsLiqu
         } else {
             // unknown: 4 (0,-1), 7 (-1,-1), 8 (+1,-1)
             const double f2 = pull(2, p - S), f5 = pull(5, p - 1 - S), f6 = pull(6, p + 1 - S);
-            const double uy = (f0 + f1 + f3 + 2.0 * (f2 + f5 + f6)) / rho - 1.0;
+            const double known = f0 + f1 + f3 + 2.0 * (f2 + f5 + f6);
+            double rho, uy;
+            if (is_pressure) {
+                rho = value;
+                uy = known / rho - 1.0;
+            } else {
+                uy = value;
+                rho = known / (1.0 + uy);
+            }
             const double f4 = f2 - 2.0 / 3.0 * rho * uy;
             const double f7 = f5 + 0.5 * (f1 - f3) - rho * uy / 6.0;
             const double f8 = f6 - 0.5 * (f1 - f3) - rho * uy / 6.0;
