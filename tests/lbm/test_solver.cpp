@@ -455,6 +455,32 @@ TEST_CASE("Zou-He edges on the south and north are the west and east ones turned
     }
 }
 
+TEST_CASE("a restart reports the force of the step its checkpoint was written after") {
+    // The force on partially saturated nodes is what the last step gave; a restart that
+    // reports before it steps (mush-lbm's first row) read 0 there until 2026-12-25.
+    const size_t n = 24;
+    SolverParameters p = small(n, n);
+    p.edges = {Edge::Periodic, Edge::Periodic, Edge::Periodic, Edge::Periodic};
+    p.body_acceleration = {1e-3, 0.0};
+    Solver a(p);
+    std::vector<double> eps(n * n, 0.0), us(2 * n * n, 0.0);
+    for (size_t y = 8; y < 16; ++y)
+        for (size_t x = 8; x < 16; ++x)
+            eps[y * n + x] = 0.5;
+    a.set_solid(eps, us);
+    a.run(20);
+    const auto before = a.hydro_force();
+    const auto file = std::filesystem::temp_directory_path() /
+                      ("mush-lbm-ckpt-force-" + std::to_string(getpid()) + ".h5");
+    a.write_checkpoint(file);
+    Solver b(p);
+    b.read_checkpoint(file);
+    const auto after = b.hydro_force();
+    REQUIRE(std::abs(before[2 * (12 * n + 12)]) > 0);
+    CHECK(after == before);
+    std::filesystem::remove(file);
+}
+
 TEST_CASE("a checkpoint refuses a restart with other physics, naming the option") {
     const size_t n = 16;
     SolverParameters p = small(n, n);
@@ -490,5 +516,19 @@ TEST_CASE("a checkpoint refuses a restart with other physics, naming the option"
     q = p;
     q.body_acceleration = {0.5, 0.0}; // taken from the checkpoint over the run's until 2026-12-24
     refused(q, "body acceleration (0, 0) m/s^2; this run has (0.5");
+    // The same tau at twice rho0 and viscosity read the populations at twice the mass (accepted
+    // without a word until 2026-12-25), and at twice dx and four times dt at another scale.
+    q = p;
+    q.rho0 *= 2;
+    q.viscosity *= 2;
+    refused(q, "was written with lbm.rho0 = 2948 kg/m^3; this run has lbm.rho0 = 5896");
+    q = p;
+    q.dx *= 2;
+    q.dt *= 4;
+    refused(q, "was written with lbm.dx = 4.0000000000000003e-05 m");
+    q = p;
+    q.conserve_mass_on_conversion = false;
+    refused(q, "lbm.node_conversion = conserve-mass; this run has lbm.node_conversion = "
+               "neighbour-density");
     std::filesystem::remove(file);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -77,7 +78,18 @@ std::vector<std::pair<std::string, std::string>> physics_record(const SolverPara
     }
     r.emplace_back("lbm.hele_shaw_gap", exact(p.hele_shaw_gap));
     r.emplace_back("lbm.thickness", exact(p.thickness));
+    // Recorded since 2026-12-25 (checkpoints before lack them and are not refused for it): how
+    // a node that changes kind gets its mass, and the interpolation of off-lattice wall links
+    // (no option key: the validation cases set it).
+    r.emplace_back("lbm.node_conversion",
+                   p.conserve_mass_on_conversion ? "conserve-mass" : "neighbour-density");
+    r.emplace_back("wall_interpolation", p.wall_interpolation == WallInterpolation::CentralLinear
+                                             ? "central-linear"
+                                             : "bouzidi");
     return r;
+}
+bool recorded_later(const std::string& key) {
+    return key == "lbm.node_conversion" || key == "wall_interpolation";
 }
 } // namespace
 
@@ -113,6 +125,15 @@ void Solver::write_checkpoint(const std::filesystem::path& file) const {
             us[2 * m + 1] = us_y_[m] * vs;
         }
         h5::write(f, "solid_velocity", us, s3, "m/s");
+        // The force the last step gave the partially saturated nodes (what hydro_force()
+        // returns): a restart that reports before it steps reports it, not zero. Lattice units,
+        // kept exact; x rho0 dx^3 thickness / dt^2 gives N.
+        std::vector<double> fl(2 * nodes());
+        for (size_t m = 0; m < nodes(); ++m) {
+            fl[2 * m] = force_x_[m];
+            fl[2 * m + 1] = force_y_[m];
+        }
+        h5::write(f, "psm_force_lattice", fl, s3, "1 (lattice: x rho0 dx^3 thickness / dt^2 = N)");
         h5::close_written(f, file);
     }
     out.commit();
@@ -136,10 +157,25 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
                          " was written with tau = " + std::to_string(tau) +
                          "; this solver has tau = " + std::to_string(units_.tau()) +
                          " (dx, dt, rho0 or viscosity differ)");
+    // The same tau from another dx, dt, rho0 and viscosity reads the populations at another
+    // physical scale (twice the mass at twice rho0): refused, naming the key.
+    for (const auto& [key, unit, value] :
+         {std::tuple{"lbm.dx", "m", p_.dx}, std::tuple{"lbm.dt", "s", p_.dt},
+          std::tuple{"lbm.rho0", "kg/m^3", p_.rho0},
+          std::tuple{"lbm.viscosity", "Pa s", p_.viscosity}}) {
+        const double stored = h5::read_attr_double(f, std::string(key).substr(4));
+        if (!(std::abs(stored - value) <= 1e-12 * std::abs(value)))
+            throw InputError(
+                "checkpoint " + file.string() + " was written with " + key + " = " + exact(stored) +
+                " " + unit + "; this run has " + key + " = " + exact(value) + " " + unit +
+                " (a restart continues the checkpoint's physics: set " + key + " as it was)");
+    }
     // Checkpoints before 2026-12-24 hold tau only.
     if (h5::has_attr(f, "physics.lbm.collision")) {
         for (const auto& [key, value] : physics_record(p_)) {
             const std::string name = "physics." + key;
+            if (!h5::has_attr(f, name) && recorded_later(key))
+                continue;
             const std::string stored =
                 h5::has_attr(f, name) ? h5::read_attr_string(f, name) : std::string("(not set)");
             if (stored != value)
@@ -196,6 +232,16 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
                          "; expected in [0, 2^53]");
     step_ = step;
     prepare();
+    // After prepare(), which clears them: the last step's force (checkpoints before 2026-12-25
+    // lack it, and read zero until the next step as before).
+    if (h5::exists(f, "psm_force_lattice")) {
+        const auto fl = h5::read<double>(f, "psm_force_lattice", &shape, 3);
+        check_array(file, "psm_force_lattice", fl, shape, {p_.ny, p_.nx, 2});
+        for (size_t m = 0; m < nodes(); ++m) {
+            force_x_[m] = fl[2 * m];
+            force_y_[m] = fl[2 * m + 1];
+        }
+    }
 }
 
 } // namespace mush::lbm
