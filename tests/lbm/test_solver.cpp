@@ -455,6 +455,40 @@ TEST_CASE("Zou-He edges on the south and north are the west and east ones turned
     }
 }
 
+TEST_CASE("an outflow edge beside a wall row inside the lattice: Couette flow stays exact") {
+    // Plane Couette flow between the south edge (a wall at rest) and a lid row of moving-wall
+    // nodes inside the lattice, open at west and east. Half-way bounce-back puts the walls at
+    // y = -1/2 and y = ny - 3/2, and the profile between them is linear, uniform in x, to
+    // round-off. The outflow ghosts beyond the lid's ends were filled from the lid node's own
+    // (unused) populations as if it were liquid, and the liquid nodes under the lid's ends pulled
+    // from them (found by a review: 1e-2 of U there).
+    const size_t nx = 32, ny = 12;
+    SolverParameters p = small(nx, ny, 0.8);
+    p.edges = {Edge::Outflow, Edge::Outflow, Edge::Wall, Edge::Wall};
+    Solver s(p);
+    const double u = 0.02 * s.units().velocity_scale();
+    std::vector<NodeKind> kind(nx * ny, NodeKind::Liquid);
+    std::vector<double> eps(nx * ny, 0.0), us(2 * nx * ny, 0.0);
+    for (size_t x = 0; x < nx; ++x) {
+        kind[(ny - 1) * nx + x] = NodeKind::MovingWall;
+        us[2 * ((ny - 1) * nx + x)] = u;
+    }
+    s.set_solid(eps, us);
+    s.set_node_kind(kind);
+    s.run(6000);
+    s.check_health();
+    const auto v = s.velocity();
+    double worst = 0;
+    for (size_t y = 0; y + 1 < ny; ++y)
+        for (size_t x = 0; x < nx; ++x) {
+            const double exact = u * (double(y) + 0.5) / double(ny - 1);
+            worst = std::max(
+                {worst, std::abs(v[2 * (y * nx + x)] - exact), std::abs(v[2 * (y * nx + x) + 1])});
+        }
+    INFO("largest deviation from the linear profile " << worst / u << " of the lid's speed");
+    CHECK(worst <= 1e-9 * u);
+}
+
 TEST_CASE("a restart reports the force of the step its checkpoint was written after") {
     // The force on partially saturated nodes is what the last step gave; a restart that
     // reports before it steps (mush-lbm's first row) read 0 there until 2026-12-25.

@@ -423,8 +423,12 @@ void Solver::rebuild() {
                 uint8_t k = kind_[static_cast<size_t>(iy * nx + ix)];
                 if (state == 2)
                     k = wall;
-                else if (state == 1)
+                else if (state == 1 && carries_liquid(k))
                     k = kOpenGhost;
+                // (an outlet ghost beside a node that carries no liquid, a wall row inside the
+                // lattice that reaches the open edge, is that node continued: a liquid node
+                // pulling from it gets a bounce-back link, not the outlet's extrapolation of
+                // the wall node's unused populations)
                 else if (!(x >= 0 && x < nx && y >= 0 && y < ny) && carries_liquid(k))
                     k = kOpenGhost; // periodic image of a liquid node: filled by the ghost copy
                 kind_pad_[lat_.at(x, y)] = k;
@@ -489,11 +493,10 @@ void Solver::rebuild() {
     if (!topology_dirty_) {
         // the same links; a moving wall's coefficient follows its (new) velocity
         for (WallLink& l : links_)
-            if (kind_pad_[l.wall] == static_cast<uint8_t>(NodeKind::MovingWall) &&
-                l.force_node >= 0)
+            if (l.velocity_node >= 0)
                 l.velocity_coef =
-                    moving_wall_coefficient(l.dir, us_x_[static_cast<size_t>(l.force_node)],
-                                            us_y_[static_cast<size_t>(l.force_node)]);
+                    moving_wall_coefficient(l.dir, us_x_[static_cast<size_t>(l.velocity_node)],
+                                            us_y_[static_cast<size_t>(l.velocity_node)]);
         prepare();
         return;
     }
@@ -514,10 +517,16 @@ void Solver::rebuild() {
                 const int state = resolve(wx, wy, ix, iy);
                 const int32_t force_node = state == 0 ? static_cast<int32_t>(iy * nx + ix) : -1;
                 double coef = 0.0;
-                if (k == static_cast<uint8_t>(NodeKind::MovingWall) && force_node >= 0)
-                    coef = moving_wall_coefficient(i, us_x_[force_node], us_y_[force_node]);
+                // A moving wall continued into an outlet ghost moves as its edge node (its
+                // link's force is not counted: the ghost is no node of the lattice).
+                const int32_t moving = k == static_cast<uint8_t>(NodeKind::MovingWall) && state != 2
+                                           ? static_cast<int32_t>(iy * nx + ix)
+                                           : -1;
+                if (moving >= 0)
+                    coef = moving_wall_coefficient(i, us_x_[size_t(moving)], us_y_[size_t(moving)]);
                 WallLink link{static_cast<uint32_t>(p), static_cast<uint32_t>(w), force_node,
                               static_cast<uint8_t>(i), coef};
+                link.velocity_node = moving;
                 if (wall_fraction_ && k == static_cast<uint8_t>(NodeKind::FixedWall)) {
                     // direction from the liquid node towards the wall is opposite(i)
                     const double q = wall_fraction_(static_cast<size_t>(x), static_cast<size_t>(y),

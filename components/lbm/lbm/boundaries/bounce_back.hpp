@@ -26,6 +26,9 @@ struct WallLink {
     // padded index of the next liquid node away from the wall (x + c_i).
     double q = 0.5;
     uint32_t second = 0;
+    // Row-major interior index whose solid velocity a moving wall's link takes (the force node,
+    // or for an outlet ghost that continues a wall row, its edge node); -1: at rest.
+    int32_t velocity_node = -1;
 };
 
 // Fills the bounce-back slots in L.f (the current populations) and accumulates the lattice
