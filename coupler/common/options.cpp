@@ -209,6 +209,12 @@ void Options::parse_args(const std::vector<std::string>& args) {
                 bool is_flag = it != index_.end() && specs_[it->second].kind == Kind::Flag;
                 if (is_flag && (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)) {
                     value = "true";
+                } else if (i + 1 < args.size() && args[i + 1].rfind("--", 0) == 0 &&
+                           it != index_.end()) {
+                    // `--out --dem.x=1`: the value was forgotten, and the next option would
+                    // become it (a run directory named "--dem.x=1")
+                    throw InputError("option '--" + key + "' needs a value; the next word, '" +
+                                     args[i + 1] + "', is an option");
                 } else if (i + 1 < args.size()) {
                     value = args[++i];
                 } else {
@@ -265,6 +271,10 @@ bool Options::get_flag(const std::string& key) const {
 }
 bool Options::has(const std::string& key) const {
     return index_.count(key) != 0;
+}
+bool Options::takes_value(const std::string& key) const {
+    const auto it = index_.find(key);
+    return it != index_.end() && specs_[it->second].kind != Kind::Flag;
 }
 const std::string& Options::source(const std::string& key) const {
     auto it = index_.find(key);

@@ -43,6 +43,8 @@ class Options {
     const std::string& get_text(const std::string& key) const;
     bool get_flag(const std::string& key) const;
     bool has(const std::string& key) const;
+    // A declared key that is not a flag: `--key value` takes the next word as its value.
+    bool takes_value(const std::string& key) const;
     // Where a key's value came from: "default", "file NAME" or "command line".
     const std::string& source(const std::string& key) const;
     const std::vector<std::string>& config_files() const { return files_; }

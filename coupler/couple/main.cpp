@@ -138,12 +138,28 @@ int body(int argc, char** argv) {
     std::vector<std::string> files, rest;
     std::string restart_dir;
     for (size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--restart" && i + 1 < args.size())
+        const std::string& a = args[i];
+        const bool next_is_word = i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0;
+        if (a == "--restart" && next_is_word)
             restart_dir = args[++i];
-        else if (args[i].rfind("--restart=", 0) == 0)
-            restart_dir = args[i].substr(10);
-        else
-            (args[i].rfind("--", 0) == 0 ? rest : files).push_back(args[i]);
+        else if (a.rfind("--restart=", 0) == 0)
+            restart_dir = a.substr(10);
+        else if (a.rfind("--", 0) == 0 && a.find('=') == std::string::npos && next_is_word &&
+                 opts.takes_value(a.substr(2)))
+            rest.push_back(a + "=" + args[++i]); // `--record DIR`, as the options read it
+        else if (a.rfind("--", 0) == 0)
+            rest.push_back(a);
+        else {
+            // Anything else is an INI file: a directory or a missing path would be read as an
+            // empty one (`--dem:x.key DIR` puts DIR here: a component's keys take '=')
+            std::error_code ec;
+            if (!fs::is_regular_file(a, ec))
+                throw InputError("'" + a + "' is not an INI file (" +
+                                 (fs::is_directory(a, ec) ? "a directory" : "no such file") +
+                                 "); give a component's option as --dem.key=value or "
+                                 "--lbm:section.key=value");
+            files.push_back(a);
+        }
     }
     long restart_step = -1;
     if (!restart_dir.empty()) {

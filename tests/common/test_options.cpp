@@ -40,6 +40,22 @@ TEST_CASE("defaults, file and command line, command line wins") {
     CHECK(j["lbm.dx"]["unit"] == "m");
 }
 
+TEST_CASE("an option whose value is forgotten does not take the next option as its value") {
+    Options o = make();
+    CHECK_THROWS_WITH(o.parse_args({"--lbm.collision", "--lbm.nx=64"}),
+                      Catch::Contains("option '--lbm.collision' needs a value; the next word, "
+                                      "'--lbm.nx=64', is an option"));
+    Options f = make(); // a flag before an option is the flag set
+    f.parse_args({"--dem.gravity", "--lbm.nx=64"});
+    CHECK(f.get_flag("dem.gravity"));
+    CHECK(f.get_integer("lbm.nx") == 64);
+    Options n = make(); // a negative number is a value
+    CHECK_THROWS_WITH(n.parse_args({"--lbm.nx", "-3"}), Catch::Contains("lbm.nx"));
+    CHECK(make().takes_value("lbm.nx"));
+    CHECK(!make().takes_value("dem.gravity"));
+    CHECK(!make().takes_value("no.such_key"));
+}
+
 TEST_CASE("unknown key in a file names the file and the key") {
     Options o = make();
     std::string f = write_ini("[lbm]\ndxx = 2e-5\n");

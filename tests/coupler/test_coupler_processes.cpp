@@ -159,6 +159,32 @@ TEST_CASE("a recorded run replays one component alone and reproduces its outputs
     }
 }
 
+TEST_CASE("the coupler's own options take their value after a space; a stray word is refused") {
+    // `--record DIR`, as the coupler's own replay message says: DIR was read as an INI file (a
+    // directory reads as an empty one) and --record took the next option as its value.
+    fs::path rec =
+        fs::temp_directory_path() / ("mush-couple-record-sp-" + std::to_string(getpid()));
+    fs::remove_all(rec);
+    Result r = couple("record_space", {"--record", rec.string(), "--coupling.steps=12"});
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    CHECK(fs::exists(rec / "000012_lbm_output.h5"));
+    CHECK(!fs::exists(rec / "000040_lbm_output.h5"));
+    fs::remove_all(rec);
+    // A value forgotten: the next option is not taken as it.
+    r = couple("record_none", {"--record", "--coupling.steps=12"});
+    CHECK(r.status != 0);
+    CHECK(r.output.find("option '--record' needs a value; the next word, '--coupling.steps=12', "
+                        "is an option") != std::string::npos);
+    // A component's key with its value after a space leaves a word that names no INI file.
+    r = couple("stray", {"--dem:sample.scale", "0.5"});
+    CHECK(r.status != 0);
+    CHECK(r.output.find("'0.5' is not an INI file (no such file)") != std::string::npos);
+    r = couple("dir", {fs::temp_directory_path().string()});
+    CHECK(r.status != 0);
+    CHECK(r.output.find("is not an INI file (a directory)") != std::string::npos);
+}
+
 TEST_CASE("bad input to a component stops the run with the component's own message") {
     Result r = couple("badkey", {"--dem.no_such_key=3"});
     INFO(r.output);
