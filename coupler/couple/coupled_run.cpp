@@ -6,6 +6,7 @@
 #include "common/run_directory.hpp"
 #include "exchange/channel.hpp"
 #include "exchange/endpoint.hpp"
+#include "exchange/node_kind.hpp"
 #include "message_file.hpp"
 #include "process.hpp"
 
@@ -212,7 +213,8 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
     std::ofstream series =
         open_table("coupling.dat",
                    "# step time_s mean_solid_fraction liquid_force_on_grains_x_N "
-                   "liquid_force_on_grains_y_N mean_pressure_change_Pa\n",
+                   "liquid_force_on_grains_y_N mean_pressure_change_Pa (the means over the nodes "
+                   "that carry liquid)\n",
                    6);
     std::ofstream timings =
         open_table("timings.dat", "# per coupling step, s: step mapping exchange lbm dem\n", 5);
@@ -298,19 +300,28 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         }
 
         const auto& frac = lbm_in.f64("solid_fraction");
+        const auto& kinds = lbm_in.u8("node_kind");
         const auto& f = dem_in.f64("body_force");
         const auto& p = lbm_out.f64("pressure");
+        // Over the nodes that carry liquid: walls and the solid zone have no pressure (the LBM
+        // reports 0 there, which diluted the mean by their share) and keep a stale fraction.
         double fs = 0, fx = 0, fy = 0, ps = 0;
+        size_t liquid = 0;
         for (size_t n = 0; n < frac.size(); ++n) {
+            const auto k = static_cast<exchange::NodeKind>(kinds[n]);
+            if (k != exchange::NodeKind::Liquid && k != exchange::NodeKind::PartiallySaturated)
+                continue;
             fs += frac[n];
             ps += p[n];
+            ++liquid;
         }
+        const double per = liquid ? 1.0 / double(liquid) : std::nan("");
         for (size_t b = 0; b < f.size() / 2; ++b) {
             fx += f[2 * b];
             fy += f[2 * b + 1];
         }
-        series << step << " " << state.time_s << " " << fs / frac.size() << " " << fx << " " << fy
-               << " " << ps / p.size() << "\n";
+        series << step << " " << state.time_s << " " << fs * per << " " << fx << " " << fy << " "
+               << ps * per << "\n";
         timings << step << " " << t.mapping_s - before.mapping_s << " "
                 << t.exchange_s - before.exchange_s << " " << t.lbm_s - before.lbm_s << " "
                 << t.dem_s - before.dem_s << "\n";

@@ -307,8 +307,10 @@ void Channel::wait_slot(bool want_full, const WaitPolicy& w, const char* what) {
     auto start = std::chrono::steady_clock::now();
     for (;;) {
         beat_created_segments();
+        // The 50 ms slice on the monotonic clock: a wall clock set back by X (NTP, by hand)
+        // would block the slice for X before the peer is checked again.
         timespec ts;
-        clock_gettime(CLOCK_REALTIME, &ts);
+        clock_gettime(CLOCK_MONOTONIC, &ts);
         ts.tv_nsec += 50'000'000;
         if (ts.tv_nsec >= 1'000'000'000) {
             ts.tv_sec += 1;
@@ -319,7 +321,7 @@ void Channel::wait_slot(bool want_full, const WaitPolicy& w, const char* what) {
         double t_block =
             std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
                 .count();
-        int rc = sem_timedwait(sem, &ts);
+        int rc = sem_clockwait(sem, CLOCK_MONOTONIC, &ts);
         waited_s_ +=
             std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
                 .count() -
