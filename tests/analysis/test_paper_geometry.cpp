@@ -76,6 +76,39 @@ TEST_CASE("a measurement circle inside or sticking out of the membrane polygon")
     CHECK(disk_inside_polygon(sq, 3, 1, 0.99));
 }
 
+TEST_CASE("the part of a measurement circle inside the polygon: exact areas") {
+    const double pi = std::numbers::pi;
+    std::vector<Point2> sq{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+    std::vector<Point2> cw(sq.rbegin(), sq.rend()); // either orientation
+    CHECK(disk_polygon_area(sq, 2, 2, 1) == Approx(pi).epsilon(1e-12));
+    CHECK(disk_polygon_area(cw, 2, 2, 1) == Approx(pi).epsilon(1e-12));
+    CHECK(disk_polygon_area(sq, 4, 2, 1) == Approx(pi / 2).epsilon(1e-12)); // on an edge
+    CHECK(disk_polygon_area(sq, 4, 4, 1) == Approx(pi / 4).epsilon(1e-12)); // on a corner
+    CHECK(disk_polygon_area(sq, 2, 2, 3) == Approx(16).epsilon(1e-12));     // holds it
+    CHECK(disk_polygon_area(sq, 9, 9, 1) == 0);                             // apart
+    // A segment: the disk's centre 0.5 from the edge x = 4, outside.
+    const double seg = std::acos(0.5) - 0.5 * std::sqrt(0.75);
+    CHECK(disk_polygon_area(sq, 4.5, 2, 1) == Approx(seg).epsilon(1e-12));
+    // A concave corner (an L): three quarters of the disk at the inner corner (2, 2).
+    std::vector<Point2> ell{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
+    CHECK(disk_polygon_area(ell, 2, 2, 1) == Approx(0.75 * pi).epsilon(1e-12));
+}
+
+TEST_CASE("grain material beyond the polygon inside a measurement circle, on a raster") {
+    // Grains centred on the edge x = 4 of the square: half of each lies outside.
+    std::vector<Point2> sq{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+    std::vector<Disk> g{{4, 1.5, 0.2}, {4, 2.0, 0.2}, {4, 2.5, 0.2}, {3, 2, 0.2}, {6, 2, 0.3}};
+    const double half = 0.5 * std::numbers::pi * 0.04;
+    // The circle about (4, 2) of radius 1 holds the three edge grains whole; (3, 2) is inside
+    // the polygon and (6, 2) outside the circle.
+    CHECK(grain_area_outside_polygon(sq, 4, 2, 1, g, 800) == Approx(3 * half).epsilon(5e-3));
+    // Two overlapping grains outside count their union once.
+    std::vector<Disk> two{{4.5, 2, 0.2}, {4.5, 2, 0.2}};
+    CHECK(grain_area_outside_polygon(sq, 4, 2, 1, two, 800) ==
+          Approx(std::numbers::pi * 0.04).epsilon(5e-3));
+    CHECK(grain_area_outside_polygon(sq, 2, 2, 1, g, 400) == 0); // the circle is inside
+}
+
 TEST_CASE("polygon mask and Eq. 13 on a synthetic lattice") {
     LiquidField f;
     f.nx = 200;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace mush::analysis::paper {
 
@@ -80,6 +81,90 @@ bool disk_inside_polygon(const std::vector<Point2>& poly, double cx, double cy, 
             return false;
     }
     return inside;
+}
+
+namespace {
+// Signed area of the disk (centre at the origin, radius r) inside the triangle (0, a, b).
+double disk_triangle_area(Point2 a, Point2 b, double r) {
+    const double r2 = r * r;
+    // Where the segment a + t (b - a), t in [0, 1], crosses the circle.
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double A = dx * dx + dy * dy, B = a.x * dx + a.y * dy, C = a.x * a.x + a.y * a.y - r2;
+    std::vector<double> ts = {0.0};
+    if (A > 0) {
+        const double disc = B * B - A * C;
+        if (disc > 0) {
+            const double sq = std::sqrt(disc);
+            for (const double t : {(-B - sq) / A, (-B + sq) / A})
+                if (t > 0 && t < 1)
+                    ts.push_back(t);
+        }
+    }
+    ts.push_back(1.0);
+    double area = 0;
+    for (size_t k = 0; k + 1 < ts.size(); ++k) {
+        const Point2 p{a.x + ts[k] * dx, a.y + ts[k] * dy};
+        const Point2 q{a.x + ts[k + 1] * dx, a.y + ts[k + 1] * dy};
+        const double tm = 0.5 * (ts[k] + ts[k + 1]);
+        const double mx = a.x + tm * dx, my = a.y + tm * dy;
+        const double cross = p.x * q.y - p.y * q.x;
+        if (mx * mx + my * my <= r2)
+            area += 0.5 * cross; // the piece runs inside the disk: a triangle
+        else
+            area += 0.5 * r2 * std::atan2(cross, p.x * q.x + p.y * q.y); // outside: a sector
+    }
+    return area;
+}
+
+} // namespace
+
+double disk_polygon_area(const std::vector<Point2>& poly, double cx, double cy, double r) {
+    if (poly.size() < 3 || !(r > 0))
+        return 0;
+    double a = 0;
+    for (size_t i = 0, n = poly.size(); i < n; ++i)
+        a += disk_triangle_area({poly[i].x - cx, poly[i].y - cy},
+                                {poly[(i + 1) % n].x - cx, poly[(i + 1) % n].y - cy}, r);
+    return std::abs(a);
+}
+
+double grain_area_outside_polygon(const std::vector<Point2>& poly, double cx, double cy, double r,
+                                  const std::vector<Disk>& grains, int raster) {
+    if (poly.size() < 3 || !(r > 0) || raster < 1)
+        return 0;
+    std::vector<Disk> near;
+    for (const Disk& g : grains)
+        if (std::hypot(g.x - cx, g.y - cy) < r + g.r)
+            near.push_back(g);
+    const double h = 2 * r / raster;
+    long hits = 0;
+    std::vector<double> cross; // the row's crossings of the polygon (even-odd rule)
+    for (int j = 0; j < raster; ++j) {
+        const double y = cy - r + (j + 0.5) * h;
+        cross.clear();
+        for (size_t e = 0, n = poly.size(); e < n; ++e) {
+            const Point2& a = poly[e];
+            const Point2& b = poly[(e + 1) % n];
+            if ((a.y <= y) != (b.y <= y))
+                cross.push_back(a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x));
+        }
+        std::sort(cross.begin(), cross.end());
+        size_t left = 0; // crossings left of x
+        for (int i = 0; i < raster; ++i) {
+            const double x = cx - r + (i + 0.5) * h;
+            while (left < cross.size() && cross[left] <= x)
+                ++left;
+            const bool in_polygon = (cross.size() - left) % 2 == 1;
+            if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > r * r || in_polygon)
+                continue;
+            for (const Disk& g : near)
+                if ((x - g.x) * (x - g.x) + (y - g.y) * (y - g.y) < g.r * g.r) {
+                    ++hits;
+                    break;
+                }
+        }
+    }
+    return double(hits) * h * h;
 }
 
 double volumetric_strain(double area_deformed, double area_initial) {

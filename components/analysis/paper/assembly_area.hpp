@@ -43,6 +43,24 @@ AssemblyArea assembly_area(const std::vector<Point2>& membrane_centroids, const 
 // assembly averages over the outside too: its e and stresses are diluted.
 bool disk_inside_polygon(const std::vector<Point2>& polygon, double cx, double cy, double r);
 
+// Exact area of the part of the disk of radius r about (cx, cy) inside the polygon (simple, any
+// orientation, not necessarily convex), m^2: per edge the signed area of the disk's part of
+// the triangle (centre, edge), a triangle where the edge runs inside the disk and a sector
+// where it runs outside.
+double disk_polygon_area(const std::vector<Point2>& polygon, double cx, double cy, double r);
+
+struct Disk {
+    double x = 0, y = 0, r = 0; // m
+};
+
+// Area of the union of `grains` that lies inside the disk (cx, cy, r) and outside the polygon,
+// m^2, counted on a square raster of `raster` x `raster` points over the disk's box (the
+// union's overlaps counted once). It is the grain material beyond the membrane polygon (the
+// outer halves of the membrane grains) that a measurement circle sticking out of the sample
+// covers: small against the circle, so the raster's error on it is small against the whole.
+double grain_area_outside_polygon(const std::vector<Point2>& polygon, double cx, double cy,
+                                  double r, const std::vector<Disk>& grains, int raster = 400);
+
 // Eq. 12.
 double volumetric_strain(double area_deformed, double area_initial);
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <hdf5.h>
 #include <limits>
+#include <numbers>
 #include <omp.h>
 
 namespace mush::analysis::paper {
@@ -28,7 +29,15 @@ std::string q_convention(bool deviator) {
 
 namespace {
 
-CircleReading read_circle(const dem::Measurer& m, double cx, double cy, double radius) {
+// A measurement circle over the sample (the membrane polygon through the membrane grains'
+// centroids). One that sticks out of it is measured over the part inside: the outside is
+// neither grain nor pore, so counted as void it inflated e (0.22 against 0.15 for a blue circle
+// 8% outside at C's CI scale), and dividing the contact moments by the whole circle diluted p'
+// and q by the same factor. Its area is the exact circle-polygon area, its solid the grain
+// area inside the circle less the grain material outside the polygon (the membrane grains'
+// outer halves), and the stress the same moments over that area.
+CircleReading read_circle(const dem::Measurer& m, const DemState& st, double cx, double cy,
+                          double radius) {
     const auto r = m.measure({cx, cy}, radius);
     CircleReading c;
     c.cx = cx;
@@ -40,6 +49,30 @@ CircleReading read_circle(const dem::Measurer& m, double cx, double cy, double r
     c.void_ratio = r.void_ratio;
     c.bodies = r.bodies_inside;
     c.stress = r.stress;
+    c.inside_assembly = disk_inside_polygon(st.membrane, cx, cy, radius);
+    if (c.inside_assembly)
+        return c;
+    const double whole = std::numbers::pi * radius * radius;
+    c.inside_fraction = disk_polygon_area(st.membrane, cx, cy, radius) / whole;
+    if (!(c.inside_fraction > 0.05)) { // (almost) wholly outside: nothing to measure
+        c.p = c.q_half = c.q_full = c.packing_fraction = c.void_ratio = NAN;
+        c.stress.setConstant(NAN);
+        return c;
+    }
+    std::vector<Disk> grains;
+    const auto& C = st.sim->circles();
+    for (size_t k = 0; k < C.size(); ++k)
+        grains.push_back({C.position[k].x(), C.position[k].y(), C.radius[k]});
+    const double region = c.inside_fraction * whole;
+    const double solid = r.packing_fraction * whole -
+                         grain_area_outside_polygon(st.membrane, cx, cy, radius, grains);
+    c.packing_fraction = solid / region;
+    c.void_ratio = (1 - c.packing_fraction) / c.packing_fraction;
+    const double scale = whole / region;
+    c.p *= scale;
+    c.q_half *= scale;
+    c.q_full *= scale;
+    c.stress *= scale;
     return c;
 }
 
@@ -218,10 +251,8 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
             const dem::Measurer m(*st.sim);
             const double front = s.circles_follow_plate ? row.plate_y_front_m : r.plate_y_start_m;
             const double cy = front + gap + R;
-            row.black = read_circle(m, 0.5 * (r.plate_x_left_m + r.plate_x_right_m), cy, R);
-            row.blue = read_circle(m, r.plate_x_right_m, cy, R);
-            row.black.inside_assembly = disk_inside_polygon(st.membrane, row.black.cx, cy, R);
-            row.blue.inside_assembly = disk_inside_polygon(st.membrane, row.blue.cx, cy, R);
+            row.black = read_circle(m, st, 0.5 * (r.plate_x_left_m + r.plate_x_right_m), cy, R);
+            row.blue = read_circle(m, st, r.plate_x_right_m, cy, R);
             row.contacts = st.sim->contacts().size();
             r.membranes[size_t(k)] = st.membrane;
             r.dem[size_t(k)] = row;
@@ -239,15 +270,22 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
         note(r, log, "no sample.h5: A (Eq. 12) is the first snapshot's area");
     for (const bool black : {true, false}) {
         size_t out = 0;
-        for (const auto& row : r.dem)
-            out += !(black ? row.black : row.blue).inside_assembly;
-        if (out)
+        double least = 1;
+        for (const auto& row : r.dem) {
+            const CircleReading& c = black ? row.black : row.blue;
+            out += !c.inside_assembly;
+            least = std::min(least, c.inside_fraction);
+        }
+        if (out) {
+            char b[64];
+            std::snprintf(b, sizeof b, "%.3f", least);
             note(r, log,
                  std::string("the ") + (black ? "black" : "blue") +
                      " measurement circle sticks out of the membrane polygon in " +
                      std::to_string(out) + " of " + std::to_string(r.dem.size()) +
-                     " states: its e and stresses average over the outside too (sample "
-                     "smaller than the circle?)");
+                     " states (at least " + b +
+                     " of it inside): its e and stresses are of the part inside");
+        }
     }
     r.wall_s_dem = wall_seconds() - t0;
 
@@ -259,7 +297,7 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
         if (row.u_y_m >= s.steady_from_fraction * u_end && u_end > 0)
             for (int k = 0; k < 2; ++k) {
                 const CircleReading* c = k == 0 ? &row.black : &row.blue;
-                if (c->bodies > 0) {
+                if (c->bodies > 0 && std::isfinite(c->p) && std::isfinite(c->void_ratio)) {
                     p.push_back(c->p);
                     qh.push_back(c->q_half);
                     qf.push_back(c->q_full);

@@ -43,6 +43,8 @@ struct CircleReading {
     double packing_fraction = 0, void_ratio = 0;
     int bodies = 0;
     bool inside_assembly = true; // the whole circle lies inside the membrane polygon
+    // Its share inside the polygon (1 when inside_assembly); the figures above are of that part.
+    double inside_fraction = 1;
     Eigen::Matrix2d stress = Eigen::Matrix2d::Zero();
 };
 

@@ -69,7 +69,8 @@ void write_series(const PaperResult& r, RunDirectory& rd) {
       << "# step time_s u_y_m u_over_d plate_stress_N_per_m polygon_area_m2 "
          "penetration_area_m2 area_m2 eps_vol black_cx black_cy black_p black_q_half "
          "black_q_full black_e black_f black_bodies blue_cx blue_cy blue_p blue_q_half "
-         "blue_q_full blue_e blue_f blue_bodies contacts\n";
+         "blue_q_full blue_e blue_f blue_bodies contacts black_inside_fraction "
+         "blue_inside_fraction\n";
     for (const auto& x : r.dem) {
         d << x.step << ' ' << fmt(x.time_s) << ' ' << fmt(x.u_y_m) << ' ' << fmt(x.u_over_d) << ' '
           << fmt(x.plate_stress_N_m) << ' ' << fmt(x.area.polygon) << ' ' << fmt(x.area.penetration)
@@ -78,7 +79,8 @@ void write_series(const PaperResult& r, RunDirectory& rd) {
             d << ' ' << fmt(c->cx) << ' ' << fmt(c->cy) << ' ' << fmt(c->p) << ' ' << fmt(c->q_half)
               << ' ' << fmt(c->q_full) << ' ' << fmt(c->void_ratio) << ' '
               << fmt(c->packing_fraction) << ' ' << c->bodies;
-        d << ' ' << x.contacts << '\n';
+        d << ' ' << x.contacts << ' ' << fmt(x.black.inside_fraction) << ' '
+          << fmt(x.blue.inside_fraction) << '\n';
     }
     rd.write_text("dem_series.dat", d.str());
     std::ostringstream p;
@@ -587,6 +589,11 @@ nlohmann::json headline_figures(const PaperResult& r) {
         j[std::string("initial_p_") + prefix] = (black ? r.dem[0].black : r.dem[0].blue).p;
         j[std::string("initial_e_") + prefix] = (black ? r.dem[0].black : r.dem[0].blue).void_ratio;
         j[std::string("bodies_in_") + prefix] = c.bodies;
+        // Where the circle sticks out of the sample its figures are of the part inside.
+        double least = 1;
+        for (const auto& x : r.dem)
+            least = std::min(least, (black ? x.black : x.blue).inside_fraction);
+        j[std::string("inside_fraction_min_") + prefix] = least;
     };
     peak_q(true, "black");
     peak_q(false, "blue");
@@ -608,6 +615,12 @@ nlohmann::json headline_figures(const PaperResult& r) {
         "u_y >= " + fmt(r.settings.steady_from_fraction) + " x final u_y, black and blue circles";
     j["csl_gamma"] = r.csl ? num(r.csl->gamma) : nlohmann::json();
     j["csl_lambda"] = r.csl ? num(r.csl->lambda) : nlohmann::json();
+    // Both circles' late states pooled: two clusters that hardly move give a line through two
+    // points, the offset between the circles rather than a slope of either (the paper's line
+    // is across simulations: mush-analyze paper-compare). Its R^2 and count say how much of a
+    // line it is.
+    j["csl_r2"] = r.csl ? num(r.csl->r2) : nlohmann::json();
+    j["csl_points"] = r.csl ? nlohmann::json(r.csl->points) : nlohmann::json();
     j["circle_diameter_m"] = r.settings.circle_diameter_d * r.d_mean_m;
     j["circle_gap_m"] = r.settings.gap_d * r.d_mean_m;
     j["circles_follow_plate"] = r.settings.circles_follow_plate;
