@@ -143,7 +143,7 @@ Channel::Channel(std::string name, void* base, size_t mapped, Role role, bool ow
 
 Channel::Channel(Channel&& o) noexcept
     : name_(std::move(o.name_)), base_(o.base_), mapped_(o.mapped_), role_(o.role_),
-      owner_(o.owner_), last_seq_(o.last_seq_), waited_s_(o.waited_s_) {
+      owner_(o.owner_), last_seq_(o.last_seq_), received_(o.received_), waited_s_(o.waited_s_) {
     o.base_ = nullptr;
     o.owner_ = false;
 }
@@ -402,10 +402,12 @@ void Channel::consume_next(const WaitPolicy& w,
         ~Release() { sem_post(s); }
     } release{&h->slot_free};
     uint64_t seq = h->sequence.load(std::memory_order_acquire);
-    if (seq != last_seq_ + 1)
+    const bool attached_mid_publish = !received_ && seq > 0 && seq == last_seq_;
+    if (seq != last_seq_ + 1 && !attached_mid_publish)
         throw ChannelError("channel '" + name_ + "': message " + std::to_string(seq) +
                            " arrived after " + std::to_string(last_seq_) + " (out of order)");
     last_seq_ = seq;
+    received_ = true;
     if (h->payload_size > h->capacity)
         throw ChannelError("channel '" + name_ + "': payload size " +
                            std::to_string(h->payload_size) + " exceeds the capacity");

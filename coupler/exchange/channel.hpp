@@ -93,6 +93,10 @@ class Channel {
     Role role_ = Role::Observer;
     bool owner_ = false;
     uint64_t last_seq_ = 0;
+    // A reader that attached while a message was being published (its sequence stored, its
+    // slot not yet posted) owes that message though it saw none pending: until it has received
+    // one, the sequence it attached at is accepted too.
+    bool received_ = false;
     double waited_s_ = 0;
 };
 

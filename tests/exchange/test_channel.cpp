@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <semaphore.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <thread>
@@ -180,6 +181,35 @@ TEST_CASE("a corrupted payload is rejected by its checksum") {
     } catch (const ChannelError& e) {
         CHECK(std::string(e.what()).find("bad checksum") != std::string::npos);
     }
+}
+
+TEST_CASE("a reader that attaches while a message is being published receives it") {
+    // The writer stores the sequence, then posts slot_full; a reader opened between the two saw
+    // the new sequence with nothing pending and took the message for one it had already read
+    // ("message 1 arrived after 1 (out of order)"; found by a review). Emulated here: the slot
+    // is taken back (offset 112, docs/exchange.md) while the reader opens, then given again.
+    std::string name = unique("midpublish");
+    Channel c = Channel::create(name, 1 << 20);
+    pid_t child = spawn([&] {
+        Channel w = Channel::open(name, Role::Writer);
+        w.publish(filled_message(dem_input(), dims, 5));
+        return 0;
+    });
+    REQUIRE(wait_status(child) == 0);
+    int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
+    REQUIRE(fd >= 0);
+    const size_t total = 4096 + (1 << 20);
+    auto* base = static_cast<unsigned char*>(
+        mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
+    close(fd);
+    auto* slot_full = reinterpret_cast<sem_t*>(base + 112);
+    REQUIRE(sem_trywait(slot_full) == 0);
+    Channel r = Channel::open(name, Role::Reader);
+    sem_post(slot_full);
+    munmap(base, total);
+    const Message m = r.receive(dem_input(), WaitPolicy{2.0, {}});
+    CHECK(m.step == 5);
+    CHECK(r.last_sequence() == 1);
 }
 
 TEST_CASE("the payload checksum: CRC-32C streams, the instruction and the table agree") {

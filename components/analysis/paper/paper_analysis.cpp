@@ -392,6 +392,8 @@ PaperResult analyse_run(const RunInputs& in, const PaperSettings& s, Log* log) {
                 L.min_dp_Pa = std::min(L.min_dp_Pa, f.pressure_change[q]);
                 L.max_dp_Pa = std::max(L.max_dp_Pa, f.pressure_change[q]);
             }
+        if (L.nodes == 0) // no liquid inside: no extremes (NaN, as the mean), not +-inf
+            L.min_dp_Pa = L.max_dp_Pa = std::numeric_limits<double>::quiet_NaN();
         r.liquid[size_t(k)] = L;
     }
     for (size_t k = 0; k < ferr.size(); ++k)
