@@ -48,6 +48,34 @@ int wait_status(pid_t pid) {
     waitpid(pid, &st, 0);
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
+
+// A 1 MiB channel holding one dem_input message of step 5, published by a child writer, and a
+// second mapping of its segment (header at 0, payload at 4096) to tamper with behind the
+// processes' backs; unmapped when it goes.
+struct PublishedSegment {
+    Channel channel;
+    unsigned char* base = nullptr;
+    const size_t total = 4096 + (1 << 20);
+    explicit PublishedSegment(const std::string& name) : channel(Channel::create(name, 1 << 20)) {
+        pid_t child = spawn([&] {
+            Channel w = Channel::open(name, Role::Writer);
+            w.publish(filled_message(dem_input(), dims, 5));
+            return 0;
+        });
+        REQUIRE(wait_status(child) == 0);
+        int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
+        REQUIRE(fd >= 0);
+        void* m = mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+        close(fd);
+        REQUIRE(m != MAP_FAILED);
+        base = static_cast<unsigned char*>(m);
+    }
+    PublishedSegment(const PublishedSegment&) = delete;
+    ~PublishedSegment() {
+        if (base)
+            munmap(base, total);
+    }
+};
 } // namespace
 
 TEST_CASE("every schema round-trips through a segment between two processes") {
@@ -157,23 +185,9 @@ TEST_CASE("a hung writer (SIGSTOP) is reported after the timeout") {
 }
 
 TEST_CASE("a corrupted payload is rejected by its checksum") {
-    std::string name = unique("corrupt");
-    Channel c = Channel::create(name, 1 << 20);
-    pid_t child = spawn([&] {
-        Channel w = Channel::open(name, Role::Writer);
-        w.publish(filled_message(dem_input(), dims, 5));
-        return 0;
-    });
-    REQUIRE(wait_status(child) == 0);
-    // Flip one byte in the payload behind the writer's back, through a second mapping.
-    int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
-    REQUIRE(fd >= 0);
-    size_t total = 4096 + (1 << 20);
-    auto* base = static_cast<unsigned char*>(
-        mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
-    close(fd);
-    base[4096 + 2000] ^= 0xff;
-    munmap(base, total);
+    const std::string name = unique("corrupt");
+    PublishedSegment seg(name);
+    seg.base[4096 + 2000] ^= 0xff; // one byte of the payload flipped behind the writer's back
     Channel r = Channel::open(name, Role::Reader);
     try {
         (void)r.receive(dem_input(), WaitPolicy{2.0, {}});
@@ -188,25 +202,12 @@ TEST_CASE("a reader that attaches while a message is being published receives it
     // the new sequence with nothing pending and took the message for one it had already read
     // ("message 1 arrived after 1 (out of order)"; found by a review). Emulated here: the slot
     // is taken back (offset 112, docs/exchange.md) while the reader opens, then given again.
-    std::string name = unique("midpublish");
-    Channel c = Channel::create(name, 1 << 20);
-    pid_t child = spawn([&] {
-        Channel w = Channel::open(name, Role::Writer);
-        w.publish(filled_message(dem_input(), dims, 5));
-        return 0;
-    });
-    REQUIRE(wait_status(child) == 0);
-    int fd = shm_open(("/" + name).c_str(), O_RDWR, 0600);
-    REQUIRE(fd >= 0);
-    const size_t total = 4096 + (1 << 20);
-    auto* base = static_cast<unsigned char*>(
-        mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0));
-    close(fd);
-    auto* slot_full = reinterpret_cast<sem_t*>(base + 112);
+    const std::string name = unique("midpublish");
+    PublishedSegment seg(name);
+    auto* slot_full = reinterpret_cast<sem_t*>(seg.base + 112);
     REQUIRE(sem_trywait(slot_full) == 0);
     Channel r = Channel::open(name, Role::Reader);
     sem_post(slot_full);
-    munmap(base, total);
     const Message m = r.receive(dem_input(), WaitPolicy{2.0, {}});
     CHECK(m.step == 5);
     CHECK(r.last_sequence() == 1);
