@@ -10,6 +10,7 @@
 #include "synth/rasterize.hpp"
 #include "synth/speckle.hpp"
 #include "xip/scattered_interpolation.hpp"
+#include "xip/xip.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -92,6 +93,38 @@ TEST_CASE("dark/open-beam/dose normalisation recovers the transmission") {
     CHECK(t.at(10, 10) == Approx(0.6).epsilon(0.05)); // the hot pixel is gone
     Region outside{60, 40, 10, 10};
     CHECK_THROWS_WITH(region_mean(t, outside), Catch::Contains("not inside"));
+    // A hot pixel of the dark current is in all three images: cleaned in the raw and the open
+    // beam only, it gave (r - h) / (o - h) there (NaN where h > o).
+    // A dark frame with read noise, as a camera's (a constant one has no scatter to measure
+    // an outlier against).
+    DetectorModel dn = d;
+    dn.read_noise_counts = 5;
+    Image dark_hot = dark_image(w, h, dn, 0), raw_hot = raw, open_hot = open;
+    dark_hot.at(20, 20) += 30000.f;
+    raw_hot.at(20, 20) += 30000.f;
+    open_hot.at(20, 20) += 30000.f;
+    const Image th = normalize_intensity(raw_hot, dark_hot, open_hot, ns, nullptr);
+    CHECK(th.at(20, 20) == Approx(0.6).epsilon(0.05));
+}
+
+TEST_CASE("XIP's pixel noise of a ratio image is the noise's standard deviation") {
+    // Its residual to the 3x3 median is narrower than the noise (the pixel is one of its own
+    // median's nine): 1.4826 MAD of it is 0.869 sigma. Divided by 1.13 as if wider, it read
+    // 0.77 sigma until session 29.
+    const int w = 300, h = 300;
+    Image r(w, h, 0.5f);
+    uint64_t state = 12345;
+    const auto uniform = [&] { // splitmix64 in (0, 1)
+        state += 0x9E3779B97F4A7C15ull;
+        uint64_t z = state;
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return (double((z ^ (z >> 31)) >> 11) + 0.5) / 9007199254740992.0;
+    };
+    const double sigma = 0.03;
+    for (float& v : r.pixels) // Box-Muller
+        v += float(sigma * std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform()));
+    CHECK(ratio_noise(r, 0) == Approx(sigma).epsilon(0.03));
 }
 
 TEST_CASE("DEM snapshots round-trip and a wrong schema is named") {

@@ -52,13 +52,16 @@ Image normalize_intensity(const Image& raw, const Image& dark, const Image& open
                          std::to_string(open.width) + "x" + std::to_string(open.height) +
                          " px must have the same size");
     NormalizationReport r;
-    Image a = raw, o = open;
+    // All three cleaned: a hot pixel of the dark current is in every image, and cleaned in the
+    // raw and open-beam images only it gave (r - h) / (o - h) there (NaN for h > o).
+    Image a = raw, o = open, d = dark;
     r.outliers = replace_outliers(a, s.outlier_threshold);
     replace_outliers(o, s.outlier_threshold);
+    replace_outliers(d, s.outlier_threshold);
     Image t(raw.width, raw.height);
     for (size_t k = 0; k < t.size(); ++k) {
-        const double den = double(o.pixels[k]) - dark.pixels[k];
-        t.pixels[k] = den > 0 ? static_cast<float>((a.pixels[k] - dark.pixels[k]) / den)
+        const double den = double(o.pixels[k]) - d.pixels[k];
+        t.pixels[k] = den > 0 ? static_cast<float>((a.pixels[k] - d.pixels[k]) / den)
                               : std::numeric_limits<float>::quiet_NaN();
     }
     if (!s.dose_region.empty()) {

@@ -94,8 +94,10 @@ Image dark_image(int w, int h, const DetectorModel& d, int frame) {
     return im;
 }
 
-Image open_beam_image(int w, int h, double open_counts, const DetectorModel& d, int frame) {
-    return expose(Image(w, h, static_cast<float>(open_counts)), d, frame, 2000003);
+Image open_beam_image(int w, int h, double open_counts, const DetectorModel& d, int frame,
+                      int realisation) {
+    return expose(Image(w, h, static_cast<float>(open_counts)), d, frame,
+                  2000003 + 7919 * uint64_t(realisation));
 }
 
 } // namespace mush::analysis

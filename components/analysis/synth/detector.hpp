@@ -29,6 +29,9 @@ double dose_factor(const DetectorModel& d, int frame);
 Image expose(const Image& ideal, const DetectorModel& d, int frame, uint64_t stream = 0);
 // Dark image (no beam) and open-beam image (beam, no sample, intensity `open_counts`).
 Image dark_image(int w, int h, const DetectorModel& d, int frame);
-Image open_beam_image(int w, int h, double open_counts, const DetectorModel& d, int frame);
+// `realisation` picks an independent draw of the noise at the same frame (dose): averaging
+// open beams of one frame takes distinct realisations, not one image several times.
+Image open_beam_image(int w, int h, double open_counts, const DetectorModel& d, int frame,
+                      int realisation = 0);
 
 } // namespace mush::analysis

@@ -48,10 +48,12 @@ Image radiograph(const Scene& sc, const GrainState& g, const Image* thickness, i
     const Image raw = expose(ideal, sc.det, frame);
     const int w = sc.geo.width, h = sc.geo.height;
     const Image dark = averaged(8, [&](int k) { return dark_image(w, h, sc.det, 100 * frame + k); });
-    const Image open = averaged(8, [&](int k) {
-        return open_beam_image(w, h, sc.sample.incident_counts, sc.det, frame);
-        (void)k;
-    });
+    // Eight realisations of the open beam taken before the sequence (frame 0's dose, as a
+    // beamline takes it and as the experiments' members do): until session 29 it was one
+    // image at the normalised frame eight times, so the dose drift cancelled inside (I - D) /
+    // (O - D) and the dose correction was never tested, at sqrt(8) the documented noise.
+    const Image open = averaged(
+        8, [&](int k) { return open_beam_image(w, h, sc.sample.incident_counts, sc.det, 0, k); });
     NormalizationSettings ns;
     ns.dose_region = {0, 0, w, sc.dose_rows};
     ns.dose_reference = dose_reference;

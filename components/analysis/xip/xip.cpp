@@ -40,8 +40,13 @@ void check_input(const Image& I, const char* what) {
                              "transmitted intensity (dark-subtracted counts or normalised)");
 }
 
-// Robust pixel noise of a ratio image: 1.4826 MAD of its residual to the 3x3 median, scaled by
-// 1/1.13 (the residual of a 3x3 median is ~13% wider than the noise itself for white noise).
+} // namespace
+
+// Robust pixel noise of a ratio image: 1.4826 MAD of its residual to the 3x3 median over 0.869.
+// The residual is narrower than the noise, not wider (the pixel is one of its own median's
+// nine): on white Gaussian noise 1.4826 MAD of it is 0.869 sigma. Until session 29 it was
+// divided by 1.13 as if wider, which read 0.77 sigma and made the "3 sigma" range tolerance
+// 2.3 sigma where it exceeds the 0.05 floor (a review; `test_analysis_synth_xip`).
 double ratio_noise(const Image& ratio, int exclude_top_rows) {
     Image clean = ratio;
     for (float& v : clean.pixels)
@@ -56,8 +61,10 @@ double ratio_noise(const Image& ratio, int exclude_top_rows) {
     if (res.empty())
         return 0;
     std::nth_element(res.begin(), res.begin() + res.size() / 2, res.end());
-    return 1.4826 * res[res.size() / 2] / 1.13;
+    return 1.4826 * res[res.size() / 2] / 0.869;
 }
+
+namespace {
 
 // Noise tolerance of the [0, 1] test; never below 0.05 so that noise-free images (and the
 // percent-level thickness error of frame n) do not flag whole phases.

@@ -93,6 +93,10 @@ struct XipFrame {
 // Frame 0. The input is transmitted intensity (counts or normalised; only ratios are used).
 XipReference xip_reference(const Image& I0, const XipSettings& s);
 
+// Robust standard deviation of a ratio image's per-pixel noise (its residual to the 3x3 median,
+// rows from exclude_top_rows on): what the [0, 1] range tolerance is in units of.
+double ratio_noise(const Image& ratio, int exclude_top_rows);
+
 // Frame n. `displacement_px` (grain displacement magnitude per pixel, px, e.g. from DIC) and
 // `plate_displacement_m` (u_y^n) enable criteria (a) and (c); without them only (b) is used.
 XipFrame xip_frame(const XipReference& ref, const Image& In, const XipSettings& s,

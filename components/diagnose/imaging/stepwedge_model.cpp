@@ -24,30 +24,40 @@ std::string num(double v, const char* f = "%.5g") {
     return b;
 }
 
-// Mean of a / b over the pixels.
-double mean_ratio(const Image& a, const Image& b, const std::vector<uint32_t>& px) {
-    double s = 0;
-    for (uint32_t i : px)
-        s += double(a.pixels[i]) / b.pixels[i];
-    return s / double(px.size());
+// a / b over the pixels as the ratio of their sums. (The mean of per-pixel ratios reads high
+// by the reference's relative variance, E[a/b] ~ (a/b)(1 + var b / b^2): -ln T low by 2-8e-4
+// on the 20 s set, 0.15-0.55 of the replicate noise, and by less on the 60 s one; a review in
+// session 29 measured it on the data.)
+double ratio_of_sums(const Image& a, const Image& b, const std::vector<uint32_t>& px) {
+    double sa = 0, sb = 0;
+    for (uint32_t i : px) {
+        sa += a.pixels[i];
+        sb += b.pixels[i];
+    }
+    return sa / sb;
 }
 
-// Standard error of the mean of a / b over the pixels, from the means of block x block tiles
+// Standard error of a / b over the pixels, from the ratios of block x block tiles
 // (tiles with fewer than a quarter of their pixels in the step are dropped): it counts the
 // spatial structure inside the step (flat-field residue, correlated noise), not only photon noise.
 double block_standard_error(const Image& a, const Image& b, const std::vector<uint32_t>& px,
                             int block) {
     const int w = a.width;
-    std::map<std::pair<int, int>, std::pair<double, int>> tiles;
+    struct Tile {
+        double a = 0, b = 0;
+        int n = 0;
+    };
+    std::map<std::pair<int, int>, Tile> tiles;
     for (uint32_t i : px) {
-        auto& t = tiles[{int(i % w) / block, int(i / w) / block}];
-        t.first += double(a.pixels[i]) / b.pixels[i];
-        t.second += 1;
+        Tile& t = tiles[{int(i % w) / block, int(i / w) / block}];
+        t.a += a.pixels[i];
+        t.b += b.pixels[i];
+        t.n += 1;
     }
-    std::vector<double> m;
+    std::vector<double> m; // each tile's ratio of sums, as the step's
     for (const auto& [k, t] : tiles)
-        if (t.second * 4 >= block * block)
-            m.push_back(t.first / t.second);
+        if (t.n * 4 >= block * block)
+            m.push_back(t.a / t.b);
     if (m.size() < 2)
         return 0;
     double mean = 0, var = 0;
@@ -150,14 +160,14 @@ StepWedgeModel::StepWedgeModel(const Options& o, const std::filesystem::path& da
             st.background_reference_open = open_bg_empty;
             st.set = int(si);
             st.thickness_m = p.thickness_m;
-            st.background_sample = mean_ratio(bg_sample, s.empty, p.pixels);
-            st.background_reference = mean_ratio(bg_empty, s.empty, p.pixels);
+            st.background_sample = ratio_of_sums(bg_sample, s.empty, p.pixels);
+            st.background_reference = ratio_of_sums(bg_empty, s.empty, p.pixels);
             double ref = 0;
             for (uint32_t i : p.pixels)
                 ref += s.empty.pixels[i];
             st.reference_over_open = ref / double(p.pixels.size()) / s.open_level;
             steps_.push_back(st);
-            const double T = mean_ratio(s.sample, s.empty, p.pixels);
+            const double T = ratio_of_sums(s.sample, s.empty, p.pixels);
             if (!(T > 0))
                 throw InputError("step wedge: step of " + num(p.thickness_m * 1e3) + " mm in set " +
                                  s.name + " has a mean transmission " + num(T));
