@@ -9,6 +9,7 @@
 #include "replay.hpp"
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <cstdlib>
@@ -240,6 +241,28 @@ int body(int argc, char** argv) {
     }
     double dt = opts.get_real("coupling.dt");
     long n_sub = opts.get_integer("coupling.n_sub");
+    // The coupler sets the components' steps and lattice, and a component's own key given on
+    // the command line would win over it in that component alone: `--dem.dt=6.66e-6` ran the
+    // DEM at a fifth of the liquid's time per coupling step, the plate 0.5 d in a "10 d" run,
+    // without a word (a review). Refused, naming the coupler's key.
+    const std::map<std::string, std::string> coupler_sets = {
+        {"dem.dt", "coupling.dt / coupling.n_sub"},
+        {"lbm.dt", "coupling.dt"},
+        {"lbm.dx", "lattice.dx"},
+        {"lbm.nx", "lattice.nx (or the fitted lattice)"},
+        {"lbm.ny", "lattice.ny (or the fitted lattice)"}};
+    for (const char* role : {"dem", "lbm"})
+        for (const auto& o : split.role_overrides[role]) {
+            const std::string key =
+                o.substr(2, o.find('=') == std::string::npos ? std::string::npos : o.find('=') - 2);
+            const auto it = coupler_sets.find(key);
+            if (it != coupler_sets.end())
+                throw InputError("--" + std::string(role) + ":" + key + " (" + o +
+                                 "): in a coupled run " + key + " is set by the coupler from " +
+                                 it->second +
+                                 "; set that instead, so that both components "
+                                 "keep one clock and one lattice");
+        }
     char buf[64];
     cfg.dem.role = "dem";
     cfg.dem.executable = resolve(opts.get_text("components.dem"));

@@ -185,6 +185,21 @@ TEST_CASE("the coupler's own options take their value after a space; a stray wor
     CHECK(r.output.find("is not an INI file (a directory)") != std::string::npos);
 }
 
+TEST_CASE("a component's step or lattice set on the command line is refused, naming the "
+          "coupler's key") {
+    // It won over the coupler's in that component alone: the DEM at another time per coupling
+    // step than the liquid, or the liquid on another lattice, without a word.
+    for (const auto& [arg, says] : std::vector<std::pair<std::string, std::string>>{
+             {"--dem.dt=1e-5", "dem.dt is set by the coupler from coupling.dt / coupling.n_sub"},
+             {"--lbm:lbm.dx=2e-5", "lbm.dx is set by the coupler from lattice.dx"},
+             {"--lbm.dt=1e-4", "lbm.dt is set by the coupler from coupling.dt"}}) {
+        Result r = couple("coupler_sets", {arg});
+        INFO(r.output);
+        CHECK(r.status != 0);
+        CHECK(r.output.find(says) != std::string::npos);
+    }
+}
+
 TEST_CASE("bad input to a component stops the run with the component's own message") {
     Result r = couple("badkey", {"--dem.no_such_key=3"});
     INFO(r.output);

@@ -128,3 +128,44 @@ TEST_CASE("mush run reuses a stage with the same input and clears one it reruns"
     CHECK(fs::exists(out / "generate" / "dem.ini"));
     fs::remove_all(out);
 }
+
+TEST_CASE("mush run: a value after a space, a stray word, a stage made by another build, and "
+          "a later stage left out") {
+    const fs::path out =
+        fs::temp_directory_path() / ("mush-driver-stale-" + std::to_string(getpid()));
+    fs::remove_all(out);
+    // `--key value` is `--key=value` (the driver and the stages read the same).
+    const std::string base = "run " + std::string(MUSH_WORKFLOWS) + "/paper/C.ini --out " +
+                             out.string() +
+                             " --workflow.stages=generate --dem:sample.scale 0.1 "
+                             "--dem:generate.initial_packing 0.3 "
+                             "--dem:generate.measurement_circles=20";
+    auto [rc1, o1] = run(base);
+    INFO(o1);
+    REQUIRE(rc1 == 0);
+    CHECK(nlohmann::json::parse(std::ifstream(out / "generate" / "stage.json"))["argv"].dump().find(
+              "--sample.scale=0.1\"") != std::string::npos);
+    auto [rc2, o2] = run(base + " stray");
+    CHECK(rc2 != 0);
+    CHECK(o2.find("'stray': mush run takes one workflow file") != std::string::npos);
+    // Reused from another build: said, not redone.
+    const fs::path stamp = out / "generate" / "stage.json";
+    auto js = nlohmann::json::parse(std::ifstream(stamp));
+    js["build"] = "0000000";
+    std::ofstream(stamp) << js.dump();
+    auto [rc3, o3] = run(base);
+    INFO(o3);
+    CHECK(rc3 == 0);
+    CHECK(o3.find("stage generate reused") != std::string::npos);
+    CHECK(o3.find("was made by the build of git 0000000") != std::string::npos);
+    // An analyse folder left from an earlier run is removed when the stage it came from is
+    // redone without it, and its figures are not this run's.
+    fs::create_directories(out / "analyse");
+    std::ofstream(out / "analyse" / "summary.json") << R"({"figures": {"eps_vol_final": 1}})";
+    auto [rc4, o4] = run(base + " --dem:sample.seed=3");
+    INFO(o4);
+    REQUIRE(rc4 == 0);
+    CHECK_FALSE(fs::exists(out / "analyse"));
+    CHECK_FALSE(nlohmann::json::parse(std::ifstream(out / "summary.json")).contains("figures"));
+    fs::remove_all(out);
+}

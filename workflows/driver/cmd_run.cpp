@@ -44,26 +44,39 @@ int cmd_run(const std::vector<std::string>& args) {
     std::string out;
     std::vector<std::string> pass;
     bool force = false;
+    // `--section.key value` is `--section.key=value`: after the workflow file every word is an
+    // option or an option's value. Joined here so that the driver reads what the stages read
+    // (its fitted lattice took `--lattice.dx 2e-5` for the default 40 um, the run 20 um).
+    std::vector<std::string> words = {args[0]};
     for (size_t i = 1; i < args.size(); ++i) {
-        if (args[i] == "--force") {
+        const std::string& a = args[i];
+        const bool next_is_word = i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0;
+        if (a.rfind("--", 0) != 0)
+            throw InputError("'" + a + "': mush run takes one workflow file (" + args[0] +
+                             "); options are --section.key=value");
+        if (a.find('=') == std::string::npos && a != "--force" && next_is_word)
+            words.push_back(a + "=" + args[++i]);
+        else
+            words.push_back(a);
+    }
+    for (size_t i = 1; i < words.size(); ++i) {
+        if (words[i] == "--force") {
             force = true;
-        } else if (args[i] == "--out") {
-            if (i + 1 >= args.size())
-                throw InputError("--out needs a directory");
-            out = args[++i];
-        } else if (args[i].rfind("--out=", 0) == 0) {
-            out = args[i].substr(6);
-        } else if (args[i].rfind("--workflow.", 0) == 0) {
+        } else if (words[i] == "--out") { // (`--out DIR` was joined above)
+            throw InputError("--out needs a directory");
+        } else if (words[i].rfind("--out=", 0) == 0) {
+            out = words[i].substr(6);
+        } else if (words[i].rfind("--workflow.", 0) == 0) {
             // The driver's own keys ([workflow] stages, lattice_margin) on the command line.
-            const auto eq = args[i].find('=');
+            const auto eq = words[i].find('=');
             if (eq == std::string::npos)
-                throw InputError("'" + args[i] + "': expected --workflow.key=value");
-            const std::string key = args[i].substr(11, eq - 11);
+                throw InputError("'" + words[i] + "': expected --workflow.key=value");
+            const std::string key = words[i].substr(11, eq - 11);
             if (key == "kind")
-                throw InputError("'" + args[i] + "': a workflow's kind is its file's");
-            apply_workflow_key(wf, key, args[i].substr(eq + 1), "command line");
+                throw InputError("'" + words[i] + "': a workflow's kind is its file's");
+            apply_workflow_key(wf, key, words[i].substr(eq + 1), "command line");
         } else {
-            pass.push_back(args[i]);
+            pass.push_back(words[i]);
         }
     }
     if (out.empty())

@@ -8,6 +8,7 @@
 #include "common/run_directory.hpp"
 #include "common/text.hpp"
 #include "ini_split.hpp"
+#include "mush/version.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,12 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
                bool force) {
     RunDirectory rd(out);
     const fs::path root(out);
+    // The previous run's headline figures go now: written again only when this run succeeds, a
+    // failed one would leave them beside this run's input.ini.
+    {
+        std::error_code ec;
+        fs::remove(root / "summary.json", ec);
+    }
     const std::string input = (root / "input.ini").string();
     write_file_atomic(input, "# from " + fs::absolute(wf.path).string() + "\n" + wf.body);
 
@@ -158,6 +165,16 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
             rd.log().line("stage " + s.name + ": reused " + s.dir.string() +
                           " (same input; --force reruns it)");
             std::printf("mush run: stage %s reused (%s)\n", s.name.c_str(), s.dir.c_str());
+            // The input is the same, the programs may not be: said, not redone (a stage can
+            // cost an hour, and most rebuilds change nothing it computes).
+            const std::string made_by = read_json_file(stamp).value("build", std::string("?"));
+            if (made_by != git_hash) {
+                const std::string note = "stage " + s.name + " was made by the build of git " +
+                                         made_by + "; this is git " + git_hash +
+                                         " (--force reruns it with this build)";
+                rd.log().line("note: " + note);
+                std::printf("mush run: note: %s\n", note.c_str());
+            }
             js["reused"] = true;
             js["wall_s"] = read_json_file(stamp).value("wall_s", 0.0);
             continue;
@@ -197,13 +214,25 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
         if (!fs::exists(s.product))
             throw RuntimeFailure("stage '" + s.name + "' ended without writing " +
                                  s.product.string());
-        rd.write_json((fs::relative(stamp, root)).string(),
-                      {{"fingerprint", fp}, {"wall_s", wall}, {"argv", s.argv}});
+        rd.write_json(
+            (fs::relative(stamp, root)).string(),
+            {{"fingerprint", fp}, {"wall_s", wall}, {"argv", s.argv}, {"build", git_hash}});
         js["reused"] = false;
         js["wall_s"] = wall;
+        // A later stage that this run leaves out was made from what this stage just replaced.
+        const std::vector<std::string> order = {"generate", "shear", "analyse"};
+        for (auto later = std::find(order.begin(), order.end(), s.name);
+             later != order.end() && ++later != order.end();)
+            if (std::find(wf.stages.begin(), wf.stages.end(), *later) == wf.stages.end() &&
+                fs::exists(root / *later)) {
+                fs::remove_all(root / *later, ec);
+                rd.log().line("stage " + *later + ": removed " + (root / *later).string() +
+                              " (made from the " + s.name + " this run replaced)");
+            }
     }
-    // The headline figures are the analysis stage's, when there is one.
-    if (fs::exists(root / "analyse" / "summary.json")) {
+    // The headline figures are the analysis stage's, when this run has one (ran or reused).
+    if (std::find(wf.stages.begin(), wf.stages.end(), "analyse") != wf.stages.end() &&
+        fs::exists(root / "analyse" / "summary.json")) {
         try {
             summary["figures"] = read_json_file(root / "analyse" / "summary.json")
                                      .value("figures", nlohmann::json::object());

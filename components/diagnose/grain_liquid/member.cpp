@@ -105,16 +105,24 @@ fs::path snapshot_path(const fs::path& run, long step) {
 std::string observables_key(const Setup& s, const Frames& f, const Knobs& k, uint64_t noise) {
     std::ostringstream o;
     o << "drift " << num(k.drift_x) << " " << num(k.drift_y) << " dose " << num(k.dose_decay)
-      << " magnification " << num(k.magnification_drift)
-      << " noise " << noise << " bins " << s.bins << " fov " << f.width_px << "x" << f.height_px
-      << " p " << num(f.decl.pixel_size_m) << " plate " << num(f.decl.plate_x_min_m) << " "
-      << num(f.decl.plate_x_max_m) << " " << num(f.decl.plate_y_m) << " rows "
-      << f.decl.window_only_rows << " d " << num(f.decl.mean_grain_size_m) << " mu "
-      << num(f.decl.mu_liquid_per_m) << " " << num(f.decl.mu_solid_per_m) << " det "
-      << num(s.detector.blur_sigma_px) << s.detector.poisson << num(s.detector.read_noise_counts)
-      << num(s.detector.dark_counts) << num(s.detector.flat_amplitude) << " ss " << s.supersample
-      // pipeline 4: eps_vol along Y from the plate's last position
-      << " I0 " << num(s.sample.incident_counts) << " pipeline 4";
+      << " magnification " << num(k.magnification_drift) << " noise " << noise << " bins " << s.bins
+      << " fov " << f.width_px << "x" << f.height_px << " p " << num(f.decl.pixel_size_m)
+      << " plate " << num(f.decl.plate_x_min_m) << " " << num(f.decl.plate_x_max_m) << " "
+      << num(f.decl.plate_y_m) << " rows " << f.decl.window_only_rows << " d "
+      << num(f.decl.mean_grain_size_m) << " mu " << num(f.decl.mu_liquid_per_m) << " "
+      << num(f.decl.mu_solid_per_m) << " det " << num(s.detector.blur_sigma_px) << " "
+      << s.detector.poisson << " " << num(s.detector.read_noise_counts) << " "
+      << num(s.detector.dark_counts) << " " << num(s.detector.flat_amplitude) << " ss "
+      << s.supersample
+      // What else the rendering reads (the declared thickness and the cell's windows; left out
+      // until pipeline 5, so another value reused images made with the default).
+      << " L " << num(f.decl.sample_thickness_m) << " cell " << num(s.sample.mu_cell_per_m) << " "
+      << num(s.sample.cell_thickness_m)
+      // pipeline 4: eps_vol along Y from the plate's last position; pipeline 5: XIP's pixel
+      // noise over 0.869, not 1.13 (the range tolerance widened; session 29). A change to the
+      // imaging that moves the observables must bump it, or members cached before it are
+      // compared with an experiment imaged after.
+      << " I0 " << num(s.sample.incident_counts) << " pipeline 5";
     // Only when there are markers, so that the observables cached before markers existed
     // keep their keys.
     const analysis::FiducialMarkers& fm = f.decl.fiducials;
