@@ -167,11 +167,14 @@ int run_staged(const WorkflowFile& wf, const std::string& out, const std::vector
             std::printf("mush run: stage %s reused (%s)\n", s.name.c_str(), s.dir.c_str());
             // The input is the same, the programs may not be: said, not redone (a stage can
             // cost an hour, and most rebuilds change nothing it computes).
-            const std::string made_by = read_json_file(stamp).value("build", std::string("?"));
+            const std::string made_by = read_json_file(stamp).value("build", std::string());
             if (made_by != git_hash) {
-                const std::string note = "stage " + s.name + " was made by the build of git " +
-                                         made_by + "; this is git " + git_hash +
-                                         " (--force reruns it with this build)";
+                // (stages made before 2026-12-25 did not record their build)
+                const std::string note =
+                    "stage " + s.name + " was made by " +
+                    (made_by.empty() ? std::string("a build that did not record itself")
+                                     : "the build of git " + made_by) +
+                    "; this is git " + git_hash + " (--force reruns it with this build)";
                 rd.log().line("note: " + note);
                 std::printf("mush run: note: %s\n", note.c_str());
             }
