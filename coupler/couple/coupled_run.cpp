@@ -308,8 +308,7 @@ CoupledRunTimings run_coupled(const CoupledRunConfig& cfg, RunDirectory& rd, Sum
         double fs = 0, fx = 0, fy = 0, ps = 0;
         size_t liquid = 0;
         for (size_t n = 0; n < frac.size(); ++n) {
-            const auto k = static_cast<exchange::NodeKind>(kinds[n]);
-            if (k != exchange::NodeKind::Liquid && k != exchange::NodeKind::PartiallySaturated)
+            if (!exchange::carries_liquid(kinds[n]))
                 continue;
             fs += frac[n];
             ps += p[n];
